@@ -1,0 +1,4 @@
+target_sources(lgsim_core PRIVATE
+  pacejka.cpp
+  brake_actuator.cpp
+)

@@ -1,0 +1,53 @@
+#include "gear_dynamics/brake_actuator.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+namespace lgsim {
+
+void BrakeActuatorParams::validate() const {
+  if (!(delay_s >= 0.0 && delay_s <= 1.0)) throw std::invalid_argument("delay_s must be in [0, 1] s");
+  if (!(lag_s > 0.0 && lag_s <= 1.0)) throw std::invalid_argument("lag_s must be in (0, 1] s");
+  if (!(rate_limit_Pa_s > 0.0)) throw std::invalid_argument("rate_limit must be > 0");
+  if (!(pressure_max_Pa > 0.0 && pressure_max_Pa <= 100e6)) throw std::invalid_argument("pressure_max must be in (0, 100] MPa");
+  if (!(return_pressure_Pa >= 0.0 && return_pressure_Pa < pressure_max_Pa))
+    throw std::invalid_argument("return_pressure must be in [0, pressure_max)");
+  if (!(torque_gain_Nm_per_Pa > 0.0)) throw std::invalid_argument("torque_gain must be > 0");
+}
+
+double brakePressureRate(const BrakeActuatorParams& p, double delayed_command_Pa, double pressure_Pa) {
+  const double target = std::clamp(delayed_command_Pa, 0.0, p.pressure_max_Pa);
+  return std::clamp((target - pressure_Pa) / p.lag_s, -p.rate_limit_Pa_s, p.rate_limit_Pa_s);
+}
+
+double brakeTorqueCapacity(const BrakeActuatorParams& p, double pressure_Pa) {
+  return p.torque_gain_Nm_per_Pa * std::max(pressure_Pa - p.return_pressure_Pa, 0.0);
+}
+
+CommandDelayLine::CommandDelayLine(double delay_s, double initial_command_Pa)
+    : delay_s_(delay_s), current_(initial_command_Pa) {}
+
+void CommandDelayLine::issue(double t_s, double command_Pa) {
+  const double arrives = t_s + delay_s_;
+  // A later command that arrives at the same instant replaces the earlier one.
+  while (!pending_.empty() && pending_.back().first >= arrives) pending_.pop_back();
+  pending_.emplace_back(arrives, command_Pa);
+}
+
+double CommandDelayLine::delayedAt(double t_s) {
+  while (!pending_.empty() && pending_.front().first <= t_s) {
+    current_ = pending_.front().second;
+    pending_.pop_front();
+  }
+  return current_;
+}
+
+double CommandDelayLine::nextChangeAfter(double t_s) const {
+  for (const auto& [when, value] : pending_) {
+    if (when > t_s) return when;
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+}  // namespace lgsim

@@ -1,0 +1,54 @@
+#include "gear_dynamics/pacejka.hpp"
+
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <utility>
+
+namespace lgsim {
+
+void PacejkaCoefficients::validate() const {
+  if (!(B > 0.0 && B < 1.0e3)) throw std::invalid_argument("B must be in (0, 1000)");
+  if (!(C > 1.0 && C < 3.0)) throw std::invalid_argument("C must be in (1, 3)");
+  if (!(D > 0.0 && D <= 1.5)) throw std::invalid_argument("D must be in (0, 1.5]");
+}
+
+double PacejkaCoefficients::mu(double slip) const { return D * std::sin(C * std::atan(B * slip)); }
+
+double PacejkaCoefficients::dMuDSlip(double slip) const {
+  const double bs = B * slip;
+  return D * std::cos(C * std::atan(bs)) * C * B / (1.0 + bs * bs);
+}
+
+double PacejkaCoefficients::peakSlip() const { return std::tan(std::numbers::pi / (2.0 * C)) / B; }
+
+namespace {
+// Spec section 2 table.
+constexpr std::array<std::pair<std::string_view, PacejkaCoefficients>, 3> kNamedConditions{{
+    {"dry", {14.0326, 1.5344, 0.8}},
+    {"wet", {8.2098, 2.0192, 0.4}},
+    {"ice", {7.201788, 2.0875, 0.2}},
+}};
+}  // namespace
+
+bool findNamedCondition(std::string_view name, PacejkaCoefficients& out) {
+  for (const auto& [n, c] : kNamedConditions) {
+    if (n == name) {
+      out = c;
+      return true;
+    }
+  }
+  return false;
+}
+
+std::string namedConditionList() {
+  std::string s;
+  for (const auto& [n, c] : kNamedConditions) {
+    if (!s.empty()) s += "|";
+    s += n;
+  }
+  return s;
+}
+
+}  // namespace lgsim
