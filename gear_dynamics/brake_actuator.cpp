@@ -2,18 +2,17 @@
 
 #include <algorithm>
 #include <limits>
-#include <stdexcept>
+#include "models/param_check.hpp"
 
 namespace lgsim {
 
 void BrakeActuatorParams::validate() const {
-  if (!(delay_s >= 0.0 && delay_s <= 1.0)) throw std::invalid_argument("delay_s must be in [0, 1] s");
-  if (!(lag_s > 0.0 && lag_s <= 1.0)) throw std::invalid_argument("lag_s must be in (0, 1] s");
-  if (!(rate_limit_Pa_s > 0.0)) throw std::invalid_argument("rate_limit must be > 0");
-  if (!(pressure_max_Pa > 0.0 && pressure_max_Pa <= 100e6)) throw std::invalid_argument("pressure_max must be in (0, 100] MPa");
-  if (!(return_pressure_Pa >= 0.0 && return_pressure_Pa < pressure_max_Pa))
-    throw std::invalid_argument("return_pressure must be in [0, pressure_max)");
-  if (!(torque_gain_Nm_per_Pa > 0.0)) throw std::invalid_argument("torque_gain must be > 0");
+  requireInRange("delay_s", delay_s, 0.0, 1.0);
+  requireInRange("lag_s", lag_s, 0.0, 1.0, true);
+  requireInRange("rate_limit_Pa_per_s", rate_limit_Pa_s, 0.0, 1e12, true);
+  requireInRange("pressure_max_Pa", pressure_max_Pa, 0.0, 100e6, true);
+  requireInRange("return_pressure_Pa", return_pressure_Pa, 0.0, pressure_max_Pa, false, true);
+  requireInRange("torque_gain_Nm_per_Pa", torque_gain_Nm_per_Pa, 0.0, 1.0, true);
 }
 
 double brakePressureRate(const BrakeActuatorParams& p, double delayed_command_Pa, double pressure_Pa) {

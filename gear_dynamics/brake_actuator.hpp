@@ -17,7 +17,7 @@ struct BrakeActuatorParams {
   double return_pressure_Pa = 0.3e6;  ///< P0: return-spring pressure [Pa], in [0, Pmax)
   double torque_gain_Nm_per_Pa = 2000.0 / 1e6;  ///< Kb: torque per pressure above P0 [N m/Pa], > 0
 
-  /// Throws std::invalid_argument naming the field when out of range.
+  /// Throws FieldRangeError naming the field when out of range.
   void validate() const;
 
   /// Tb_max = Kb (Pmax - P0) [N m].

@@ -3,15 +3,15 @@
 #include <array>
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
+#include "models/param_check.hpp"
 #include <utility>
 
 namespace lgsim {
 
 void PacejkaCoefficients::validate() const {
-  if (!(B > 0.0 && B < 1.0e3)) throw std::invalid_argument("B must be in (0, 1000)");
-  if (!(C > 1.0 && C < 3.0)) throw std::invalid_argument("C must be in (1, 3)");
-  if (!(D > 0.0 && D <= 1.5)) throw std::invalid_argument("D must be in (0, 1.5]");
+  requireInRange("B", B, 0.0, 1000.0, true);
+  requireInRange("C", C, 1.0, 3.0, true, true);  // C > 1: a friction peak below full lock
+  requireInRange("D", D, 0.0, 1.5, true);
 }
 
 double PacejkaCoefficients::mu(double slip) const { return D * std::sin(C * std::atan(B * slip)); }

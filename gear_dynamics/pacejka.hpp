@@ -13,7 +13,7 @@ struct PacejkaCoefficients {
   double C = 0.0;  ///< C: shape factor [-], in (1, 3): C > 1 gives a peak at a slip below 1
   double D = 0.0;  ///< D: peak friction coefficient [-], in (0, 1.5]
 
-  /// Throws std::invalid_argument naming the field when a coefficient is out of range.
+  /// Throws FieldRangeError naming the field when a coefficient is out of range.
   void validate() const;
 
   /// mu(lambda); odd in lambda (a driven wheel pushes), finite for every finite lambda.

@@ -1,0 +1,77 @@
+// The foundation's controllers: no anti-skid, constant pressure, bang-bang on slip, and the oracle.
+// Reference: spec section 6 (baselines, oracle).
+#pragma once
+
+#include "controller/controller.hpp"
+
+namespace lgsim {
+
+/// `none`: the pilot's metered pressure, no anti-skid action.
+class PilotPressureController final : public Controller {
+ public:
+  [[nodiscard]] std::string type() const override { return "none"; }
+  void reset(const ControllerInput&) override {}
+  [[nodiscard]] double update(const ControllerInput& in) override { return in.pilot_pressure_Pa; }
+};
+
+/// `constant_pressure`: a fixed command (open loop), capped by the pilot's pressure.
+class ConstantPressureController final : public Controller {
+ public:
+  explicit ConstantPressureController(double pressure_Pa) : pressure_Pa_(pressure_Pa) {}
+  [[nodiscard]] std::string type() const override { return "constant_pressure"; }
+  void reset(const ControllerInput&) override {}
+  [[nodiscard]] double update(const ControllerInput&) override { return pressure_Pa_; }
+
+ private:
+  double pressure_Pa_;
+};
+
+/// `bang_bang`: the textbook ABS. Releases (command 0) when the slip rises above `release_slip`,
+/// reapplies the pilot's pressure when it falls below `reapply_slip`; holds its choice in between.
+struct BangBangParams {
+  double release_slip = 0.13;  ///< slip above which the brake is released [-], in (0, 1)
+  double reapply_slip = 0.07;  ///< slip below which the brake is reapplied [-], in [0, release_slip)
+  void validate() const;
+};
+
+class BangBangController final : public Controller {
+ public:
+  explicit BangBangController(BangBangParams p);
+  [[nodiscard]] std::string type() const override { return "bang_bang"; }
+  void reset(const ControllerInput&) override { releasing_ = false; }
+  [[nodiscard]] double update(const ControllerInput& in) override;
+
+ private:
+  BangBangParams p_;
+  bool releasing_ = false;
+};
+
+/// `oracle`: knows the runway under the wheel, the wheel's true load and slip, and commands the brake
+/// torque that drives the wheel speed to the one of the runway's peak slip lambda*, by feedback
+/// linearisation of the wheel equation (Eq. 4):
+///   Tb = mu(lambda) Fz r - Bw omega - Jw omega*_dot - Jw (omega* - omega) / T,   omega* = v (1 - lambda*) / r,
+/// so that omega - omega* decays with time constant T once the torque is applied. At lambda = lambda* it is the
+/// torque that balances the tire at mu = D; a locked wheel gets Tb < 0, a full release. The runway is taken
+/// where the wheel will be when the command acts (look-ahead v (delay + lag)), slipperier segments first.
+/// It is a controller, not the physical limit S_ideal (spec 8), which has no wheel or actuator dynamics.
+struct OracleParams {
+  double loop_time_constant_s = 0.03;  ///< T: wheel-speed loop time constant [s], > 0 (above the valve's 20 ms)
+  double slip_margin = 0.0;            ///< target lambda* - margin [-], in [0, 0.1]
+  void validate() const;
+};
+
+class OracleController final : public Controller {
+ public:
+  OracleController(OracleParams p, ControllerContext ctx);
+  [[nodiscard]] std::string type() const override { return "oracle"; }
+  void reset(const ControllerInput& first) override;
+  [[nodiscard]] double update(const ControllerInput& in) override;
+
+ private:
+  OracleParams p_;
+  ControllerContext ctx_;
+  double previous_speed_mps_ = 0.0;  // for the aircraft's deceleration, by difference over one sample
+  double previous_t_s_ = 0.0;
+};
+
+}  // namespace lgsim

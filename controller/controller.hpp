@@ -1,0 +1,71 @@
+// The one controller interface that the reduced and the multibody model both call.
+// Reference: spec section 6. A controller is sampled at its own period h (sample and hold): at each
+// sample it reads measurements and returns the brake command pressure, held until the next sample.
+// Controllers are Simbody-free: the models own the sampling (an event handler in the multibody model).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "gear_dynamics/brake_actuator.hpp"
+#include "gear_dynamics/pacejka.hpp"
+
+namespace lgsim {
+
+class Runway;
+
+/// What the anti-skid's sensors report at a sample (ideal by default: the model's true values).
+struct WheelSensors {
+  double wheel_omega_radps = 0.0;  ///< omega: braked-wheel spin rate [rad/s]
+  double ground_speed_mps = 0.0;   ///< v: the reference (aircraft) speed [m/s]
+  double slip = 0.0;               ///< lambda computed from the two above (spec 10 convention) [-]
+};
+
+/// The model's true state at a sample. Only the oracle and the sensor models may read it.
+struct PlantTruth {
+  double t_s = 0.0;                   ///< time [s]
+  double wheel_x_m = 0.0;             ///< runway distance of the braked wheel's contact [m]
+  double speed_mps = 0.0;             ///< hub speed along the runway [m/s]
+  double wheel_omega_radps = 0.0;     ///< [rad/s]
+  double rolling_radius_m = 0.0;      ///< R: loaded radius [m]
+  double main_load_per_wheel_N = 0.0; ///< Fz on one braked wheel [N]
+  double slip = 0.0;                  ///< the tire element's kinematic slip [-]
+  double brake_pressure_Pa = 0.0;     ///< actuator pressure [Pa]
+  const Runway* runway = nullptr;     ///< the runway (for the oracle's look-ahead)
+};
+
+/// Everything a controller sees at one sample.
+struct ControllerInput {
+  double t_s = 0.0;               ///< sample time t_k [s]
+  WheelSensors sensors;           ///< measurements
+  PlantTruth truth;               ///< true state: the oracle only
+  double pilot_pressure_Pa = 0.0; ///< the pilot's metered pressure: the ceiling [Pa]
+};
+
+/// What every controller is built with: the plant it controls, as a designer would know it.
+struct ControllerContext {
+  double sample_time_s = 0.001;     ///< h [s]
+  double slip_ref = 0.10;           ///< lambda_ref: desired slip [-]
+  double wheel_radius_m = 0.35;     ///< r: nominal rolling radius [m]
+  double wheel_inertia_kgm2 = 3.6;  ///< Jw: braked-wheel spin inertia [kg m^2]
+  double wheel_bearing_damping_Nms = 1.0;  ///< Bw [N m s]
+  BrakeActuatorParams brake;        ///< the valve and brake (for the torque-pressure law, and valve models)
+};
+
+/// A sampled anti-skid controller. Parameters are fixed at construction (a PSO particle is one
+/// parameter set); reset() gives a fresh state, so one object can run many landings.
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  /// The scenario's `controller.type` name.
+  [[nodiscard]] virtual std::string type() const = 0;
+  /// Fresh state before the first sample of a run.
+  virtual void reset(const ControllerInput& first) = 0;
+  /// The command pressure for this sample [Pa]; the anti-skid system clamps it to [0, pilot].
+  [[nodiscard]] virtual double update(const ControllerInput& in) = 0;
+  /// The command actually sent to the valve after the anti-skid system's clamps and overrides,
+  /// so that a controller with internal state (an observer, an integrator) tracks what was applied.
+  virtual void onCommandApplied(double /*applied_Pa*/) {}
+};
+
+}  // namespace lgsim

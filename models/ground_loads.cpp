@@ -1,0 +1,35 @@
+#include "models/ground_loads.hpp"
+
+namespace lgsim {
+
+AirframeForces airframeForces(const AircraftParams& ac, double speed_mps, bool chute_out) {
+  const double q = 0.5 * ac.air_density_kgpm3 * speed_mps * speed_mps;  // dynamic pressure [Pa]
+  AirframeForces f;
+  f.drag_N = q * ac.drag_coefficient * ac.reference_area_m2;
+  f.lift_N = q * ac.lift_coefficient * ac.reference_area_m2;
+  f.chute_N = chute_out ? q * ac.chute_drag_coefficient * ac.chute_area_m2 : 0.0;
+  f.thrust_N = ac.thrust_at_rest_N + ac.thrust_slope_N_per_mps * speed_mps;
+  return f;
+}
+
+GearLoads quasiStaticGearLoads(const AircraftParams& ac, const AirframeForces& f, double mu_main) {
+  const double a = ac.main_gear_aft_m;
+  const double b = ac.nose_gear_ahead_m;
+  const double supported = ac.weight_N() - f.lift_N;
+  // Moments about the nose contact: the main gear carries the weight's lever b, the chute's pull hs above
+  // the CG lifts the nose (adds to the mains), thrust ht above the CG pushes the nose down, and the main
+  // tires' braking friction mu Fzm acting hc below the CG transfers load forward.
+  const double n_fzm = (supported * b + f.chute_N * ac.chute_line_above_cg_m - f.thrust_N * ac.thrust_line_above_cg_m) /
+                       (a + b + mu_main * ac.cg_height_m);
+  GearLoads loads;
+  loads.main_per_wheel_N = n_fzm / ac.braked_wheels;
+  loads.nose_N = supported - n_fzm;
+  return loads;
+}
+
+double longitudinalAcceleration(const AircraftParams& ac, const AirframeForces& f, double mu_main,
+                                double main_load_per_wheel_N) {
+  return (f.thrust_N - f.drag_N - f.chute_N - ac.braked_wheels * mu_main * main_load_per_wheel_N) / ac.mass_kg;
+}
+
+}  // namespace lgsim

@@ -1,0 +1,34 @@
+// Aerodynamic, chute and thrust forces, and the quasi-static gear loads of the reduced model.
+// Reference: spec section 3 (the paper's Eqs. 1-3, 7-8, corrected per spec section 9).
+#pragma once
+
+#include "models/aircraft.hpp"
+
+namespace lgsim {
+
+/// The forces on the airframe that depend on speed only [N].
+struct AirframeForces {
+  double drag_N = 0.0;    ///< Fxa = 1/2 rho Cx S v^2, along the runway, backwards
+  double lift_N = 0.0;    ///< Fy = 1/2 rho Cy S v^2, up
+  double chute_N = 0.0;   ///< Fs = 1/2 rho Csx Ssx v^2 once the chute is out, backwards
+  double thrust_N = 0.0;  ///< T0 = T0_ini + Kt v, forwards
+};
+
+[[nodiscard]] AirframeForces airframeForces(const AircraftParams& ac, double speed_mps, bool chute_out);
+
+/// Vertical gear loads [N].
+struct GearLoads {
+  double main_per_wheel_N = 0.0;  ///< Fzm: one braked main wheel
+  double nose_N = 0.0;            ///< Fzf: the nose gear
+};
+
+/// Quasi-static vertical and pitch balance (Eqs. 2-3, spec 3):
+/// n Fzm = ((m g - Fy) b + Fs hs - T0 ht) / (a + b + mu hc), Fzf = m g - Fy - n Fzm.
+/// `mu_main` is the friction coefficient at the braked main wheels (the braking load transfer).
+[[nodiscard]] GearLoads quasiStaticGearLoads(const AircraftParams& ac, const AirframeForces& f, double mu_main);
+
+/// Longitudinal acceleration m v_dot = T0 - Fxa - Fs - n mu Fzm (spec 3) [m/s^2].
+[[nodiscard]] double longitudinalAcceleration(const AircraftParams& ac, const AirframeForces& f, double mu_main,
+                                              double main_load_per_wheel_N);
+
+}  // namespace lgsim

@@ -1,0 +1,57 @@
+// What a model run leaves behind: the sampled time series, the controller samples the metrics are
+// computed from, and how the run ended. Both models fill the same record.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace lgsim {
+
+/// One row of timeseries.csv (the columns every model writes), at the output sample time.
+struct OutputRow {
+  double t_s = 0.0;
+  double x_m = 0.0;                 ///< distance rolled since t = 0 (CG in the multibody model)
+  double v_mps = 0.0;               ///< ground speed
+  double wheel_omega_radps = 0.0;   ///< braked main wheel
+  double slip = 0.0;                ///< braked main wheel's kinematic slip
+  double mu = 0.0;                  ///< friction coefficient at the braked wheel
+  double Fz_main_N = 0.0;           ///< vertical load, one braked main wheel
+  double Fz_nose_N = 0.0;           ///< vertical load, the nose gear
+  double brake_pressure_Pa = 0.0;   ///< actuator pressure
+  double brake_torque_Nm = 0.0;     ///< torque acting on the wheel (stiction-limited when stopped)
+  double command_pressure_Pa = 0.0; ///< the controller's held command
+  std::string runway;               ///< condition under the braked wheel
+  std::vector<double> extra;        ///< model-specific columns, named in RunRecord::extra_columns
+};
+
+/// One controller sample (the metrics of spec 8 are defined on these).
+struct ControlSample {
+  double t_s = 0.0;
+  double x_m = 0.0;
+  double v_mps = 0.0;
+  double slip = 0.0;       ///< the tire element's kinematic slip (metrics report it, spec 10)
+  double Fz_main_N = 0.0;  ///< per braked wheel
+  double Fz_nose_N = 0.0;
+  bool braking = false;    ///< armed (after touchdown protection) and v > v_off
+};
+
+enum class EndReason { EndSpeed, TimeLimit };
+
+struct RunRecord {
+  std::vector<std::string> extra_columns;
+  std::vector<OutputRow> rows;
+  std::vector<ControlSample> control;
+  EndReason end_reason = EndReason::TimeLimit;
+  double t_end_s = 0.0;
+  double x_end_m = 0.0;
+  double v_end_mps = 0.0;
+  double t_brake_s = 0.0;          ///< brake application (0 for on-ground starts)
+  double x_brake_m = 0.0;
+  std::string integrator;          ///< which integrator ran, for the summary
+  long steps = 0;                  ///< integrator steps taken
+  nlohmann::json extra_summary = nlohmann::json::object();  ///< model-specific summary keys
+};
+
+}  // namespace lgsim

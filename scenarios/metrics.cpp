@@ -1,0 +1,81 @@
+#include "scenarios/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "scenarios/physical_limit.hpp"
+#include "scenarios/scenario.hpp"
+
+namespace lgsim {
+
+RunMetrics computeMetrics(const Scenario& sc, const RunRecord& rec) {
+  RunMetrics m;
+  m.stopped = rec.end_reason == EndReason::EndSpeed;
+  m.stop_time_s = rec.t_end_s - rec.t_brake_s;
+  m.stop_distance_m = rec.x_end_m - rec.x_brake_m;
+  m.speed_at_end_mps = rec.v_end_mps;
+
+  const double h = sc.controller.sample_time_s;
+  const double slip_ref = sc.controller.slip_ref;
+  long braking = 0;
+  long in_band = 0;
+  double skid_start = -1.0;
+  double load_sum_nose = 0.0;
+  double load_sum_main = 0.0;
+  auto closeSkid = [&](double t_now) {
+    if (skid_start < 0.0) return;
+    const double duration = t_now - skid_start;
+    if (duration > kDeepSkidMinDuration_s) {
+      ++m.deep_skid_count;
+      m.deep_skid_longest_s = std::max(m.deep_skid_longest_s, duration);
+    }
+    skid_start = -1.0;
+  };
+  for (const ControlSample& c : rec.control) {
+    if (c.t_s < rec.t_brake_s) continue;
+    m.nose_load_peak_N = std::max(m.nose_load_peak_N, c.Fz_nose_N);
+    m.main_load_peak_N = std::max(m.main_load_peak_N, c.Fz_main_N);
+    load_sum_nose += c.Fz_nose_N;
+    load_sum_main += c.Fz_main_N;
+    if (!c.braking) {
+      closeSkid(c.t_s);
+      continue;
+    }
+    ++braking;
+    if (c.slip >= kSlipBandLow && c.slip <= kSlipBandHigh) ++in_band;
+    if (c.slip >= kLockedSlip) m.wheel_locked = true;
+    m.peak_slip = std::max(m.peak_slip, c.slip);
+    const double err = std::abs(slip_ref - c.slip);
+    m.itae += (c.t_s - rec.t_brake_s) * err * h;  // Eq. 28
+    m.iae += err * h;
+    if (c.slip > kDeepSkidSlip) {
+      if (skid_start < 0.0) skid_start = c.t_s;
+    } else {
+      closeSkid(c.t_s);
+    }
+  }
+  closeSkid(rec.t_end_s);
+  const auto n = static_cast<double>(std::max<std::size_t>(rec.control.size(), 1));
+  m.nose_load_mean_N = load_sum_nose / n;
+  m.main_load_mean_N = load_sum_main / n;
+  m.braking_time_s = braking * h;
+  m.slip_in_band_fraction = braking > 0 ? static_cast<double>(in_band) / braking : 0.0;
+  const AircraftParams& ac = sc.aircraft;
+  m.nose_load_transfer = m.nose_load_peak_N / (ac.weight_N() * ac.staticNoseShare());
+
+  // S_ideal from the state at brake application.
+  double v_brake = sc.initial.speed_mps;
+  for (const ControlSample& c : rec.control) {
+    if (c.t_s >= rec.t_brake_s) {
+      v_brake = c.v_mps;
+      break;
+    }
+  }
+  const PhysicalLimit limit = physicalLimit(sc, v_brake, rec.x_brake_m, rec.t_brake_s);
+  m.ideal_stop_distance_m = limit.stop_distance_m;
+  m.ideal_stop_time_s = limit.stop_time_s;
+  if (m.stopped && m.stop_distance_m > 0.0) m.braking_efficiency = limit.stop_distance_m / m.stop_distance_m;
+  return m;
+}
+
+}  // namespace lgsim

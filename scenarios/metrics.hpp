@@ -1,0 +1,47 @@
+// The metrics of a landing run (spec section 8), computed from a run record.
+#pragma once
+
+#include <optional>
+
+#include "models/run_record.hpp"
+
+namespace lgsim {
+
+struct Scenario;
+
+/// Slip band of the paper's criterion, inclusive (spec 8).
+inline constexpr double kSlipBandLow = 0.08;
+inline constexpr double kSlipBandHigh = 0.12;
+/// A deep skid: slip above this for longer than kDeepSkidMinDuration_s (spec 8).
+inline constexpr double kDeepSkidSlip = 0.3;
+inline constexpr double kDeepSkidMinDuration_s = 0.050;
+/// A locked wheel: slip at or above this at v > v_off (spec 8).
+inline constexpr double kLockedSlip = 0.95;
+
+struct RunMetrics {
+  bool stopped = false;                 ///< reached the end speed before the time limit
+  double stop_time_s = 0.0;             ///< from brake application to the end (or the limit)
+  double stop_distance_m = 0.0;
+  double speed_at_end_mps = 0.0;
+  double slip_in_band_fraction = 0.0;   ///< share of braking samples with slip in [0.08, 0.12]
+  int deep_skid_count = 0;
+  double deep_skid_longest_s = 0.0;
+  bool wheel_locked = false;
+  double peak_slip = 0.0;               ///< over braking samples
+  std::optional<double> braking_efficiency;  ///< S_ideal / S; empty when not stopped
+  double ideal_stop_distance_m = 0.0;   ///< S_ideal
+  double ideal_stop_time_s = 0.0;
+  double itae = 0.0;                    ///< integral of t |lambda_ref - lambda| dt over braking samples [s^2]
+  double iae = 0.0;                     ///< integral of |lambda_ref - lambda| dt [s]
+  double nose_load_peak_N = 0.0;
+  double nose_load_mean_N = 0.0;
+  double main_load_peak_N = 0.0;        ///< per braked wheel
+  double main_load_mean_N = 0.0;
+  double nose_load_transfer = 0.0;      ///< peak Fzf / static Fzf
+  double braking_time_s = 0.0;
+};
+
+/// Computes every metric; the physical limit is integrated from the speed at brake application.
+[[nodiscard]] RunMetrics computeMetrics(const Scenario& scenario, const RunRecord& record);
+
+}  // namespace lgsim

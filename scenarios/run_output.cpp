@@ -1,0 +1,111 @@
+#include "scenarios/run_output.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+#include "scenarios/scenario.hpp"
+
+namespace lgsim {
+
+nlohmann::json makeSummary(const Scenario& sc, const RunRecord& rec, const RunMetrics& m, double wall_time_s) {
+  nlohmann::json j;
+  j["scenario"] = sc.name;
+  j["model"] = sc.model;
+  j["controller"] = sc.controller.type;
+  j["stopped"] = m.stopped;
+  j["end_reason"] = m.stopped ? "end_speed" : "time_limit";
+  j["stop_time_s"] = m.stop_time_s;
+  j["stop_distance_m"] = m.stop_distance_m;
+  j["speed_at_end_mps"] = m.speed_at_end_mps;
+  j["ideal_stop_distance_m"] = m.ideal_stop_distance_m;
+  j["ideal_stop_time_s"] = m.ideal_stop_time_s;
+  j["braking_efficiency"] = m.braking_efficiency ? nlohmann::json(*m.braking_efficiency) : nlohmann::json(nullptr);
+  j["slip_in_band_fraction"] = m.slip_in_band_fraction;
+  j["deep_skid_count"] = m.deep_skid_count;
+  j["deep_skid_longest_s"] = m.deep_skid_longest_s;
+  j["wheel_locked"] = m.wheel_locked;
+  j["peak_slip"] = m.peak_slip;
+  j["itae"] = m.itae;
+  j["iae"] = m.iae;
+  j["braking_time_s"] = m.braking_time_s;
+  j["nose_load_peak_N"] = m.nose_load_peak_N;
+  j["nose_load_mean_N"] = m.nose_load_mean_N;
+  j["main_load_peak_N"] = m.main_load_peak_N;
+  j["main_load_mean_N"] = m.main_load_mean_N;
+  j["nose_load_transfer"] = m.nose_load_transfer;
+  j["sim_time_s"] = rec.t_end_s;
+  j["wall_time_s"] = wall_time_s;
+  j["real_time_factor"] = wall_time_s > 0.0 ? rec.t_end_s / wall_time_s : 0.0;
+  j["integrator"] = rec.integrator;
+  j["steps"] = rec.steps;
+  j["controller_sample_time_s"] = sc.controller.sample_time_s;
+  j["slip_ref"] = sc.controller.slip_ref;
+  for (const auto& [k, v] : rec.extra_summary.items()) j[k] = v;
+  return j;
+}
+
+void writeFileAtomically(const std::filesystem::path& path, const std::string& text) {
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+std::string timeseriesCsv(const RunRecord& rec) {
+  std::ostringstream s;
+  s << std::setprecision(9);
+  s << "t_s,x_m,v_mps,wheel_omega_radps,slip,mu,Fz_main_N,Fz_nose_N,brake_pressure_Pa,brake_torque_Nm,"
+       "command_pressure_Pa,runway";
+  for (const auto& c : rec.extra_columns) s << "," << c;
+  s << "\n";
+  for (const OutputRow& r : rec.rows) {
+    s << r.t_s << "," << r.x_m << "," << r.v_mps << "," << r.wheel_omega_radps << "," << r.slip << "," << r.mu << ","
+      << r.Fz_main_N << "," << r.Fz_nose_N << "," << r.brake_pressure_Pa << "," << r.brake_torque_Nm << ","
+      << r.command_pressure_Pa << "," << r.runway;
+    for (double v : r.extra) s << "," << v;
+    s << "\n";
+  }
+  return s.str();
+}
+
+std::string summaryTable(const nlohmann::json& j) {
+  std::ostringstream s;
+  auto num = [&](const char* key, int prec) {
+    std::ostringstream v;
+    if (j.at(key).is_null()) return std::string("n/a");
+    v << std::fixed << std::setprecision(prec) << j.at(key).get<double>();
+    return v.str();
+  };
+  auto row = [&](const std::string& label, const std::string& value) {
+    s << "  " << std::left << std::setw(28) << label << value << "\n";
+  };
+  s << j.at("scenario").get<std::string>() << "  (model " << j.at("model").get<std::string>() << ", controller "
+    << j.at("controller").get<std::string>() << ")\n";
+  row("stopped", j.at("stopped").get<bool>() ? "yes (end speed reached)" : "NO (time limit reached first)");
+  row("stop distance [m]", num("stop_distance_m", 1) + "   (physical limit " + num("ideal_stop_distance_m", 1) + ")");
+  row("stop time [s]", num("stop_time_s", 2));
+  row("braking efficiency", num("braking_efficiency", 3));
+  row("slip in [0.08, 0.12]", num("slip_in_band_fraction", 3));
+  row("deep skids / longest [s]", std::to_string(j.at("deep_skid_count").get<int>()) + " / " + num("deep_skid_longest_s", 3));
+  row("wheel locked", j.at("wheel_locked").get<bool>() ? "yes" : "no");
+  row("ITAE [s^2]", num("itae", 4));
+  row("peak main / nose load [kN]",
+      [&] {
+        std::ostringstream v;
+        v << std::fixed << std::setprecision(1) << j.at("main_load_peak_N").get<double>() / 1e3 << " / "
+          << j.at("nose_load_peak_N").get<double>() / 1e3;
+        return v.str();
+      }());
+  row("real-time factor", num("real_time_factor", 1) + "   (" + num("sim_time_s", 2) + " s simulated)");
+  return s.str();
+}
+
+}  // namespace lgsim

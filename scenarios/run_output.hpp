@@ -1,0 +1,30 @@
+// Writing a run's results: DIR/timeseries.csv and DIR/summary.json, each written under a temporary
+// name and renamed at the end, so a failed run leaves nothing that looks complete.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "models/run_record.hpp"
+#include "scenarios/metrics.hpp"
+
+namespace lgsim {
+
+struct Scenario;
+
+/// The summary.json document of a run (keys: README "Outputs").
+[[nodiscard]] nlohmann::json makeSummary(const Scenario& sc, const RunRecord& rec, const RunMetrics& m,
+                                         double wall_time_s);
+
+/// Writes `text` to `path` through `path.tmp` and a rename.
+void writeFileAtomically(const std::filesystem::path& path, const std::string& text);
+
+/// The CSV text of a run's time series.
+[[nodiscard]] std::string timeseriesCsv(const RunRecord& rec);
+
+/// The short table printed after a run.
+[[nodiscard]] std::string summaryTable(const nlohmann::json& summary);
+
+}  // namespace lgsim

@@ -1,0 +1,35 @@
+#include "scenarios/runner.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "models/landing_model.hpp"
+#include "scenarios/run_output.hpp"
+
+namespace lgsim {
+
+RunResult runScenario(const Scenario& sc) {
+  const auto model = makeLandingModel(sc.model);
+  AntiSkidBrakeSystem brakes = sc.makeBrakeSystem();
+  const auto start = std::chrono::steady_clock::now();
+  RunResult r;
+  r.record = model->run(sc, brakes);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.metrics = computeMetrics(sc, r.record);
+  r.summary = makeSummary(sc, r.record, r.metrics, wall);
+  for (const auto& [k, v] : r.summary.items()) {
+    if (v.is_number_float() && !std::isfinite(v.get<double>()))
+      throw SimulationError("summary value '" + k + "' is not finite");
+  }
+  return r;
+}
+
+void writeRunOutputs(const RunResult& r, const std::filesystem::path& out_dir) {
+  std::filesystem::create_directories(out_dir);
+  // A stale summary from an earlier run must not sit beside a new time series.
+  std::filesystem::remove(out_dir / "summary.json");
+  writeFileAtomically(out_dir / "timeseries.csv", timeseriesCsv(r.record));
+  writeFileAtomically(out_dir / "summary.json", r.summary.dump(2) + "\n");
+}
+
+}  // namespace lgsim

@@ -1,0 +1,158 @@
+#include "scenarios/scenario.hpp"
+
+#include <filesystem>
+
+namespace lgsim {
+
+const std::vector<std::string>& modelNames() {
+  static const std::vector<std::string> names = {"reduced", "multibody"};
+  return names;
+}
+
+ControllerContext Scenario::controllerContext() const {
+  ControllerContext ctx;
+  ctx.sample_time_s = controller.sample_time_s;
+  ctx.slip_ref = controller.slip_ref;
+  ctx.wheel_radius_m = aircraft.wheel_radius_m;
+  ctx.wheel_inertia_kgm2 = aircraft.wheel_inertia_kgm2;
+  ctx.wheel_bearing_damping_Nms = aircraft.wheel_bearing_damping_Nms;
+  ctx.brake = aircraft.brake;
+  return ctx;
+}
+
+AntiSkidBrakeSystem Scenario::makeBrakeSystem() const {
+  const ControllerContext ctx = controllerContext();
+  return AntiSkidBrakeSystem(makeController(controller, ctx), anti_skid, ctx);
+}
+
+namespace {
+
+RunwaySegment readSegment(YamlMap& m, bool& by_time, bool first) {
+  RunwaySegment seg;
+  const bool has_m = m.has("from_m");
+  const bool has_s = m.has("from_s");
+  if (has_m == has_s) throw m.error("", "a segment starts at a distance (from_m) or a time (from_s): give exactly one");
+  if (first) {
+    by_time = has_s;
+  } else if (has_s != by_time) {
+    throw m.error(has_s ? "from_s" : "from_m", "all segments of a runway must start by distance, or all by time");
+  }
+  const std::string from_key = has_s ? "from_s" : "from_m";
+  seg.from = m.number(from_key, 0.0, 1e6);
+  if (m.has("condition")) {
+    seg.condition = m.string("condition");
+    if (seg.condition != "custom" && !findNamedCondition(seg.condition, seg.tire))
+      throw m.error("condition", "'" + seg.condition + "' is not one of " + namedConditionList() + "|custom");
+  } else {
+    seg.condition = "custom";
+  }
+  if (seg.condition == "custom") {
+    seg.tire.B = m.number("B", -1e9, 1e9);
+    seg.tire.C = m.number("C", -1e9, 1e9);
+    seg.tire.D = m.number("D", -1e9, 1e9);
+    try {
+      seg.tire.validate();
+    } catch (const FieldRangeError& e) {
+      throw m.errorFromField(e);
+    }
+  }
+  m.finish();
+  return seg;
+}
+
+Runway readRunway(YamlMap m) {
+  auto list = m.listOfMaps("segments");
+  if (list.empty()) throw m.error("segments", "a runway needs at least one segment");
+  std::vector<RunwaySegment> segs;
+  bool by_time = false;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    segs.push_back(readSegment(list[i], by_time, i == 0));
+    const std::string key = by_time ? "from_s" : "from_m";
+    if (i == 0 && segs[0].from != 0.0) throw list[0].error(key, "the first segment must start at 0");
+    if (i > 0 && !(segs[i].from > segs[i - 1].from))
+      throw list[i].error(key, "segments must be in increasing order of their start");
+  }
+  m.finish();
+  return Runway(std::move(segs), by_time);
+}
+
+}  // namespace
+
+Scenario loadScenarioFile(const std::string& file, const std::vector<std::string>& overrides) {
+  YAML::Node root = loadYamlFile(file);
+  auto source = std::make_shared<YamlSource>();
+  source->file = file;
+  for (const auto& o : overrides) source->overridden_paths.insert(applyOverride(root, o));
+
+  YamlMap top(root, source, "");
+  Scenario sc;
+  sc.file = file;
+  sc.name = top.string("name");
+
+  const std::string aircraft_rel = top.string("aircraft");
+  std::filesystem::path ap(aircraft_rel);
+  if (ap.is_relative()) ap = std::filesystem::path(file).parent_path() / ap;
+  sc.aircraft_file = ap.lexically_normal().string();
+  if (!std::filesystem::exists(sc.aircraft_file))
+    throw top.error("aircraft", "file '" + sc.aircraft_file + "' does not exist");
+  sc.aircraft = loadAircraftFile(sc.aircraft_file);
+
+  sc.model = top.choice("model", "reduced", modelNames());
+
+  YamlMap init = top.map("initial");
+  sc.initial.speed_mps = init.number("speed_mps", 1.0, 200.0);
+  const std::string start = init.choice("start", "ground", {"ground", "touchdown"});
+  sc.initial.touchdown = (start == "touchdown");
+  sc.initial.sink_rate_mps = init.number("sink_rate_mps", sc.initial.sink_rate_mps, 0.0, 6.0);
+  sc.initial.pitch_deg = init.number("pitch_deg", sc.initial.pitch_deg, -5.0, 20.0);
+  sc.initial.height_m = init.number("height_m", sc.initial.height_m, 0.0, 5.0);
+  if (!sc.initial.touchdown) {
+    for (const char* k : {"sink_rate_mps", "pitch_deg", "height_m"})
+      if (init.has(k)) throw init.error(k, "only applies to start: touchdown");
+  }
+  init.finish();
+
+  sc.runway = readRunway(top.map("runway"));
+
+  YamlMap brakes = top.map("brakes", true);
+  const double pmax_MPa = sc.aircraft.brake.pressure_max_Pa * 1e-6;
+  sc.pilot_pressure_Pa = brakes.number("pilot_pressure_MPa", pmax_MPa, 0.0, pmax_MPa) * 1e6;
+  brakes.finish();
+
+  YamlMap as = top.map("anti_skid", true);
+  sc.anti_skid.off_speed_mps = as.number("off_speed_mps", 7.0, 0.0, 100.0);
+  sc.anti_skid.spin_up_fraction = as.number("spin_up_fraction", sc.anti_skid.spin_up_fraction, 0.01, 1.0);
+  as.finish();
+
+  sc.controller = readControllerSpec(top.map("controller", true));
+
+  YamlMap chute = top.map("chute", true);
+  sc.chute.enabled = chute.boolean("enabled", true);
+  sc.chute.deploy_time_s = chute.number("deploy_time_s", 0.0, 0.0, 1000.0);
+  chute.finish();
+
+  YamlMap end = top.map("end", true);
+  sc.end.speed_mps = end.number("speed_mps", sc.anti_skid.off_speed_mps, 0.0, 200.0);
+  sc.end.time_max_s = end.number("time_max_s", 120.0, 0.01, 3600.0);
+  if (sc.end.speed_mps >= sc.initial.speed_mps)
+    throw end.error("speed_mps", "the end speed must be below the initial speed (initial.speed_mps)");
+  end.finish();
+
+  YamlMap out = top.map("output", true);
+  sc.output_sample_time_s = out.number("sample_time_s", 0.01, 1e-4, 10.0);
+  out.finish();
+
+  YamlMap red = top.map("reduced_model", true);
+  sc.reduced.tire_relaxation = red.boolean("tire_relaxation", false);
+  sc.reduced.rel_tolerance = red.number("rel_tolerance", 1e-8, 1e-12, 1e-3);
+  red.finish();
+
+  top.accept("multibody");  // the multibody model's own section, read by that model
+  top.finish();
+
+  // Build the controller once now, so that its keys are checked before anything runs.
+  (void)makeController(sc.controller, sc.controllerContext());
+  return sc;
+}
+
+}  // namespace lgsim

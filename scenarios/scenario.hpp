@@ -1,0 +1,68 @@
+// A landing scenario: what a scenario file (scenarios/*.yaml) describes, loaded and checked.
+// The schema is documented in the README ("Writing a scenario").
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "controller/anti_skid.hpp"
+#include "controller/controller_factory.hpp"
+#include "models/aircraft.hpp"
+#include "models/runway.hpp"
+
+namespace lgsim {
+
+struct InitialConditions {
+  double speed_mps = 72.0;        ///< v(0): ground speed at the start [m/s], > 0
+  bool touchdown = false;         ///< false: on the ground, trimmed; true: airborne with a sink rate
+  double sink_rate_mps = 3.05;    ///< touchdown: vertical speed down [m/s] (14 CFR 25.473 limit)
+  double pitch_deg = 6.0;         ///< touchdown: nose-up pitch [deg]
+  double height_m = 0.05;         ///< touchdown: main-tire clearance above the runway at t = 0 [m]
+};
+
+struct ChuteSettings {
+  bool enabled = true;            ///< false: no chute
+  double deploy_time_s = 0.0;     ///< fully out from this time on (no inflation, spec 10) [s]
+  [[nodiscard]] bool outAt(double t_s) const { return enabled && t_s >= deploy_time_s; }
+};
+
+struct EndConditions {
+  double speed_mps = 7.0;         ///< the run ends at v <= this [m/s] (default: anti_skid.off_speed_mps)
+  double time_max_s = 120.0;      ///< or at this time [s]
+};
+
+struct ReducedModelOptions {
+  bool tire_relaxation = false;   ///< relaxation-length tire instead of instantaneous slip (spec 2)
+  double rel_tolerance = 1e-8;    ///< adaptive integrator tolerance (relative) [-]
+};
+
+struct Scenario {
+  std::string name;
+  std::string file;                 ///< the scenario file, for messages
+  std::string aircraft_file;        ///< resolved path
+  AircraftParams aircraft;
+  std::string model = "reduced";    ///< "reduced" | "multibody"
+  InitialConditions initial;
+  Runway runway;
+  double pilot_pressure_Pa = 10e6;  ///< the pilot's metered pressure, the ceiling [Pa]
+  AntiSkidSettings anti_skid;
+  ControllerSpec controller;
+  ChuteSettings chute;
+  EndConditions end;
+  double output_sample_time_s = 0.01;
+  ReducedModelOptions reduced;
+
+  /// The controller context this scenario's controller is built with (nominal plant values).
+  [[nodiscard]] ControllerContext controllerContext() const;
+  /// A fresh anti-skid brake system with this scenario's controller.
+  [[nodiscard]] AntiSkidBrakeSystem makeBrakeSystem() const;
+};
+
+/// Loads a scenario file and applies `--set` overrides (key.path=value) before checking it.
+/// Throws InputError naming the file, line and key.
+[[nodiscard]] Scenario loadScenarioFile(const std::string& file, const std::vector<std::string>& overrides = {});
+
+/// The model names a scenario may ask for.
+[[nodiscard]] const std::vector<std::string>& modelNames();
+
+}  // namespace lgsim

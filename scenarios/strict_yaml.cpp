@@ -1,0 +1,283 @@
+#include "scenarios/strict_yaml.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace lgsim {
+
+YamlMap::YamlMap(YAML::Node node, std::shared_ptr<const YamlSource> source, std::string path)
+    : node_(std::move(node)), source_(std::move(source)), path_(std::move(path)) {
+  if (node_ && !node_.IsNull() && !node_.IsMap()) throw error("", "expected a mapping of keys to values");
+}
+
+std::string YamlMap::keyPath(const std::string& key) const {
+  if (path_.empty()) return key;
+  if (key.empty()) return path_;
+  return path_ + "." + key;
+}
+
+YAML::Node YamlMap::get(const std::string& key) const {
+  if (!node_ || !node_.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+  for (const auto& kv : node_) {
+    if (kv.first.Scalar() == key) return kv.second;
+  }
+  return YAML::Node(YAML::NodeType::Undefined);
+}
+
+bool YamlMap::has(const std::string& key) const {
+  const YAML::Node n = get(key);
+  return n.IsDefined() && !n.IsNull();
+}
+
+std::string YamlMap::location(const std::string& key) const {
+  const std::string kp = keyPath(key);
+  for (const auto& p : source_->overridden_paths) {
+    if (kp == p || kp.rfind(p + ".", 0) == 0 || kp.rfind(p + "[", 0) == 0) return source_->file + " (--set " + p + ")";
+  }
+  int line = -1;
+  if (node_ && node_.IsMap() && !key.empty()) {
+    for (const auto& kv : node_) {
+      if (kv.first.Scalar() == key) line = kv.first.Mark().line;
+    }
+  }
+  if (line < 0 && node_) line = node_.Mark().line;
+  std::ostringstream s;
+  s << source_->file;
+  if (line >= 0) s << ":" << (line + 1);
+  return s.str();
+}
+
+InputError YamlMap::error(const std::string& key, const std::string& message) const {
+  const std::string kp = keyPath(key);
+  return InputError(location(key) + ": " + (kp.empty() ? std::string() : "key '" + kp + "': ") + message);
+}
+
+InputError YamlMap::errorFromField(const FieldRangeError& e) const {
+  // Find the key the field came from: the field's stem, followed by a unit suffix or nothing.
+  if (node_ && node_.IsMap()) {
+    for (const auto& kv : node_) {
+      const std::string k = kv.first.Scalar();
+      if (k == e.field() || k.rfind(e.field() + "_", 0) == 0) return error(k, e.what());
+    }
+  }
+  return error("", e.what());
+}
+
+void YamlMap::accept(const std::string& key) { read_.insert(key); }
+
+YAML::Node YamlMap::raw(const std::string& key) {
+  read_.insert(key);
+  return get(key);
+}
+
+namespace {
+double scalarToDouble(const YamlMap& m, const std::string& key, const YAML::Node& n) {
+  if (!n.IsScalar()) throw m.error(key, "expected a number");
+  try {
+    std::size_t used = 0;
+    const std::string s = n.Scalar();
+    const double v = std::stod(s, &used);
+    if (used != s.size()) throw std::invalid_argument(s);
+    return v;
+  } catch (const std::exception&) {
+    throw m.error(key, "expected a number, got '" + n.Scalar() + "'");
+  }
+}
+}  // namespace
+
+double YamlMap::number(const std::string& key, double lo, double hi) {
+  read_.insert(key);
+  if (!has(key)) throw error(key, "is required");
+  const double v = scalarToDouble(*this, key, get(key));
+  try {
+    requireInRange(key, v, lo, hi);
+  } catch (const FieldRangeError& e) {
+    throw error(key, e.what());
+  }
+  return v;
+}
+
+double YamlMap::number(const std::string& key, double fallback, double lo, double hi) {
+  read_.insert(key);
+  if (!has(key)) return fallback;
+  return number(key, lo, hi);
+}
+
+std::optional<double> YamlMap::optionalNumber(const std::string& key, double lo, double hi) {
+  read_.insert(key);
+  if (!has(key)) return std::nullopt;
+  return number(key, lo, hi);
+}
+
+int YamlMap::integer(const std::string& key, int fallback, int lo, int hi) {
+  read_.insert(key);
+  if (!has(key)) return fallback;
+  const double v = number(key, lo, hi);
+  if (v != std::floor(v)) throw error(key, "expected a whole number");
+  return static_cast<int>(v);
+}
+
+bool YamlMap::boolean(const std::string& key, bool fallback) {
+  read_.insert(key);
+  if (!has(key)) return fallback;
+  const YAML::Node n = get(key);
+  const std::string s = n.IsScalar() ? n.Scalar() : "";
+  if (s == "true" || s == "yes" || s == "on") return true;
+  if (s == "false" || s == "no" || s == "off") return false;
+  throw error(key, "expected true or false");
+}
+
+std::string YamlMap::string(const std::string& key) {
+  read_.insert(key);
+  if (!has(key)) throw error(key, "is required");
+  const YAML::Node n = get(key);
+  if (!n.IsScalar()) throw error(key, "expected a string");
+  return n.Scalar();
+}
+
+std::string YamlMap::string(const std::string& key, const std::string& fallback) {
+  read_.insert(key);
+  if (!has(key)) return fallback;
+  return string(key);
+}
+
+std::string YamlMap::choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& choices) {
+  const std::string s = string(key, fallback);
+  for (const auto& c : choices) {
+    if (c == s) return s;
+  }
+  std::string list;
+  for (const auto& c : choices) list += (list.empty() ? "" : "|") + c;
+  throw error(key, "'" + s + "' is not one of " + list);
+}
+
+YamlMap YamlMap::map(const std::string& key, bool optional) {
+  read_.insert(key);
+  if (!has(key)) {
+    if (!optional) throw error(key, "is required");
+    return YamlMap(YAML::Node(YAML::NodeType::Map), source_, keyPath(key));
+  }
+  const YAML::Node n = get(key);
+  if (!n.IsMap()) throw error(key, "expected a mapping of keys to values");
+  return YamlMap(n, source_, keyPath(key));
+}
+
+std::vector<YamlMap> YamlMap::listOfMaps(const std::string& key) {
+  read_.insert(key);
+  if (!has(key)) throw error(key, "is required");
+  const YAML::Node n = get(key);
+  if (!n.IsSequence()) throw error(key, "expected a list");
+  std::vector<YamlMap> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string p = keyPath(key) + "[" + std::to_string(i) + "]";
+    if (!n[i].IsMap()) throw YamlMap(YAML::Node(YAML::NodeType::Map), source_, p).error("", "expected a mapping");
+    out.emplace_back(n[i], source_, p);
+  }
+  return out;
+}
+
+void YamlMap::finish() const {
+  if (!node_ || !node_.IsMap()) return;
+  for (const auto& kv : node_) {
+    const std::string k = kv.first.Scalar();
+    if (!read_.count(k)) throw error(k, "unknown key");
+  }
+}
+
+YAML::Node loadYamlFile(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file + ": cannot open file");
+  YAML::Node root;
+  try {
+    root = YAML::Load(in);
+  } catch (const YAML::Exception& e) {
+    std::ostringstream s;
+    s << file << ":" << (e.mark.line + 1) << ": malformed YAML: " << e.msg;
+    throw InputError(s.str());
+  }
+  if (!root.IsMap()) throw InputError(file + ":1: expected a mapping of keys to values at the top level");
+  return root;
+}
+
+namespace {
+struct PathPart {
+  std::string key;
+  int index = -1;  // >= 0: a list index after the key
+};
+
+std::vector<PathPart> parsePath(const std::string& path, const std::string& assignment) {
+  std::vector<PathPart> parts;
+  std::size_t i = 0;
+  auto bad = [&]() { return InputError("--set " + assignment + ": malformed key path (use a.b[0].c=value)"); };
+  while (i < path.size()) {
+    PathPart part;
+    while (i < path.size() && path[i] != '.' && path[i] != '[') part.key += path[i++];
+    if (part.key.empty()) throw bad();
+    parts.push_back(part);
+    while (i < path.size() && path[i] == '[') {
+      const std::size_t close = path.find(']', i);
+      if (close == std::string::npos) throw bad();
+      const std::string idx = path.substr(i + 1, close - i - 1);
+      if (idx.empty() || idx.find_first_not_of("0123456789") != std::string::npos) throw bad();
+      parts.push_back(PathPart{"", std::stoi(idx)});
+      i = close + 1;
+    }
+    if (i < path.size()) {
+      if (path[i] != '.') throw bad();
+      ++i;
+      if (i == path.size()) throw bad();
+    }
+  }
+  return parts;
+}
+}  // namespace
+
+std::string applyOverride(YAML::Node& root, const std::string& assignment) {
+  const std::size_t eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) throw InputError("--set " + assignment + ": expected key.path=value");
+  const std::string path = assignment.substr(0, eq);
+  const std::string text = assignment.substr(eq + 1);
+  YAML::Node value;
+  try {
+    value = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError("--set " + assignment + ": malformed value: " + e.msg);
+  }
+  const auto parts = parsePath(path, assignment);
+  // Walk with node copies: yaml-cpp nodes are handles, so assigning through them edits the tree.
+  YAML::Node cur = root;
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    const bool last = (k + 1 == parts.size());
+    const PathPart& p = parts[k];
+    if (p.index >= 0) {
+      if (!cur.IsSequence() || p.index > static_cast<int>(cur.size()))
+        throw InputError("--set " + assignment + ": index [" + std::to_string(p.index) + "] is past the end of the list");
+      if (p.index == static_cast<int>(cur.size())) cur.push_back(YAML::Node(YAML::NodeType::Map));
+      if (last) {
+        cur[p.index] = value;
+      } else {
+        cur.reset(cur[p.index]);
+      }
+    } else {
+      if (cur.IsDefined() && !cur.IsNull() && !cur.IsMap())
+        throw InputError("--set " + assignment + ": '" + p.key + "' is below a value that is not a mapping");
+      if (last) {
+        cur[p.key] = value;
+      } else {
+        YAML::Node next = cur[p.key];
+        if (!next.IsDefined() || next.IsNull()) {
+          const bool list_next = parts[k + 1].index >= 0;
+          cur[p.key] = YAML::Node(list_next ? YAML::NodeType::Sequence : YAML::NodeType::Map);
+          next = cur[p.key];
+        }
+        cur.reset(next);
+      }
+    }
+  }
+  std::string normal;
+  for (const auto& p : parts) normal += p.index >= 0 ? "[" + std::to_string(p.index) + "]" : (normal.empty() ? "" : ".") + p.key;
+  return normal;
+}
+
+}  // namespace lgsim

@@ -1,0 +1,121 @@
+// The reduced model (spec 3) against closed forms, the energy balance and the physical limit (spec 8).
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "models/ground_loads.hpp"
+#include "scenarios/physical_limit.hpp"
+#include "scenarios/runner.hpp"
+#include "scenarios/scenario.hpp"
+
+namespace lgsim {
+namespace {
+
+std::string scenarioPath(const std::string& name) { return std::string(LGSIM_SOURCE_DIR) + "/scenarios/" + name + ".yaml"; }
+
+Scenario load(const std::string& name, const std::vector<std::string>& overrides = {}) {
+  return loadScenarioFile(scenarioPath(name), overrides);
+}
+
+struct LimitCase {
+  const char* scenario;
+  double distance_m;  // spec 8, physical limit 72 -> 7 m/s
+  double time_s;
+};
+
+class PhysicalLimitTest : public ::testing::TestWithParam<LimitCase> {};
+
+TEST_P(PhysicalLimitTest, MatchesSpec8WithinHalfAPercent) {
+  const Scenario sc = load(GetParam().scenario);
+  const PhysicalLimit lim = physicalLimit(sc, 72.0);
+  EXPECT_NEAR(lim.stop_distance_m, GetParam().distance_m, 0.005 * GetParam().distance_m);
+  EXPECT_NEAR(lim.stop_time_s, GetParam().time_s, 0.005 * GetParam().time_s);
+}
+
+TEST_P(PhysicalLimitTest, OracleThroughWheelAndValveDynamicsIsWithinThreePercent) {
+  const Scenario sc = load(GetParam().scenario, {"controller.type=oracle"});
+  const RunResult r = runScenario(sc);
+  ASSERT_TRUE(r.metrics.stopped);
+  EXPECT_FALSE(r.metrics.wheel_locked);
+  // The oracle cannot beat the limit (it has the same physics plus wheel and valve lags) ...
+  EXPECT_GE(r.metrics.stop_distance_m, 0.999 * GetParam().distance_m);
+  // ... and comes within 3 % of it.
+  EXPECT_LE(r.metrics.stop_distance_m, 1.03 * GetParam().distance_m);
+}
+
+INSTANTIATE_TEST_SUITE_P(Spec8, PhysicalLimitTest,
+                         ::testing::Values(LimitCase{"dry", 428.3, 11.36}, LimitCase{"wet", 675.8, 18.70},
+                                           LimitCase{"ice", 1060.5, 31.45},
+                                           LimitCase{"paper_mixed_runway", 593.1, 20.76}),
+                         [](const auto& info) { return std::string(info.param.scenario); });
+
+TEST(ReducedModel, ConstantPressureRollBalancesKineticEnergyAndWork) {
+  // Open loop: 1/2 m (v0^2 - v1^2) = integral of (n mu Fzm + Fxa + Fs - T0) v dt.
+  const Scenario sc = load("wet", {"controller.type=constant_pressure", "controller.pressure_MPa=3",
+                                   "output.sample_time_s=0.001"});
+  const RunResult r = runScenario(sc);
+  ASSERT_TRUE(r.metrics.stopped);
+  const auto& rows = r.record.rows;
+  ASSERT_GT(rows.size(), 100u);
+  const AircraftParams& ac = sc.aircraft;
+  auto power = [&](const OutputRow& row) {
+    const AirframeForces f = airframeForces(ac, row.v_mps, sc.chute.outAt(row.t_s));
+    const double resisting = ac.braked_wheels * row.mu * row.Fz_main_N + f.drag_N + f.chute_N - f.thrust_N;
+    return resisting * row.v_mps;
+  };
+  double work = 0.0;
+  for (std::size_t i = 1; i < rows.size(); ++i)
+    work += 0.5 * (power(rows[i - 1]) + power(rows[i])) * (rows[i].t_s - rows[i - 1].t_s);
+  const double v0 = rows.front().v_mps, v1 = rows.back().v_mps;
+  const double ke_lost = 0.5 * ac.mass_kg * (v0 * v0 - v1 * v1);
+  EXPECT_NEAR(work, ke_lost, 0.005 * ke_lost);
+  // The tire friction does most of the work; the balance would fail without it.
+  EXPECT_GT(r.metrics.stop_distance_m, 0.0);
+}
+
+TEST(ReducedModel, PilotPressureOnIceLocksTheWheelAndMissesTheEndSpeed) {
+  // Spec 3: a locked wheel on ice has mu = 0.03, about the idle thrust: no stop within 120 s.
+  const Scenario sc = load("ice", {"controller.type=none"});
+  const RunResult r = runScenario(sc);
+  EXPECT_TRUE(r.metrics.wheel_locked);
+  EXPECT_FALSE(r.metrics.stopped);
+  EXPECT_FALSE(r.metrics.braking_efficiency.has_value());
+  EXPECT_NEAR(r.record.t_end_s, 120.0, 1e-9);
+}
+
+TEST(ReducedModel, OracleNeverLocksOnAnyShippedRunway) {
+  for (const char* name : {"dry", "wet", "ice", "paper_mixed_runway", "paper_mixed_runway_time", "ice_to_dry"}) {
+    const RunResult r = runScenario(load(name, {"controller.type=oracle"}));
+    EXPECT_FALSE(r.metrics.wheel_locked) << name;
+    EXPECT_TRUE(r.metrics.stopped) << name;
+  }
+}
+
+TEST(ReducedModel, FreeRollingSlipCarriesOnlyTheBearingDrag) {
+  // Without brakes the tire carries only the bearing torque and the wheel's own deceleration (Eq. 4):
+  // mu Fz r = Bw omega + Jw omega_dot, omega_dot = v_dot / r; at small slip mu ~ B C D lambda.
+  // The aircraft: (m + n Jw / r^2) v_dot = T0_ini + Kt v - k v^2 - n Bw v / r^2.
+  const Scenario sc = load("dry", {"controller.type=constant_pressure", "controller.pressure_MPa=0",
+                                   "end.time_max_s=2"});
+  const RunResult r = runScenario(sc);
+  const OutputRow& last = r.record.rows.back();
+  const AircraftParams& ac = sc.aircraft;
+  const PacejkaCoefficients& dry = sc.runway.segments()[0].tire;
+  const double rw = ac.wheel_radius_m;
+  const OutputRow& before = r.record.rows[r.record.rows.size() - 2];
+  const double v_dot = (last.v_mps - before.v_mps) / (last.t_s - before.t_s);
+  const double torque = ac.wheel_bearing_damping_Nms * last.wheel_omega_radps + ac.wheel_inertia_kgm2 * v_dot / rw;
+  EXPECT_NEAR(last.slip, torque / (dry.B * dry.C * dry.D * last.Fz_main_N * rw), 0.02 * last.slip);
+  double v = 72.0;
+  const double k = 0.5 * ac.air_density_kgpm3 * (ac.drag_coefficient * ac.reference_area_m2 +
+                                                   ac.chute_drag_coefficient * ac.chute_area_m2);
+  const double n = ac.braked_wheels;
+  const double m_eff = ac.mass_kg + n * ac.wheel_inertia_kgm2 / (rw * rw);
+  for (int i = 0; i < 200000; ++i)
+    v += 1e-5 * (ac.thrust_at_rest_N + ac.thrust_slope_N_per_mps * v - k * v * v -
+                 n * ac.wheel_bearing_damping_Nms * v / (rw * rw)) / m_eff;
+  EXPECT_NEAR(last.v_mps, v, 2e-3);
+}
+
+}  // namespace
+}  // namespace lgsim
