@@ -1,5 +1,6 @@
 // lgsim: the command line. Subcommands:
 //   lgsim run SCENARIO [--out DIR] [--set key.path=value ...]
+//   lgsim plot DIR            (draws DIR/plots.png from a run's timeseries.csv)
 // Exit codes: 0 success, 2 bad input (one line naming file, line and key), 1 failure during a run.
 #include <CLI/CLI.hpp>
 
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "models/landing_model.hpp"
+#include "render/plots.hpp"
 #include "scenarios/run_output.hpp"
 #include "scenarios/runner.hpp"
 #include "scenarios/scenario.hpp"
@@ -51,6 +53,10 @@ int main(int argc, char** argv) {
       ->take_all()
       ->allow_extra_args(false);
 
+  std::string plot_dir;
+  CLI::App* plot_cmd = app.add_subcommand("plot", "draw DIR/plots.png from a run's timeseries.csv");
+  plot_cmd->add_option("dir", plot_dir, "a run's output folder")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -60,6 +66,11 @@ int main(int argc, char** argv) {
 
   try {
     if (*run_cmd) return commandRun(run);
+    if (*plot_cmd) {
+      lgsim::drawRunPlots(plot_dir);
+      std::cout << "plots: " << (std::filesystem::path(plot_dir) / "plots.png").string() << "\n";
+      return 0;
+    }
   } catch (const lgsim::InputError& e) {
     std::cerr << "lgsim: error: " << e.what() << "\n";
     return kExitBadInput;
