@@ -1,0 +1,241 @@
+#include "controller/tuning/pso.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <random>
+#include <stdexcept>
+#include <thread>
+
+#include "controller/tuning/thread_pool.hpp"
+
+namespace lgsim {
+
+std::string_view toString(PsoAlgorithm algorithm) {
+  return algorithm == PsoAlgorithm::Standard ? "standard" : "improved";
+}
+
+bool findPsoAlgorithm(std::string_view name, PsoAlgorithm& out) {
+  for (PsoAlgorithm a : {PsoAlgorithm::Standard, PsoAlgorithm::Improved}) {
+    if (name == toString(a)) {
+      out = a;
+      return true;
+    }
+  }
+  return false;
+}
+
+namespace {
+void requireInRange(double value, double lo, double hi, const char* field) {
+  if (!(value >= lo && value <= hi)) {
+    throw std::invalid_argument(std::string("PsoSettings: ") + field + " must be in [" + std::to_string(lo) + ", " +
+                                std::to_string(hi) + "]");
+  }
+}
+void requireNotAbove(double low_value, double high_value, const char* low_field, const char* high_field) {
+  if (low_value > high_value) {
+    throw std::invalid_argument(std::string("PsoSettings: ") + low_field + " must be <= " + high_field);
+  }
+}
+}  // namespace
+
+void PsoSettings::validate() const {
+  if (algorithm != PsoAlgorithm::Standard && algorithm != PsoAlgorithm::Improved) {
+    throw std::invalid_argument("PsoSettings: algorithm must be Standard or Improved");
+  }
+  requireInRange(particles, 2, 100000, "particles");
+  requireInRange(iterations, 1, 100000, "iterations");
+  requireInRange(threads, 0, 1024, "threads");
+  requireInRange(w_start, 0.0, 1.0, "w_start");
+  requireInRange(w_end, 0.0, 1.0, "w_end");
+  requireNotAbove(w_end, w_start, "w_end", "w_start");
+  requireInRange(c1, 0.0, 4.0, "c1");
+  requireInRange(c2, 0.0, 4.0, "c2");
+  requireInRange(c_max, 0.0, 4.0, "c_max");
+  requireInRange(c_min, 0.0, 4.0, "c_min");
+  requireNotAbove(c_min, c_max, "c_min", "c_max");
+  requireInRange(w_max, 0.0, 1.0, "w_max");
+  requireInRange(w_min, 0.0, 1.0, "w_min");
+  requireNotAbove(w_min, w_max, "w_min", "w_max");
+  if (!(std::isfinite(failure_penalty) && failure_penalty > 0.0)) {
+    throw std::invalid_argument("PsoSettings: failure_penalty must be finite and > 0");
+  }
+}
+
+bool PsoIterationRecord::sameOutcome(const PsoIterationRecord& o) const {
+  return iteration == o.iteration && swarm_best == o.swarm_best && swarm_mean == o.swarm_mean &&
+         swarm_worst == o.swarm_worst && global_best == o.global_best && failed_evaluations == o.failed_evaluations;
+}
+
+bool PsoResult::sameOutcome(const PsoResult& o) const {
+  return best_position == o.best_position && best_fitness == o.best_fitness && evaluations == o.evaluations &&
+         failed_evaluations == o.failed_evaluations && first_failure == o.first_failure &&
+         history.size() == o.history.size() &&
+         std::equal(history.begin(), history.end(), o.history.begin(),
+                    [](const PsoIterationRecord& a, const PsoIterationRecord& b) { return a.sameOutcome(b); });
+}
+
+namespace {
+
+/// Uniform numbers from std::mt19937_64 (whose output sequence the standard fixes) with our own mapping,
+/// so that a seed gives the same numbers with every standard library.
+class UniformStream {
+ public:
+  explicit UniformStream(std::uint64_t seed) : engine_(seed) {}
+  /// In [0, 1): the top 53 bits of one draw.
+  double next01() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+  /// In [lo, hi] (clamped against rounding).
+  double between(double lo, double hi) { return std::clamp(lo + (hi - lo) * next01(), lo, hi); }
+
+ private:
+  std::mt19937_64 engine_;
+};
+
+struct Evaluation {
+  double fitness = 0.0;
+  bool failed = false;
+  std::string failure;
+};
+
+/// Evaluates every particle's position on the pool; a failure becomes the penalty (spec 7, 10).
+void evaluateSwarm(ThreadPool& pool, const PsoObjective& objective, const std::vector<PsoParticle>& particles,
+                   double penalty, std::vector<Evaluation>& out) {
+  pool.parallelFor(particles.size(), [&](std::size_t i) {
+    Evaluation& e = out[i];
+    e = Evaluation{};
+    try {
+      const double f = objective(particles[i].position);
+      if (std::isfinite(f)) {
+        e.fitness = f;
+        return;
+      }
+      e.failure = "non-finite fitness " + std::to_string(f);
+    } catch (const std::exception& ex) {
+      e.failure = std::string("exception: ") + ex.what();
+    } catch (...) {
+      e.failure = "exception of unknown type";
+    }
+    e.failed = true;
+    e.fitness = penalty;
+  });
+}
+
+}  // namespace
+
+PsoResult runPso(const PsoObjective& objective, const PsoBounds& bounds, const PsoSettings& settings,
+                 const PsoHooks& hooks) {
+  settings.validate();
+  bounds.validate();
+  if (!objective) throw std::invalid_argument("runPso: objective is empty");
+
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point start = Clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+
+  const std::size_t n_particles = static_cast<std::size_t>(settings.particles);
+  const std::size_t n_dims = bounds.size();
+  const int n_iterations = settings.iterations;
+  const int last_move = n_iterations - 2;  // schedules of Eq. 23 and 26 run over moves 0 .. T-2
+  const bool improved = settings.algorithm == PsoAlgorithm::Improved;
+
+  std::size_t threads = settings.threads == 0 ? std::max(1u, std::thread::hardware_concurrency())
+                                              : static_cast<std::size_t>(settings.threads);
+  ThreadPool pool(std::min(threads, n_particles));
+
+  UniformStream random(settings.seed);
+
+  // Initial swarm: positions uniform in the bounds, velocities uniform in +-v_max (spec 10).
+  std::vector<PsoParticle> swarm(n_particles);
+  for (PsoParticle& p : swarm) {
+    p.position.resize(n_dims);
+    p.velocity.resize(n_dims);
+    for (std::size_t j = 0; j < n_dims; ++j) {
+      p.position[j] = random.between(bounds[j].lower, bounds[j].upper);
+      p.velocity[j] = random.between(-bounds[j].v_max, bounds[j].v_max);
+    }
+    p.best_position = p.position;
+    p.best_fitness = std::numeric_limits<double>::infinity();
+  }
+
+  PsoResult result;
+  result.threads_used = pool.threadCount();
+  result.best_fitness = std::numeric_limits<double>::infinity();
+  result.history.reserve(static_cast<std::size_t>(n_iterations));
+
+  std::vector<Evaluation> evaluations(n_particles);
+  std::vector<double> inertia(n_particles);
+  std::vector<double> r1(n_dims);
+  std::vector<double> r2(n_dims);
+
+  for (int t = 0; t < n_iterations; ++t) {
+    evaluateSwarm(pool, objective, swarm, settings.failure_penalty, evaluations);
+
+    // Serial reduction in particle order.
+    PsoIterationRecord record;
+    record.iteration = t;
+    record.swarm_best = std::numeric_limits<double>::infinity();
+    record.swarm_worst = -std::numeric_limits<double>::infinity();
+    double sum = 0.0;
+    for (std::size_t i = 0; i < n_particles; ++i) {
+      const Evaluation& e = evaluations[i];
+      PsoParticle& p = swarm[i];
+      p.fitness = e.fitness;
+      if (e.failed) {
+        ++record.failed_evaluations;
+        if (result.first_failure.empty()) {
+          result.first_failure = "iteration " + std::to_string(t) + ", particle " + std::to_string(i) + ": " + e.failure;
+        }
+      }
+      pso::updatePersonalBest(p);
+      if (p.best_fitness < result.best_fitness) {  // strict: a tie keeps the earlier global best
+        result.best_fitness = p.best_fitness;
+        result.best_position = p.best_position;
+      }
+      record.swarm_best = std::min(record.swarm_best, p.fitness);
+      record.swarm_worst = std::max(record.swarm_worst, p.fitness);
+      sum += p.fitness;
+    }
+    record.swarm_mean = sum / static_cast<double>(n_particles);
+    record.global_best = result.best_fitness;
+    result.evaluations += n_particles;
+    result.failed_evaluations += record.failed_evaluations;
+    record.wall_time_s = elapsed();
+    result.history.push_back(record);
+    if (hooks.progress) hooks.progress(record);
+
+    if (t == n_iterations - 1) break;
+
+    // Move to iteration t + 1.
+    const double f_min = record.swarm_best;
+    const double f_avg = record.swarm_mean;
+    double c1 = settings.c1;
+    double c2 = settings.c2;
+    if (improved) {
+      pso::naturalSelection(swarm);  // after the bests, before the velocity update (spec 10)
+      c1 = c2 = pso::synchronousLearningFactor(t, last_move, settings.c_max, settings.c_min);  // Eq. 26
+      for (std::size_t i = 0; i < n_particles; ++i) {
+        inertia[i] = pso::adaptiveInertia(swarm[i].fitness, f_min, f_avg, settings.w_min, settings.w_max);  // Eq. 27
+      }
+    } else {
+      std::fill(inertia.begin(), inertia.end(), pso::linearInertia(t, last_move, settings.w_start, settings.w_end));
+    }
+    for (std::size_t i = 0; i < n_particles; ++i) {
+      for (std::size_t j = 0; j < n_dims; ++j) {
+        r1[j] = random.next01();
+        r2[j] = random.next01();
+      }
+      pso::updateVelocity(swarm[i], result.best_position, inertia[i], c1, c2, r1, r2, bounds);  // Eq. 22
+      pso::moveWithinBounds(swarm[i], bounds);
+    }
+    if (hooks.inspect) {
+      hooks.inspect(PsoSwarmView{t, swarm, inertia, c1, c2, f_min, f_avg, result.best_position});
+    }
+  }
+
+  result.wall_time_s = elapsed();
+  return result;
+}
+
+}  // namespace lgsim
