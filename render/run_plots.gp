@@ -1,7 +1,7 @@
 # Plots of one lgsim run: speed and distance, slip with the paper's band, brake pressure, gear loads.
 # Called by `lgsim plot DIR` as: gnuplot -e "dir='DIR'" render/run_plots.gp ; writes DIR/plots.png.
 set datafile separator ","
-set terminal pngcairo size 1400,1000 font "DejaVu Sans,11"
+set terminal pngcairo size 1400,1000 font "DejaVu Sans,11" noenhanced
 set output dir."/plots.png.tmp"
 file = dir."/timeseries.csv"
 set multiplot layout 2,2 title "lgsim run: ".dir

@@ -1,0 +1,166 @@
+// Bad input: every case exits with code 2 and one line naming the file, the line and the key, and
+// leaves no output that looks complete. Runs the real executable, as a user would.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+Outcome runLgsim(const std::string& args) {
+  const std::string cmd = std::string(LGSIM_EXE) + " " + args + " 2>&1";
+  Outcome o;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), pipe) != nullptr) o.output += buf.data();
+  const int status = pclose(pipe);
+  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return o;
+}
+
+class BadInput : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("lgsim_bad_input_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // A valid scenario with one line replaced: `line` (1-based) of the base text becomes `replacement`.
+  std::string writeScenario(const std::string& text) {
+    const fs::path p = dir_ / "scenario.yaml";
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  std::string base() const {
+    return "name: bad\n"                                                              // 1
+           "aircraft: " + std::string(LGSIM_SOURCE_DIR) + "/models/aircraft/fighter_chute.yaml\n"  // 2
+           "model: reduced\n"                                                          // 3
+           "initial: {speed_mps: 72}\n"                                                // 4
+           "runway:\n"                                                                 // 5
+           "  segments:\n"                                                             // 6
+           "    - {from_m: 0, condition: dry}\n"                                       // 7
+           "    - {from_m: 300, condition: wet}\n"                                     // 8
+           "controller: {type: oracle, slip_ref: 0.1}\n"                               // 9
+           "end: {speed_mps: 7, time_max_s: 120}\n";                                   // 10
+  }
+  std::string withLine(int line, const std::string& replacement) const {
+    std::string text = base();
+    std::size_t start = 0;
+    for (int i = 1; i < line; ++i) start = text.find('\n', start) + 1;
+    const std::size_t end = text.find('\n', start);
+    return text.replace(start, end - start, replacement);
+  }
+  void expectBadInput(const Outcome& o, const std::string& must_contain) {
+    EXPECT_EQ(o.exit_code, 2) << o.output;
+    EXPECT_NE(o.output.find(must_contain), std::string::npos) << "message: " << o.output;
+    // One line.
+    EXPECT_EQ(std::count(o.output.begin(), o.output.end(), '\n'), 1) << o.output;
+    // Nothing left behind that looks complete.
+    EXPECT_FALSE(fs::exists(dir_ / "out" / "summary.json"));
+    EXPECT_FALSE(fs::exists(dir_ / "out" / "timeseries.csv"));
+  }
+  std::string run(const std::string& scenario, const std::string& extra = "") {
+    return scenario + " --out " + (dir_ / "out").string() + " " + extra;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(BadInput, TheValidBaseRuns) {
+  const Outcome o = runLgsim("run " + run(writeScenario(base())));
+  EXPECT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "summary.json"));
+}
+
+TEST_F(BadInput, MalformedYamlNamesTheLine) {
+  const std::string f = writeScenario(withLine(4, "initial: {speed_mps: 72"));
+  expectBadInput(runLgsim("run " + run(f)), "scenario.yaml:");
+}
+
+TEST_F(BadInput, UnknownKeyIsNamedWithItsLine) {
+  const std::string f = writeScenario(withLine(9, "controller: {type: oracle, slip_rf: 0.1}"));
+  expectBadInput(runLgsim("run " + run(f)), "scenario.yaml:9: key 'controller.slip_rf': unknown key");
+}
+
+TEST_F(BadInput, SlipRefAboveOne) {
+  const std::string f = writeScenario(withLine(9, "controller: {type: oracle, slip_ref: 1.5}"));
+  expectBadInput(runLgsim("run " + run(f)), "scenario.yaml:9: key 'controller.slip_ref'");
+}
+
+TEST_F(BadInput, SegmentsOutOfOrder) {
+  const std::string f = writeScenario(withLine(8, "    - {from_m: 0, condition: wet}"));
+  expectBadInput(runLgsim("run " + run(f)), "scenario.yaml:8: key 'runway.segments[1].from_m'");
+}
+
+TEST_F(BadInput, UnknownRunwayCondition) {
+  const std::string f = writeScenario(withLine(8, "    - {from_m: 300, condition: slush}"));
+  expectBadInput(runLgsim("run " + run(f)), "key 'runway.segments[1].condition'");
+}
+
+TEST_F(BadInput, MissingScenarioFile) {
+  expectBadInput(runLgsim("run " + run((dir_ / "nope.yaml").string())), "nope.yaml: cannot open file");
+}
+
+TEST_F(BadInput, MissingAircraftFile) {
+  const std::string f = writeScenario(withLine(2, "aircraft: no_such_aircraft.yaml"));
+  expectBadInput(runLgsim("run " + run(f)), "scenario.yaml:2: key 'aircraft'");
+}
+
+TEST_F(BadInput, NegativeMassInTheAircraftFile) {
+  std::ifstream in(std::string(LGSIM_SOURCE_DIR) + "/models/aircraft/fighter_chute.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t at = text.find("mass_kg: 15000");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 14, "mass_kg: -15000");
+  const int line = static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n')) + 1;
+  std::ofstream(dir_ / "aircraft.yaml") << text;
+  const std::string f = writeScenario(withLine(2, "aircraft: aircraft.yaml"));
+  expectBadInput(runLgsim("run " + run(f)), "aircraft.yaml:" + std::to_string(line) + ": key 'mass_kg'");
+}
+
+TEST_F(BadInput, OverrideOfAnUnknownKeyIsNamed) {
+  const std::string f = writeScenario(base());
+  expectBadInput(runLgsim("run " + run(f, "--set controller.gain=3")), "--set controller.gain");
+}
+
+TEST_F(BadInput, OverrideOutOfRange) {
+  const std::string f = writeScenario(base());
+  expectBadInput(runLgsim("run " + run(f, "--set initial.speed_mps=-5")), "key 'initial.speed_mps'");
+}
+
+TEST_F(BadInput, OverridePastTheEndOfAList) {
+  const std::string f = writeScenario(base());
+  expectBadInput(runLgsim("run " + run(f, "--set runway.segments[5].condition=ice")), "runway.segments[5]");
+}
+
+TEST_F(BadInput, ImpossibleEndSpeed) {
+  const std::string f = writeScenario(withLine(10, "end: {speed_mps: 80}"));
+  expectBadInput(runLgsim("run " + run(f)), "scenario.yaml:10: key 'end.speed_mps'");
+}
+
+TEST_F(BadInput, OverridesChangeTheRun) {
+  // --set is not only checked: it changes the scenario (a wet first segment brakes less).
+  const std::string f = writeScenario(base());
+  ASSERT_EQ(runLgsim("run " + run(f, "--set runway.segments[0].condition=wet")).exit_code, 0);
+  std::ifstream s(dir_ / "out" / "summary.json");
+  std::string text((std::istreambuf_iterator<char>(s)), std::istreambuf_iterator<char>());
+  const std::size_t at = text.find("\"stop_distance_m\": ");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_GT(std::stod(text.substr(at + 19)), 600.0);  // wet physical limit 675.8 m; dry would be ~430 m
+}
+
+}  // namespace
