@@ -1,5 +1,9 @@
 target_sources(lgsim_core PRIVATE
+  adrc.cpp
+  adrc_gains_file.cpp
+  adrc_laws.cpp
   anti_skid.cpp
   basic_controllers.cpp
   controller_factory.cpp
+  valve_model.cpp
 )

@@ -1,11 +1,15 @@
 #include "controller/controller_factory.hpp"
 
+#include "controller/adrc.hpp"
+#include "controller/adrc_gains_file.hpp"
 #include "controller/basic_controllers.hpp"
+
+#include <filesystem>
 
 namespace lgsim {
 
 const std::vector<std::string>& controllerTypes() {
-  static const std::vector<std::string> types = {"none", "constant_pressure", "bang_bang", "oracle"};
+  static const std::vector<std::string> types = {"none", "constant_pressure", "bang_bang", "oracle", "adrc"};
   return types;
 }
 
@@ -31,6 +35,21 @@ Params checked(Params p, const YamlMap& m) {
   }
   return p;
 }
+/// ADRC parameters: defaults (h0 = h, spec 10), then the gains file if one is named (relative to the
+/// scenario file), then the section's own keys (so that `--set controller.k1=...` wins over the file).
+AdrcParams readAdrcSection(YamlMap& m, const ControllerContext& ctx) {
+  AdrcParams p;
+  p.h0_s = ctx.sample_time_s;
+  if (m.has("gains_file")) {
+    std::filesystem::path gp(m.string("gains_file"));
+    if (gp.is_relative()) gp = std::filesystem::path(m.file()).parent_path() / gp;
+    const std::string gains = gp.lexically_normal().string();
+    if (!std::filesystem::exists(gains)) throw m.error("gains_file", "file '" + gains + "' does not exist");
+    p = loadAdrcGainsFile(gains, p);
+  }
+  return checked(readAdrcParams(m, p), m);
+}
+
 }  // namespace
 
 std::unique_ptr<Controller> makeController(const ControllerSpec& spec, const ControllerContext& ctx) {
@@ -54,6 +73,8 @@ std::unique_ptr<Controller> makeController(const ControllerSpec& spec, const Con
     p.loop_time_constant_s = m.number("loop_time_constant_s", p.loop_time_constant_s, -1e9, 1e9);
     p.slip_margin = m.number("slip_margin", p.slip_margin, -1e9, 1e9);
     c = std::make_unique<OracleController>(checked(p, m), ctx);
+  } else if (spec.type == "adrc") {
+    c = std::make_unique<AdrcController>(readAdrcSection(m, ctx), ctx);
   } else {
     throw m.error("type", "unknown controller type '" + spec.type + "'");
   }

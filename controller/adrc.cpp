@@ -1,0 +1,110 @@
+#include "controller/adrc.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "gear_dynamics/tire_slip.hpp"
+#include "models/param_check.hpp"
+
+namespace lgsim {
+
+void AdrcParams::validate() const {
+  requireInRange("r0", r0, 0.0, 1e9, true);
+  requireInRange("h0_s", h0_s, 0.0, 1.0, true);
+  requireInRange("delta", delta, 0.0, 1.0, true);
+  requireInRange("alpha1", alpha1, 0.0, 2.0, true);
+  requireInRange("alpha2", alpha2, 0.0, 2.0, true);
+  requireInRange("beta01", beta01, 0.0, 1e9, true);
+  requireInRange("beta02", beta02, 0.0, 1e12, true);
+  requireInRange("beta03", beta03, 0.0, 1e15, true);
+  requireInRange("k1", k1, 0.0, 1e12, true);
+  requireInRange("k2", k2, 0.0, 1e12);
+  requireInRange("b0_speed_mps", b0_speed_mps, 0.0, 1000.0, true);
+}
+
+AdrcParams AdrcParams::withGains(const std::array<double, 5>& g) const {
+  AdrcParams p = *this;
+  p.k1 = g[0];
+  p.k2 = g[1];
+  p.beta01 = g[2];
+  p.beta02 = g[3];
+  p.beta03 = g[4];
+  return p;
+}
+
+const char* toString(AdrcB0Mode m) { return m == AdrcB0Mode::Scheduled ? "scheduled" : "constant"; }
+const char* toString(AdrcCompensation c) { return c == AdrcCompensation::Canonical ? "canonical" : "printed"; }
+const char* toString(AdrcEsoFeed f) { return f == AdrcEsoFeed::ValveModel ? "valve_model" : "saturated_rate"; }
+
+double torqueCommandToPressure(const BrakeActuatorParams& brake, double torque_Nm) {
+  if (torque_Nm <= 0.0) return 0.0;
+  return torque_Nm / brake.torque_gain_Nm_per_Pa + brake.return_pressure_Pa;
+}
+
+double pressureToTorqueCommand(const BrakeActuatorParams& brake, double pressure_Pa) {
+  return brake.torque_gain_Nm_per_Pa * std::max(pressure_Pa - brake.return_pressure_Pa, 0.0);
+}
+
+AdrcController::AdrcController(AdrcParams params, ControllerContext ctx)
+    : p_(params), ctx_(ctx), valve_copy_(ctx.brake) {
+  p_.validate();
+}
+
+double AdrcController::inputGain(double measured_speed_mps) const {
+  // b0 = r / (Jw v): from lambda = 1 - omega r / v, lambda'' ~ -(r/v) omega'' = (r/(Jw v)) Tb_dot + f.
+  const double v = p_.b0_mode == AdrcB0Mode::Scheduled ? std::max(measured_speed_mps, kSlipSpeedFloor_mps)
+                                                       : p_.b0_speed_mps;
+  return ctx_.wheel_radius_m / (ctx_.wheel_inertia_kgm2 * v);
+}
+
+void AdrcController::reset(const ControllerInput& first) {
+  // Spec 10: v1 = z1 = lambda(0), v2 = z2 = z3 = 0, Tc = 0.
+  td_ = {};
+  td_.v1 = first.sensors.slip;
+  eso_ = {};
+  eso_.z1 = first.sensors.slip;
+  valve_copy_.reset(first.t_s);
+  torque_command_Nm_ = 0.0;
+  eso_input_rate_ = 0.0;
+  t_last_s_ = first.t_s;
+  b0_ = inputGain(first.sensors.ground_speed_mps);
+}
+
+double AdrcController::update(const ControllerInput& in) {
+  const double h = ctx_.sample_time_s;
+  const double y = in.sensors.slip;
+  b0_ = inputGain(in.sensors.ground_speed_mps);
+  t_last_s_ = in.t_s;
+
+  // ESO (Eq. 18), fed the torque rate that acted over the last sample.
+  eso_.step(y, b0_ * eso_input_rate_, adrc::EsoGains{p_.beta01, p_.beta02, p_.beta03, p_.delta}, h);
+  // TD (Eq. 17): the arranged transient toward lambda_ref.
+  td_.step(ctx_.slip_ref, p_.r0, p_.h0_s, h);
+  // NLSEF (Eq. 19).
+  const double e1 = td_.v1 - eso_.z1;
+  const double e2 = td_.v2 - eso_.z2;
+  const double u0 = p_.k1 * adrc::fal(e1, p_.alpha1, p_.delta) + p_.k2 * adrc::fal(e2, p_.alpha2, p_.delta);
+  // Compensation (Eq. 20 and its canonical form).
+  const double u = p_.compensation == AdrcCompensation::Canonical ? (u0 - eso_.z3) / b0_ : u0 - eso_.z3 / b0_;
+
+  // Integrate the torque rate to a torque command, saturated at the pilot's ceiling: no windup,
+  // since the state is the saturated (and, after onCommandApplied, the applied) command.
+  const double pilot_Pa = std::min(in.pilot_pressure_Pa, ctx_.brake.pressure_max_Pa);
+  torque_ceiling_Nm_ = pressureToTorqueCommand(ctx_.brake, pilot_Pa);
+  const double torque_next = std::clamp(torque_command_Nm_ + h * u, 0.0, torque_ceiling_Nm_);
+  return torqueCommandToPressure(ctx_.brake, torque_next);
+}
+
+void AdrcController::onCommandApplied(double applied_Pa) {
+  const double h = ctx_.sample_time_s;
+  const double applied_torque = std::min(pressureToTorqueCommand(ctx_.brake, applied_Pa),
+                                         std::max(torque_ceiling_Nm_, 0.0));
+  if (p_.eso_feed == AdrcEsoFeed::SaturatedRate) {
+    eso_input_rate_ = (applied_torque - torque_command_Nm_) / h;  // spec 10 (a)
+  } else {
+    eso_input_rate_ = valve_copy_.applyAndAdvance(t_last_s_, applied_Pa, h);  // spec 10 (b)
+  }
+  torque_command_Nm_ = applied_torque;
+}
+
+}  // namespace lgsim

@@ -1,0 +1,107 @@
+// Han's nonlinear ADRC for anti-skid braking: the plant seen as the paper's Eq. 16,
+//   lambda_dot = -((1 - lambda)/(Jw omega)) (Psi(lambda) - Tb),  Tb_dot = u,
+// i.e. lambda'' = f + b0 u with b0 = r/(Jw v) and f the total disturbance (tire, load, runway, speed).
+// Reference: spec section 6 (ADRC) and section 10 (defaults, what the ESO is fed); the paper's Eqs. 17-20.
+// The controller's output u is a brake-torque rate, integrated to a torque command Tc (saturated, so the
+// integrator cannot wind up) and sent as the pressure Pc = Tc/Kb + P0 (Tc > 0), else 0 (a full release).
+#pragma once
+
+#include <array>
+
+#include "controller/adrc_laws.hpp"
+#include "controller/controller.hpp"
+#include "controller/valve_model.hpp"
+
+namespace lgsim {
+
+/// How b0 (the input gain of lambda'' = f + b0 u) is chosen.
+enum class AdrcB0Mode {
+  Scheduled,  ///< b0 = r / (Jw v_measured) at every sample (the default)
+  Constant,   ///< b0 = r / (Jw v_b0) at a fixed speed v_b0
+};
+
+/// How the disturbance estimate is compensated (spec 6 step 4).
+enum class AdrcCompensation {
+  Canonical,  ///< u = (u0 - z3) / b0: k1, k2 act on the slip acceleration [1/s^2 per fal unit]
+  Printed,    ///< the paper's Eq. 20, u = u0 - z3 / b0: k1, k2 act on the torque rate (k_paper = k_canonical / b0)
+};
+
+/// What the ESO is told the input was (spec 10).
+enum class AdrcEsoFeed {
+  SaturatedRate,  ///< (a) (sat(Tc + h u) - Tc) / h: the command's rate after saturation
+  ValveModel,     ///< (b) the rate of the torque from an internal open-loop copy of the valve (the default)
+};
+
+/// ADRC parameters. Defaults: spec 10 (h0, r0, delta, alpha1, alpha2, b0 mode); gains: chosen by a grid
+/// search on the reduced model over dry, wet, ice, the mixed runway and ice-to-dry (see the report of
+/// issue 4 and controller/README in the repository's docs).
+struct AdrcParams {
+  // Tracking differentiator (Eq. 17).
+  double r0 = 100.0;             ///< r0: TD speed factor (slip acceleration limit) [1/s^2], > 0
+  double h0_s = 0.001;           ///< h0: TD filter factor [s], > 0 (spec 10: h0 = h)
+  // fal shape (Eqs. 18-19).
+  double delta = 0.01;           ///< delta: linear zone of fal [-] (slip units), > 0
+  double alpha1 = 0.75;          ///< alpha1: fal exponent on the slip error [-], in (0, 2]
+  double alpha2 = 1.5;           ///< alpha2: fal exponent on the slip-rate error [-], in (0, 2]
+  // ESO (Eq. 18).
+  double beta01 = 1000.0;        ///< beta01 [1/s], > 0
+  double beta02 = 3.0e5;         ///< beta02 [1/s^2], > 0
+  double beta03 = 1.0e6;         ///< beta03 [1/s^3], > 0
+  // NLSEF (Eq. 19); units depend on `compensation`.
+  double k1 = 1.0e4;             ///< k1: gain on fal(e1) [1/s^2 canonical | N m/s printed], > 0
+  double k2 = 150.0;             ///< k2: gain on fal(e2) [1/s canonical | N m printed], >= 0
+  // Input gain and compensation (Eq. 20).
+  AdrcB0Mode b0_mode = AdrcB0Mode::Scheduled;
+  double b0_speed_mps = 40.0;    ///< v_b0: speed at which a constant b0 = r/(Jw v_b0) is taken [m/s], > 0
+  AdrcCompensation compensation = AdrcCompensation::Canonical;
+  AdrcEsoFeed eso_feed = AdrcEsoFeed::ValveModel;
+
+  /// Throws FieldRangeError naming the field.
+  void validate() const;
+
+  /// The five gains the PSO tunes (spec 7), in its order (k1, k2, beta01, beta02, beta03).
+  [[nodiscard]] std::array<double, 5> gains() const { return {k1, k2, beta01, beta02, beta03}; }
+  /// A copy with the five tuned gains replaced.
+  [[nodiscard]] AdrcParams withGains(const std::array<double, 5>& g) const;
+};
+
+[[nodiscard]] const char* toString(AdrcB0Mode m);
+[[nodiscard]] const char* toString(AdrcCompensation c);
+[[nodiscard]] const char* toString(AdrcEsoFeed f);
+
+/// `adrc`: Han's ADRC (TD + ESO + NLSEF + compensation) on slip, output a brake-torque rate.
+class AdrcController final : public Controller {
+ public:
+  /// Usable without any YAML (e.g. by the PSO): params are validated here.
+  AdrcController(AdrcParams params, ControllerContext ctx);
+  [[nodiscard]] std::string type() const override { return "adrc"; }
+  void reset(const ControllerInput& first) override;
+  [[nodiscard]] double update(const ControllerInput& in) override;
+  void onCommandApplied(double applied_Pa) override;
+
+  [[nodiscard]] const AdrcParams& params() const { return p_; }
+  [[nodiscard]] const adrc::ExtendedStateObserver& observer() const { return eso_; }
+  [[nodiscard]] const adrc::TrackingDifferentiator& differentiator() const { return td_; }
+  [[nodiscard]] double torqueCommand() const { return torque_command_Nm_; }
+
+ private:
+  [[nodiscard]] double inputGain(double measured_speed_mps) const;
+
+  AdrcParams p_;
+  ControllerContext ctx_;
+  adrc::TrackingDifferentiator td_;
+  adrc::ExtendedStateObserver eso_;
+  ValveModelCopy valve_copy_;
+  double torque_command_Nm_ = 0.0;   // Tc as last applied (the integrator's state)
+  double torque_ceiling_Nm_ = 0.0;   // Kb (pilot - P0): the saturation of Tc
+  double eso_input_rate_ = 0.0;      // torque rate over the last sample, as the ESO is fed it [N m/s]
+  double b0_ = 0.0;                  // b0 at the last sample
+  double t_last_s_ = 0.0;
+};
+
+/// Converts a torque command to the valve's command pressure: Tc/Kb + P0 for Tc > 0, else 0 (spec 10).
+[[nodiscard]] double torqueCommandToPressure(const BrakeActuatorParams& brake, double torque_Nm);
+/// The inverse on the applied command: Kb max(Pc - P0, 0).
+[[nodiscard]] double pressureToTorqueCommand(const BrakeActuatorParams& brake, double pressure_Pa);
+
+}  // namespace lgsim

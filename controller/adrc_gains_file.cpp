@@ -1,0 +1,75 @@
+#include "controller/adrc_gains_file.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+namespace lgsim {
+
+AdrcParams readAdrcParams(YamlMap& m, AdrcParams p) {
+  // Ranges are checked by AdrcParams::validate(); here only that each value is a number.
+  constexpr double kAny = std::numeric_limits<double>::max();
+  p.r0 = m.number("r0", p.r0, -kAny, kAny);
+  p.h0_s = m.number("h0_s", p.h0_s, -kAny, kAny);
+  p.delta = m.number("delta", p.delta, -kAny, kAny);
+  p.alpha1 = m.number("alpha1", p.alpha1, -kAny, kAny);
+  p.alpha2 = m.number("alpha2", p.alpha2, -kAny, kAny);
+  p.beta01 = m.number("beta01", p.beta01, -kAny, kAny);
+  p.beta02 = m.number("beta02", p.beta02, -kAny, kAny);
+  p.beta03 = m.number("beta03", p.beta03, -kAny, kAny);
+  p.k1 = m.number("k1", p.k1, -kAny, kAny);
+  p.k2 = m.number("k2", p.k2, -kAny, kAny);
+  p.b0_speed_mps = m.number("b0_speed_mps", p.b0_speed_mps, -kAny, kAny);
+  p.b0_mode = m.choice("b0_mode", toString(p.b0_mode), {"scheduled", "constant"}) == "scheduled"
+                  ? AdrcB0Mode::Scheduled
+                  : AdrcB0Mode::Constant;
+  p.compensation = m.choice("compensation", toString(p.compensation), {"canonical", "printed"}) == "canonical"
+                       ? AdrcCompensation::Canonical
+                       : AdrcCompensation::Printed;
+  p.eso_feed = m.choice("eso_feed", toString(p.eso_feed), {"valve_model", "saturated_rate"}) == "valve_model"
+                   ? AdrcEsoFeed::ValveModel
+                   : AdrcEsoFeed::SaturatedRate;
+  return p;
+}
+
+AdrcParams loadAdrcGainsFile(const std::string& file, const AdrcParams& base) {
+  YAML::Node root = loadYamlFile(file);
+  auto source = std::make_shared<YamlSource>();
+  source->file = file;
+  YamlMap m(root, source, "");
+  AdrcParams p = readAdrcParams(m, base);
+  m.finish();
+  try {
+    p.validate();
+  } catch (const FieldRangeError& e) {
+    throw m.errorFromField(e);
+  }
+  return p;
+}
+
+void writeAdrcGainsFile(const std::string& file, const AdrcParams& p, const std::string& comment) {
+  std::ostringstream o;
+  o << std::setprecision(10);
+  if (!comment.empty()) o << "# " << comment << "\n";
+  o << "# ADRC gains (lgsim, controller type adrc); k1, k2 are in the " << toString(p.compensation)
+    << " compensation form.\n";
+  o << "k1: " << p.k1 << "\nk2: " << p.k2 << "\nbeta01: " << p.beta01 << "\nbeta02: " << p.beta02
+    << "\nbeta03: " << p.beta03 << "\nr0: " << p.r0 << "\nh0_s: " << p.h0_s << "\ndelta: " << p.delta
+    << "\nalpha1: " << p.alpha1 << "\nalpha2: " << p.alpha2 << "\nb0_mode: " << toString(p.b0_mode)
+    << "\nb0_speed_mps: " << p.b0_speed_mps << "\ncompensation: " << toString(p.compensation)
+    << "\neso_feed: " << toString(p.eso_feed) << "\n";
+  const std::filesystem::path target(file);
+  if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
+  const std::filesystem::path tmp = target.string() + ".tmp";
+  {
+    std::ofstream f(tmp);
+    if (!f) throw std::runtime_error("cannot write '" + tmp.string() + "'");
+    f << o.str();
+    if (!f) throw std::runtime_error("cannot write '" + tmp.string() + "'");
+  }
+  std::filesystem::rename(tmp, target);
+}
+
+}  // namespace lgsim

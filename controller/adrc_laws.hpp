@@ -1,0 +1,47 @@
+// The pure laws of Han's active disturbance rejection control, testable without a plant.
+// Reference: spec section 6 (ADRC, canonical fhan and fal), the paper's Eqs. 17 (TD) and 18 (ESO),
+// J. Han, "From PID to active disturbance rejection control", IEEE Trans. Ind. Electron. 56(3), 2009.
+#pragma once
+
+namespace lgsim::adrc {
+
+/// sign(x) with sign(0) = 0 (spec 6: the fhan formulas need the zero case).
+[[nodiscard]] double sign(double x);
+
+/// fal(e, alpha, delta): e / delta^(1 - alpha) for |e| <= delta, else |e|^alpha sign(e) (spec 6).
+/// Continuous at |e| = delta; linear near zero so that a small error has a finite gain delta^(alpha - 1).
+[[nodiscard]] double fal(double e, double alpha, double delta);
+
+/// Han's time-optimal synthesis function fhan(x1, x2, r, h) for the discrete double integrator
+/// x1' = x2, x2' = u, |u| <= r (spec 6, canonical form). Drives x1 to 0 without overshoot.
+/// @param x1 position error, @param x2 rate, @param r acceleration limit (speed factor) [units/s^2],
+/// @param h  filter factor [s], > 0
+[[nodiscard]] double fhan(double x1, double x2, double r, double h);
+
+/// Tracking differentiator (Eq. 17): v1 follows the reference as fast as r0 allows, v2 is its rate.
+struct TrackingDifferentiator {
+  double v1 = 0.0;  ///< tracked reference
+  double v2 = 0.0;  ///< its rate [1/s]
+  /// One sample of length h [s] toward `reference`, with speed factor r0 and filter factor h0 [s].
+  void step(double reference, double r0, double h0, double h);
+};
+
+/// Gains of the third-order extended state observer (Eq. 18).
+struct EsoGains {
+  double beta01 = 0.0;  ///< [1/s]
+  double beta02 = 0.0;  ///< [1/s^2] (times the fal(0.5) scale)
+  double beta03 = 0.0;  ///< [1/s^3] (times the fal(0.25) scale)
+  double delta = 0.01;  ///< linear zone of fal [units of y]
+};
+
+/// Third-order ESO for y'' = f + b0 u (Eq. 18): z1 ~ y, z2 ~ y', z3 ~ f (the total disturbance).
+struct ExtendedStateObserver {
+  double z1 = 0.0;
+  double z2 = 0.0;
+  double z3 = 0.0;
+  /// One explicit Euler sample of length h [s] with measurement y and the input u actually applied
+  /// over the sample, seen through the input gain b0.
+  void step(double y, double b0_times_u, const EsoGains& g, double h);
+};
+
+}  // namespace lgsim::adrc
