@@ -1,5 +1,6 @@
 // lgsim: the command line. Subcommands:
 //   lgsim run SCENARIO [--out DIR] [--set key.path=value ...]
+//   lgsim tune SCENARIO --out DIR [...]   (PSO tuning of the ADRC; lgsim tune --help)
 //   lgsim plot DIR            (draws DIR/plots.png from a run's timeseries.csv)
 // Exit codes: 0 success, 2 bad input (one line naming file, line and key), 1 failure during a run.
 #include <CLI/CLI.hpp>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "models/landing_model.hpp"
+#include "cli/tune.hpp"
 #include "render/plots.hpp"
 #include "scenarios/run_output.hpp"
 #include "scenarios/runner.hpp"
@@ -25,10 +27,18 @@ struct RunOptions {
   std::string scenario;
   std::string out_dir;
   std::vector<std::string> overrides;
+  std::string gains_file;
 };
 
 int commandRun(const RunOptions& o) {
-  const lgsim::Scenario sc = lgsim::loadScenarioFile(o.scenario, o.overrides);
+  std::vector<std::string> overrides = o.overrides;
+  if (!o.gains_file.empty()) {
+    // --gains F: the ADRC with the gains of F (e.g. a tuning run's best_gains.yaml).
+    if (!std::filesystem::exists(o.gains_file)) throw lgsim::InputError(o.gains_file + ": cannot open file");
+    overrides.insert(overrides.begin(), "controller.gains_file=" + std::filesystem::absolute(o.gains_file).string());
+    overrides.insert(overrides.begin(), "controller.type=adrc");
+  }
+  const lgsim::Scenario sc = lgsim::loadScenarioFile(o.scenario, overrides);
   const std::filesystem::path out =
       o.out_dir.empty() ? std::filesystem::path("results") / sc.name : std::filesystem::path(o.out_dir);
   const lgsim::RunResult r = lgsim::runScenario(sc);
@@ -52,6 +62,10 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--set", run.overrides, "override a scenario key: key.path=value (repeatable)")
       ->take_all()
       ->allow_extra_args(false);
+  run_cmd->add_option("--gains", run.gains_file, "run the ADRC with this gains file (lgsim tune's best_gains.yaml)");
+
+  lgsim::cli::TuneOptions tune;
+  CLI::App* tune_cmd = lgsim::cli::addTuneCommand(app, tune);
 
   std::string plot_dir;
   CLI::App* plot_cmd = app.add_subcommand("plot", "draw DIR/plots.png from a run's timeseries.csv");
@@ -67,6 +81,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*run_cmd) return commandRun(run);
+    if (*tune_cmd) return lgsim::cli::runTuneCommand(tune);
     if (*plot_cmd) {
       lgsim::drawRunPlots(plot_dir);
       std::cout << "plots: " << (std::filesystem::path(plot_dir) / "plots.png").string() << "\n";

@@ -5,4 +5,5 @@ target_sources(lgsim_core PRIVATE
   physical_limit.cpp
   run_output.cpp
   runner.cpp
+  tuning_objective.cpp
 )

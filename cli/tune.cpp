@@ -1,0 +1,204 @@
+#include "cli/tune.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "controller/adrc_gains_file.hpp"
+#include "controller/tuning/pso.hpp"
+#include "controller/tuning/pso_comparison.hpp"
+#include "scenarios/run_output.hpp"
+#include "scenarios/scenario.hpp"
+#include "scenarios/strict_yaml.hpp"
+#include "scenarios/tuning_objective.hpp"
+
+namespace lgsim::cli {
+
+CLI::App* addTuneCommand(CLI::App& app, TuneOptions& o) {
+  CLI::App* c = app.add_subcommand("tune", "tune the ADRC gains (k1, k2, beta01, beta02, beta03) by particle swarm");
+  c->add_option("scenario", o.scenario, "scenario file of the landing roll to tune on")->required();
+  c->add_option("--scenarios", o.more_scenarios, "more scenarios for a robust fitness")->take_all();
+  c->add_option("--algorithm", o.algorithm, "improved (the paper's) | standard")
+      ->check(CLI::IsMember({"improved", "standard"}));
+  c->add_option("--particles", o.particles, "swarm size")->check(CLI::Range(2, 10000));
+  c->add_option("--iterations", o.iterations, "iterations (swarm evaluations)")->check(CLI::Range(1, 10000));
+  c->add_option("--seed", o.seed, "random seed (the result depends on it only, not on --threads)");
+  c->add_option("--threads", o.threads, "threads evaluating particles (0: all cores)")->check(CLI::Range(0, 1024));
+  c->add_option("--model", o.model, "reduced | multibody (default: the scenario's)")
+      ->check(CLI::IsMember({"reduced", "multibody"}));
+  c->add_option("--fitness", o.fitness, "itae (Eq. 28, the paper's) | iae | inefficiency (1 - braking efficiency)")
+      ->check(CLI::IsMember({"itae", "iae", "inefficiency"}));
+  c->add_option("--combine", o.combine, "sum | worst over the scenarios")->check(CLI::IsMember({"sum", "worst"}));
+  c->add_option("--bounds", o.bounds, "table3 (the paper's Table 3) | wide (spec 7's good region)")
+      ->check(CLI::IsMember({"table3", "wide"}));
+  c->add_option("--compensation", o.compensation,
+                "printed (u = u0 - z3/b0, default with table3) | canonical (u = (u0 - z3)/b0, default with wide)")
+      ->check(CLI::IsMember({"printed", "canonical"}));
+  c->add_option("--skid-penalty", o.skid_penalty, "fitness added per deep skid")->check(CLI::NonNegativeNumber);
+  c->add_option("--lock-penalty", o.lock_penalty, "fitness added for a wheel lock")->check(CLI::NonNegativeNumber);
+  c->add_option("--base-gains", o.base_gains, "gains file whose other ADRC parameters are kept");
+  c->add_option("--out", o.out_dir, "output folder")->required();
+  c->add_flag("--compare-algorithms", o.compare_algorithms, "run both algorithms over --seeds seeds (Figure 8)");
+  c->add_option("--seeds", o.seeds, "seeds for --compare-algorithms (1..seeds)")->check(CLI::Range(1, 1000));
+  return c;
+}
+
+namespace {
+
+std::vector<Scenario> loadScenarios(const TuneOptions& o) {
+  std::vector<std::string> files = {o.scenario};
+  files.insert(files.end(), o.more_scenarios.begin(), o.more_scenarios.end());
+  std::vector<Scenario> out;
+  for (const auto& f : files) {
+    std::vector<std::string> overrides;
+    if (!o.model.empty()) overrides.push_back("model=" + o.model);
+    out.push_back(loadScenarioFile(f, overrides));
+  }
+  return out;
+}
+
+std::string csvOfHistory(const PsoResult& r) {
+  std::ostringstream s;
+  s << std::setprecision(10) << "iteration,best,mean,worst,global_best,failed,wall_time_s\n";
+  for (const auto& h : r.history)
+    s << h.iteration << "," << h.swarm_best << "," << h.swarm_mean << "," << h.swarm_worst << "," << h.global_best
+      << "," << h.failed_evaluations << "," << h.wall_time_s << "\n";
+  return s.str();
+}
+
+void progressLine(const PsoIterationRecord& h, int iterations) {
+  if (!::isatty(STDERR_FILENO)) return;
+  const double per_iteration = h.wall_time_s / (h.iteration + 1);
+  const double left = per_iteration * (iterations - h.iteration - 1);
+  std::cerr << "\r  iteration " << std::setw(4) << (h.iteration + 1) << "/" << iterations << "  best "
+            << std::setprecision(6) << h.global_best << "  elapsed " << std::fixed << std::setprecision(0)
+            << h.wall_time_s << " s  left ~" << left << " s   " << std::defaultfloat << std::flush;
+  if (h.iteration + 1 == iterations) std::cerr << "\n";
+}
+
+}  // namespace
+
+int runTuneCommand(const TuneOptions& o) {
+  const std::vector<Scenario> scenarios = loadScenarios(o);
+  AdrcParams base;
+  if (!o.base_gains.empty()) base = loadAdrcGainsFile(o.base_gains, base);
+  const std::string compensation = !o.compensation.empty() ? o.compensation : (o.bounds == "table3" ? "printed" : "canonical");
+  base.compensation = compensation == "printed" ? AdrcCompensation::Printed : AdrcCompensation::Canonical;
+
+  TuningObjectiveSettings ts;
+  ts.fitness = o.fitness == "itae" ? TuningFitness::Itae : o.fitness == "iae" ? TuningFitness::Iae : TuningFitness::Inefficiency;
+  ts.combine = o.combine == "sum" ? TuningCombine::Sum : TuningCombine::Worst;
+  ts.deep_skid_penalty = o.skid_penalty;
+  ts.lock_penalty = o.lock_penalty;
+  const TuningObjective objective(scenarios, base, ts);
+  const PsoBounds bounds = adrcTuningBounds(o.bounds);
+
+  PsoSettings ps;
+  (void)findPsoAlgorithm(o.algorithm, ps.algorithm);
+  ps.particles = o.particles;
+  ps.iterations = o.iterations;
+  ps.seed = o.seed;
+  ps.threads = o.threads;
+  const PsoObjective fn = [&objective](const std::vector<double>& g) { return objective(g); };
+
+  const std::filesystem::path out(o.out_dir);
+  std::filesystem::create_directories(out);
+  std::filesystem::remove(out / "summary.json");
+
+  if (o.compare_algorithms) {
+    std::vector<std::uint64_t> seeds;
+    for (int k = 1; k <= o.seeds; ++k) seeds.push_back(static_cast<std::uint64_t>(k));
+    std::cerr << "comparing standard and improved PSO over " << o.seeds << " seeds (" << o.particles << " particles, "
+              << o.iterations << " iterations each)\n";
+    const PsoAlgorithmComparison cmp = comparePsoAlgorithms(fn, bounds, ps, seeds);
+    std::ostringstream csv;
+    csv << std::setprecision(10)
+        << "iteration,standard_mean,standard_std,standard_min,standard_max,improved_mean,improved_std,improved_min,"
+           "improved_max\n";
+    const auto& s = cmp.standard.global_best;
+    const auto& i = cmp.improved.global_best;
+    for (std::size_t k = 0; k < s.mean.size(); ++k)
+      csv << k << "," << s.mean[k] << "," << s.std_dev[k] << "," << s.min[k] << "," << s.max[k] << "," << i.mean[k]
+          << "," << i.std_dev[k] << "," << i.min[k] << "," << i.max[k] << "\n";
+    writeFileAtomically(out / "algorithm_comparison.csv", csv.str());
+    nlohmann::json j;
+    j["seeds"] = o.seeds;
+    j["particles"] = o.particles;
+    j["iterations"] = o.iterations;
+    j["fitness"] = o.fitness;
+    j["bounds"] = o.bounds;
+    j["standard_final_mean"] = s.mean.back();
+    j["standard_final_std"] = s.std_dev.back();
+    j["improved_final_mean"] = i.mean.back();
+    j["improved_final_std"] = i.std_dev.back();
+    writeFileAtomically(out / "summary.json", j.dump(2) + "\n");
+    std::cout << "final best fitness, mean +- std over " << o.seeds << " seeds: standard " << s.mean.back() << " +- "
+              << s.std_dev.back() << ", improved " << i.mean.back() << " +- " << i.std_dev.back() << "\n"
+              << "  results: " << (out / "algorithm_comparison.csv").string() << ", " << (out / "summary.json").string()
+              << "\n";
+    return 0;
+  }
+
+  PsoHooks hooks;
+  hooks.progress = [&](const PsoIterationRecord& h) { progressLine(h, o.iterations); };
+  const PsoResult r = runPso(fn, bounds, ps, hooks);
+
+  const AdrcParams best = objective.paramsFor(r.best_position);
+  std::ostringstream how;
+  how << "tuned by: lgsim tune " << o.scenario << " --algorithm " << o.algorithm << " --particles " << o.particles
+      << " --iterations " << o.iterations << " --seed " << o.seed << " --fitness " << o.fitness << " --bounds "
+      << o.bounds << " (best fitness " << r.best_fitness << ")";
+  writeFileAtomically(out / "convergence.csv", csvOfHistory(r));
+  writeAdrcGainsFile((out / "best_gains.yaml").string(), best, how.str());
+
+  nlohmann::json j;
+  j["best_fitness"] = r.best_fitness;
+  j["best_gains"] = {{"k1", r.best_position[0]}, {"k2", r.best_position[1]}, {"beta01", r.best_position[2]},
+                     {"beta02", r.best_position[3]}, {"beta03", r.best_position[4]}};
+  j["compensation"] = compensation;
+  j["evaluations"] = r.evaluations;
+  j["failed_evaluations"] = r.failed_evaluations;
+  j["first_failure"] = r.first_failure;
+  j["wall_time_s"] = r.wall_time_s;
+  j["threads"] = r.threads_used;
+  j["seed"] = o.seed;
+  j["algorithm"] = o.algorithm;
+  j["fitness"] = o.fitness;
+  j["combine"] = o.combine;
+  j["bounds"] = o.bounds;
+  j["particles"] = o.particles;
+  j["iterations"] = o.iterations;
+  std::vector<std::string> names;
+  for (const auto& sc : scenarios) names.push_back(sc.name);
+  j["scenarios"] = names;
+  // What the best candidate does on each scenario.
+  nlohmann::json cases = nlohmann::json::array();
+  const auto details = objective.evaluate(r.best_position);
+  for (std::size_t k = 0; k < details.size(); ++k)
+    cases.push_back({{"scenario", names[k]}, {"fitness", details[k].fitness}, {"itae", details[k].itae},
+                     {"braking_efficiency", details[k].braking_efficiency}, {"deep_skids", details[k].deep_skids},
+                     {"wheel_locked", details[k].locked}, {"stopped", details[k].stopped}});
+  j["best_per_scenario"] = cases;
+  writeFileAtomically(out / "summary.json", j.dump(2) + "\n");
+
+  std::cout << "best fitness " << r.best_fitness << " after " << r.evaluations << " evaluations ("
+            << r.failed_evaluations << " failed) in " << std::fixed << std::setprecision(1) << r.wall_time_s << " s\n"
+            << std::defaultfloat << std::setprecision(6) << "  k1 " << r.best_position[0] << "  k2 " << r.best_position[1] << "  beta01 "
+            << r.best_position[2] << "  beta02 " << r.best_position[3] << "  beta03 " << r.best_position[4] << " ("
+            << compensation << " compensation)\n";
+  for (const auto& c : cases)
+    std::cout << "  " << c["scenario"].get<std::string>() << ": efficiency " << c["braking_efficiency"].get<double>()
+              << ", deep skids " << c["deep_skids"].get<int>() << ", locked " << (c["wheel_locked"].get<bool>() ? "yes" : "no")
+              << "\n";
+  std::cout << "  results: " << (out / "best_gains.yaml").string() << ", " << (out / "convergence.csv").string() << ", "
+            << (out / "summary.json").string() << "\n"
+            << "  use: lgsim run SCENARIO --gains " << (out / "best_gains.yaml").string() << "\n";
+  return 0;
+}
+
+}  // namespace lgsim::cli

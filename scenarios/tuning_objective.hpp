@@ -1,0 +1,61 @@
+// The fitness the PSO minimises when it tunes the ADRC (spec 7): one closed-loop landing roll per
+// scenario with the candidate gains (k1, k2, beta01, beta02, beta03), scored by ITAE (Eq. 28, the paper's
+// default), IAE or braking inefficiency, with optional penalties, summed or worst case over scenarios.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "controller/adrc.hpp"
+#include "controller/tuning/pso_bounds.hpp"
+#include "scenarios/scenario.hpp"
+
+namespace lgsim {
+
+enum class TuningFitness { Itae, Iae, Inefficiency };
+enum class TuningCombine { Sum, Worst };
+
+struct TuningObjectiveSettings {
+  TuningFitness fitness = TuningFitness::Itae;
+  TuningCombine combine = TuningCombine::Sum;
+  double deep_skid_penalty = 0.0;    ///< added per deep skid [fitness units], >= 0
+  double lock_penalty = 0.0;         ///< added when a wheel locks [fitness units], >= 0
+  double time_limit_penalty = 1e6;   ///< added when the run ends at the time limit (spec 10), >= 0
+};
+
+/// What one candidate did on one scenario.
+struct TuningCaseResult {
+  double fitness = 0.0;
+  double itae = 0.0;
+  double braking_efficiency = 0.0;  ///< 0 when not stopped
+  int deep_skids = 0;
+  bool locked = false;
+  bool stopped = false;
+};
+
+class TuningObjective {
+ public:
+  /// `base`: the ADRC whose five gains are replaced by each candidate (its other parameters are kept).
+  TuningObjective(std::vector<Scenario> scenarios, AdrcParams base, TuningObjectiveSettings settings);
+
+  /// The fitness of a gains vector (k1, k2, beta01, beta02, beta03). Thread-safe: every call builds its
+  /// own controller and model state. Throws on invalid gains or numerical trouble (the PSO penalises it).
+  [[nodiscard]] double operator()(const std::vector<double>& gains) const;
+  /// Per-scenario details of one candidate.
+  [[nodiscard]] std::vector<TuningCaseResult> evaluate(const std::vector<double>& gains) const;
+
+  [[nodiscard]] const AdrcParams& base() const { return base_; }
+  [[nodiscard]] AdrcParams paramsFor(const std::vector<double>& gains) const;
+
+ private:
+  std::vector<Scenario> scenarios_;
+  AdrcParams base_;
+  TuningObjectiveSettings settings_;
+};
+
+/// Bounds for the five gains: "table3" (the paper's Table 3, meant for its printed compensation
+/// u = u0 - z3/b0) or "wide" (the ranges where good canonical-form controllers were found, spec 7:
+/// beta01 300-3000, k1 1e3-4e5).
+[[nodiscard]] PsoBounds adrcTuningBounds(const std::string& name);
+
+}  // namespace lgsim
