@@ -33,14 +33,19 @@ TEST_P(PhysicalLimitTest, MatchesSpec8WithinHalfAPercent) {
 }
 
 TEST_P(PhysicalLimitTest, OracleThroughWheelAndValveDynamicsIsWithinThreePercent) {
-  const Scenario sc = load(GetParam().scenario, {"controller.type=oracle"});
-  const RunResult r = runScenario(sc);
-  ASSERT_TRUE(r.metrics.stopped);
-  EXPECT_FALSE(r.metrics.wheel_locked);
-  // The oracle cannot beat the limit (it has the same physics plus wheel and valve lags) ...
-  EXPECT_GE(r.metrics.stop_distance_m, 0.999 * GetParam().distance_m);
-  // ... and comes within 3 % of it.
-  EXPECT_LE(r.metrics.stop_distance_m, 1.03 * GetParam().distance_m);
+  // With instantaneous slip (the paper's) and with the relaxation-length tire (spec 2).
+  for (const char* relaxation : {"false", "true"}) {
+    const Scenario sc =
+        load(GetParam().scenario, {"controller.type=oracle", std::string("reduced_model.tire_relaxation=") + relaxation});
+    const RunResult r = runScenario(sc);
+    ASSERT_TRUE(r.metrics.stopped) << relaxation;
+    EXPECT_FALSE(r.metrics.wheel_locked) << relaxation;
+    EXPECT_EQ(r.metrics.deep_skid_count, 0) << relaxation;
+    // The oracle cannot beat the limit (it has the same physics plus wheel and valve lags) ...
+    EXPECT_GE(r.metrics.stop_distance_m, 0.999 * GetParam().distance_m) << relaxation;
+    // ... and comes within 3 % of it.
+    EXPECT_LE(r.metrics.stop_distance_m, 1.03 * GetParam().distance_m) << relaxation;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Spec8, PhysicalLimitTest,
