@@ -34,7 +34,7 @@ CLI::App* addTuneCommand(CLI::App& app, TuneOptions& o) {
   c->add_option("--fitness", o.fitness, "itae (Eq. 28, the paper's) | iae | inefficiency (1 - braking efficiency)")
       ->check(CLI::IsMember({"itae", "iae", "inefficiency"}));
   c->add_option("--combine", o.combine, "sum | worst over the scenarios")->check(CLI::IsMember({"sum", "worst"}));
-  c->add_option("--bounds", o.bounds, "table3 (the paper's Table 3) | wide (spec 7's good region)")
+  c->add_option("--bounds", o.bounds, "table3 (the paper's Table 3, linear) | wide (log10 of the gains over several decades)")
       ->check(CLI::IsMember({"table3", "wide"}));
   c->add_option("--compensation", o.compensation,
                 "printed (u = u0 - z3/b0, default with table3) | canonical (u = (u0 - z3)/b0, default with wide)")
@@ -95,6 +95,7 @@ int runTuneCommand(const TuneOptions& o) {
   ts.combine = o.combine == "sum" ? TuningCombine::Sum : TuningCombine::Worst;
   ts.deep_skid_penalty = o.skid_penalty;
   ts.lock_penalty = o.lock_penalty;
+  ts.log_scale = o.bounds == "wide";
   const TuningObjective objective(scenarios, base, ts);
   const PsoBounds bounds = adrcTuningBounds(o.bounds);
 
@@ -158,8 +159,10 @@ int runTuneCommand(const TuneOptions& o) {
 
   nlohmann::json j;
   j["best_fitness"] = r.best_fitness;
-  j["best_gains"] = {{"k1", r.best_position[0]}, {"k2", r.best_position[1]}, {"beta01", r.best_position[2]},
-                     {"beta02", r.best_position[3]}, {"beta03", r.best_position[4]}};
+  const std::vector<double> g = objective.gainsAt(r.best_position);
+  j["best_gains"] = {{"k1", g[0]}, {"k2", g[1]}, {"beta01", g[2]}, {"beta02", g[3]}, {"beta03", g[4]}};
+  j["best_position"] = r.best_position;
+  j["log_scale"] = ts.log_scale;
   j["compensation"] = compensation;
   j["evaluations"] = r.evaluations;
   j["failed_evaluations"] = r.failed_evaluations;
@@ -188,8 +191,8 @@ int runTuneCommand(const TuneOptions& o) {
 
   std::cout << "best fitness " << r.best_fitness << " after " << r.evaluations << " evaluations ("
             << r.failed_evaluations << " failed) in " << std::fixed << std::setprecision(1) << r.wall_time_s << " s\n"
-            << std::defaultfloat << std::setprecision(6) << "  k1 " << r.best_position[0] << "  k2 " << r.best_position[1] << "  beta01 "
-            << r.best_position[2] << "  beta02 " << r.best_position[3] << "  beta03 " << r.best_position[4] << " ("
+            << std::defaultfloat << std::setprecision(6) << "  k1 " << g[0] << "  k2 " << g[1] << "  beta01 " << g[2]
+            << "  beta02 " << g[3] << "  beta03 " << g[4] << " ("
             << compensation << " compensation)\n";
   for (const auto& c : cases)
     std::cout << "  " << c["scenario"].get<std::string>() << ": efficiency " << c["braking_efficiency"].get<double>()

@@ -1,6 +1,7 @@
 #include "scenarios/tuning_objective.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "controller/tuning/pso_bounds.hpp"
@@ -14,8 +15,17 @@ TuningObjective::TuningObjective(std::vector<Scenario> scenarios, AdrcParams bas
   if (scenarios_.empty()) throw std::invalid_argument("tuning needs at least one scenario");
 }
 
-AdrcParams TuningObjective::paramsFor(const std::vector<double>& g) const {
-  if (g.size() != 5) throw std::invalid_argument("the ADRC gains vector has 5 entries (k1, k2, beta01, beta02, beta03)");
+std::vector<double> TuningObjective::gainsAt(const std::vector<double>& position) const {
+  if (position.size() != 5)
+    throw std::invalid_argument("the ADRC gains vector has 5 entries (k1, k2, beta01, beta02, beta03)");
+  std::vector<double> g = position;
+  if (settings_.log_scale)
+    for (double& x : g) x = std::pow(10.0, x);
+  return g;
+}
+
+AdrcParams TuningObjective::paramsFor(const std::vector<double>& position) const {
+  const std::vector<double> g = gainsAt(position);
   return base_.withGains({g[0], g[1], g[2], g[3], g[4]});
 }
 
@@ -57,13 +67,13 @@ double TuningObjective::operator()(const std::vector<double>& gains) const {
 PsoBounds adrcTuningBounds(const std::string& name) {
   if (name == "table3") return adrcTable3Bounds();
   if (name == "wide") {
-    // Velocity limits a tenth of each range, so the swarm can cross it in ten moves.
+    // log10 of the gains; at most a quarter of a decade per move.
     PsoBounds b;
-    b.dimensions = {{"k1", 1e3, 4e5, 4e4},
-                    {"k2", 1.0, 1e3, 1e2},
-                    {"beta01", 300.0, 3000.0, 270.0},
-                    {"beta02", 1e4, 3e6, 3e5},
-                    {"beta03", 1e5, 1e8, 1e7}};
+    b.dimensions = {{"log10_k1", 1.0, 5.0, 0.25},
+                    {"log10_k2", 0.0, 3.0, 0.25},
+                    {"log10_beta01", std::log10(50.0), std::log10(5000.0), 0.25},
+                    {"log10_beta02", 3.0, 7.0, 0.25},
+                    {"log10_beta03", 3.0, 8.0, 0.25}};
     return b;
   }
   throw std::invalid_argument("bounds '" + name + "' is not one of table3|wide");

@@ -21,6 +21,7 @@ struct TuningObjectiveSettings {
   double deep_skid_penalty = 0.0;    ///< added per deep skid [fitness units], >= 0
   double lock_penalty = 0.0;         ///< added when a wheel locks [fitness units], >= 0
   double time_limit_penalty = 1e6;   ///< added when the run ends at the time limit (spec 10), >= 0
+  bool log_scale = false;            ///< positions are log10 of the gains (the "wide" bounds)
 };
 
 /// What one candidate did on one scenario.
@@ -38,14 +39,16 @@ class TuningObjective {
   /// `base`: the ADRC whose five gains are replaced by each candidate (its other parameters are kept).
   TuningObjective(std::vector<Scenario> scenarios, AdrcParams base, TuningObjectiveSettings settings);
 
-  /// The fitness of a gains vector (k1, k2, beta01, beta02, beta03). Thread-safe: every call builds its
+  /// The fitness of a position: the gains (k1, k2, beta01, beta02, beta03), or their log10 with log_scale. Thread-safe: every call builds its
   /// own controller and model state. Throws on invalid gains or numerical trouble (the PSO penalises it).
   [[nodiscard]] double operator()(const std::vector<double>& gains) const;
   /// Per-scenario details of one candidate.
   [[nodiscard]] std::vector<TuningCaseResult> evaluate(const std::vector<double>& gains) const;
 
   [[nodiscard]] const AdrcParams& base() const { return base_; }
-  [[nodiscard]] AdrcParams paramsFor(const std::vector<double>& gains) const;
+  [[nodiscard]] AdrcParams paramsFor(const std::vector<double>& position) const;
+  /// The five gains a position stands for.
+  [[nodiscard]] std::vector<double> gainsAt(const std::vector<double>& position) const;
 
  private:
   std::vector<Scenario> scenarios_;
@@ -54,8 +57,9 @@ class TuningObjective {
 };
 
 /// Bounds for the five gains: "table3" (the paper's Table 3, meant for its printed compensation
-/// u = u0 - z3/b0) or "wide" (the ranges where good canonical-form controllers were found, spec 7:
-/// beta01 300-3000, k1 1e3-4e5).
+/// u = u0 - z3/b0, linear in the gains) or "wide" (log10 of the gains, several decades around the
+/// canonical-form controllers that work on this plant: k1 10-1e5, k2 1-1e3, beta01 50-5000,
+/// beta02 1e3-1e7, beta03 1e3-1e8; use with TuningObjectiveSettings::log_scale).
 [[nodiscard]] PsoBounds adrcTuningBounds(const std::string& name);
 
 }  // namespace lgsim

@@ -37,7 +37,9 @@ TEST(Tuning, ShortImprovedSwarmLowersItaeBelowTheTableThreeStart) {
 }
 
 TEST(Tuning, SameSeedSameResultWithOneAndTwoThreads) {
-  const TuningObjective objective({load("ice_to_dry")}, AdrcParams{}, {});
+  TuningObjectiveSettings log_scale;
+  log_scale.log_scale = true;
+  const TuningObjective objective({load("ice_to_dry")}, AdrcParams{}, log_scale);
   PsoSettings s;
   s.particles = 4;
   s.iterations = 2;
