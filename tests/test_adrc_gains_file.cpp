@@ -1,0 +1,79 @@
+// The ADRC gains file (controller.gains_file; the PSO's best_gains.yaml): round trip, precedence, errors.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "controller/adrc.hpp"
+#include "controller/adrc_gains_file.hpp"
+#include "scenarios/scenario.hpp"
+
+namespace lgsim {
+namespace {
+
+std::filesystem::path tempDir() {
+  auto d = std::filesystem::temp_directory_path() / ("lgsim_gains_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+                                                    ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+TEST(AdrcGainsFile, WritesAndReadsBackEveryParameter) {
+  AdrcParams p = AdrcParams{}.withGains({1234.5, 67.25, 890.0, 4.5e4, 2.5e5});
+  p.compensation = AdrcCompensation::Printed;
+  p.eso_feed = AdrcEsoFeed::SaturatedRate;
+  p.b0_mode = AdrcB0Mode::Constant;
+  p.b0_speed_mps = 33.0;
+  const auto file = (tempDir() / "best_gains.yaml").string();
+  writeAdrcGainsFile(file, p, "test");
+  const AdrcParams q = loadAdrcGainsFile(file, AdrcParams{});
+  EXPECT_EQ(q.gains(), p.gains());
+  EXPECT_EQ(q.compensation, p.compensation);
+  EXPECT_EQ(q.eso_feed, p.eso_feed);
+  EXPECT_EQ(q.b0_mode, p.b0_mode);
+  EXPECT_EQ(q.b0_speed_mps, p.b0_speed_mps);
+  EXPECT_EQ(q.r0, p.r0);
+}
+
+TEST(AdrcGainsFile, UnknownKeyOrBadValueIsAnInputErrorNamingTheKey) {
+  const auto dir = tempDir();
+  {
+    std::ofstream(dir / "bad_key.yaml") << "k1: 100\nk3: 5\n";
+    std::ofstream(dir / "bad_value.yaml") << "k1: -100\n";
+  }
+  try {
+    (void)loadAdrcGainsFile((dir / "bad_key.yaml").string(), AdrcParams{});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("k3"), std::string::npos) << e.what();
+  }
+  try {
+    (void)loadAdrcGainsFile((dir / "bad_value.yaml").string(), AdrcParams{});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("k1"), std::string::npos) << e.what();
+  }
+}
+
+TEST(AdrcGainsFile, ScenarioLoadsItRelativeToItselfAndItsOwnKeysWin) {
+  const auto dir = tempDir();
+  writeAdrcGainsFile((dir / "gains.yaml").string(), AdrcParams{}.withGains({111.0, 22.0, 333.0, 4.4e4, 5.5e5}));
+  const std::string src = std::string(LGSIM_SOURCE_DIR) + "/scenarios/dry.yaml";
+  std::ifstream in(src);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.find("../models"), 9, std::string(LGSIM_SOURCE_DIR) + "/models");
+  std::ofstream(dir / "scenario.yaml") << text;
+  const Scenario sc = loadScenarioFile((dir / "scenario.yaml").string(),
+                                       {"controller.type=adrc", "controller.gains_file=gains.yaml", "controller.k2=7"});
+  const auto ctl = makeController(sc.controller, sc.controllerContext());
+  const auto& adrc = dynamic_cast<const AdrcController&>(*ctl);
+  EXPECT_EQ(adrc.params().k1, 111.0);
+  EXPECT_EQ(adrc.params().k2, 7.0);
+  EXPECT_EQ(adrc.params().beta03, 5.5e5);
+  EXPECT_THROW((void)loadScenarioFile((dir / "scenario.yaml").string(),
+                                      {"controller.type=adrc", "controller.gains_file=missing.yaml"}),
+               InputError);
+}
+
+}  // namespace
+}  // namespace lgsim

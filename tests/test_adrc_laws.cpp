@@ -1,0 +1,95 @@
+// Han's ADRC laws (spec 6; the paper's Eqs. 17-18) against hand-computed values and closed forms.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "controller/adrc_laws.hpp"
+
+namespace lgsim::adrc {
+namespace {
+
+TEST(AdrcSign, IsZeroAtZero) {
+  EXPECT_EQ(sign(0.0), 0.0);
+  EXPECT_EQ(sign(-0.0), 0.0);
+  EXPECT_EQ(sign(1e-300), 1.0);
+  EXPECT_EQ(sign(-2.0), -1.0);
+}
+
+TEST(AdrcFal, MatchesHandComputedValues) {
+  EXPECT_NEAR(fal(0.5, 0.5, 0.01), std::sqrt(0.5), 1e-12);      // |e| > delta: |e|^alpha sign(e)
+  EXPECT_NEAR(fal(-0.04, 0.25, 0.01), -0.4472135955, 1e-9);     // -(0.04)^0.25
+  EXPECT_NEAR(fal(0.005, 0.5, 0.01), 0.05, 1e-12);              // linear zone: e / delta^(1 - alpha)
+  EXPECT_NEAR(fal(0.005, 0.75, 0.01), 0.005 / std::pow(0.01, 0.25), 1e-12);
+  EXPECT_NEAR(fal(2.0, 1.5, 0.01), std::pow(2.0, 1.5), 1e-12);
+  EXPECT_EQ(fal(0.0, 0.5, 0.01), 0.0);
+}
+
+TEST(AdrcFal, IsContinuousAtTheEdgeOfItsLinearZone) {
+  for (double alpha : {0.25, 0.5, 0.75, 1.0, 1.5}) {
+    for (double delta : {0.001, 0.01, 0.2}) {
+      for (double s : {1.0, -1.0}) {
+        const double inside = fal(s * delta * (1.0 - 1e-9), alpha, delta);
+        const double outside = fal(s * delta * (1.0 + 1e-9), alpha, delta);
+        EXPECT_NEAR(inside, outside, 1e-8 * std::abs(outside) + 1e-15) << alpha << " " << delta;
+        EXPECT_NEAR(fal(s * delta, alpha, delta), s * std::pow(delta, alpha), 1e-12);
+      }
+    }
+  }
+}
+
+TEST(AdrcFhan, MatchesHandComputedValues) {
+  // Far from the origin: the bang-bang branch, -r sign(a). d = 0.01, a = 0.1365..., sa = 0.
+  EXPECT_DOUBLE_EQ(fhan(1.0, 0.0, 100.0, 0.01), -100.0);
+  EXPECT_DOUBLE_EQ(fhan(-1.0, 0.0, 100.0, 0.01), 100.0);
+  // Inside the linear zone (|y| < d, |a| < d): fhan = -r a / d with a = x1 + h x2 = 0.001: -10.
+  EXPECT_NEAR(fhan(0.001, 0.0, 100.0, 0.01), -10.0, 1e-9);
+  // y = d exactly: sign(y - d) = sign(0) = 0, so sy = 1/2; a1 = 0.03, a2 = 0.02, a = 0.02, sa = 0: -r.
+  EXPECT_NEAR(fhan(0.0, 1.0, 100.0, 0.01), -100.0, 1e-9);
+  // At the origin it does nothing.
+  EXPECT_EQ(fhan(0.0, 0.0, 100.0, 0.01), 0.0);
+}
+
+TEST(TrackingDifferentiator, FollowsAUnitStepWithoutOvershootNearTheTimeOptimalTime) {
+  // Time-optimal for x'' = u, |u| <= r0, from rest at 0 to rest at 1: t* = 2 sqrt(1 / r0).
+  const double r0 = 100.0, h = 0.001;
+  const double t_optimal = 2.0 / std::sqrt(r0);
+  TrackingDifferentiator td;
+  double t_reached = -1.0;
+  double v1_max = 0.0;
+  for (int k = 1; k <= 1000; ++k) {
+    td.step(1.0, r0, h, h);
+    v1_max = std::max(v1_max, td.v1);
+    if (t_reached < 0.0 && std::abs(td.v1 - 1.0) < 1e-3 && std::abs(td.v2) < 0.05) t_reached = k * h;
+  }
+  EXPECT_LE(v1_max, 1.0 + 1e-9);  // no overshoot
+  EXPECT_GT(t_reached, 0.95 * t_optimal);
+  EXPECT_LT(t_reached, 1.10 * t_optimal);
+  EXPECT_NEAR(td.v1, 1.0, 1e-9);
+}
+
+TEST(ExtendedStateObserver, EstimatesAConstantUnknownDisturbance) {
+  // Plant y'' = f + b0 u with f unknown and constant, u a known input (a stabilising feedback plus a
+  // sine, so that y stays bounded and the test is about the observer, not about Euler's lag on a ramp);
+  // the ESO's z3 converges to f.
+  const double f = -3.0, b0 = 2.0, h = 0.001;
+  // Gains placed for an observer bandwidth wo = 100 rad/s in fal's linear zone (|e| <= delta, where
+  // fal(e, 0.5) = 10 e and fal(e, 0.25) = 31.6 e): beta01 = 3 wo, 10 beta02 = 3 wo^2, 31.6 beta03 = wo^3.
+  const EsoGains gains{300.0, 3.0e3, 1.0e6 / 31.62, 0.01};
+  ExtendedStateObserver eso;
+  double y = 0.0, ydot = 0.0;
+  const int fine = 10;
+  for (int k = 0; k < 4000; ++k) {
+    const double u = (-100.0 * y - 20.0 * ydot + 0.5 * std::sin(2.0 * k * h)) / b0;
+    eso.step(y, b0 * u, gains, h);
+    for (int i = 0; i < fine; ++i) {  // the plant, exactly enough (semi-implicit Euler at h/10)
+      ydot += (h / fine) * (f + b0 * u);
+      y += (h / fine) * ydot;
+    }
+  }
+  EXPECT_NEAR(eso.z3, f, 0.01 * std::abs(f));
+  EXPECT_NEAR(eso.z1, y, 1e-4);
+  EXPECT_NEAR(eso.z2, ydot, 0.01);
+}
+
+}  // namespace
+}  // namespace lgsim::adrc
