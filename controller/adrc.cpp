@@ -34,19 +34,9 @@ AdrcParams AdrcParams::withGains(const std::array<double, 5>& g) const {
 
 const char* toString(AdrcB0Mode m) { return m == AdrcB0Mode::Scheduled ? "scheduled" : "constant"; }
 const char* toString(AdrcCompensation c) { return c == AdrcCompensation::Canonical ? "canonical" : "printed"; }
-const char* toString(AdrcEsoFeed f) { return f == AdrcEsoFeed::ValveModel ? "valve_model" : "saturated_rate"; }
-
-double torqueCommandToPressure(const BrakeActuatorParams& brake, double torque_Nm) {
-  if (torque_Nm <= 0.0) return 0.0;
-  return torque_Nm / brake.torque_gain_Nm_per_Pa + brake.return_pressure_Pa;
-}
-
-double pressureToTorqueCommand(const BrakeActuatorParams& brake, double pressure_Pa) {
-  return brake.torque_gain_Nm_per_Pa * std::max(pressure_Pa - brake.return_pressure_Pa, 0.0);
-}
 
 AdrcController::AdrcController(AdrcParams params, ControllerContext ctx)
-    : p_(params), ctx_(ctx), valve_copy_(ctx.brake) {
+    : p_(params), ctx_(ctx), output_(ctx.brake, params.eso_feed) {
   p_.validate();
 }
 
@@ -63,10 +53,8 @@ void AdrcController::reset(const ControllerInput& first) {
   td_.v1 = first.sensors.slip;
   eso_ = {};
   eso_.z1 = first.sensors.slip;
-  valve_copy_.reset(first.t_s);
-  torque_command_Nm_ = 0.0;
+  output_.reset(first.t_s);
   eso_input_rate_ = 0.0;
-  t_last_s_ = first.t_s;
   b0_ = inputGain(first.sensors.ground_speed_mps);
 }
 
@@ -74,7 +62,6 @@ double AdrcController::update(const ControllerInput& in) {
   const double h = ctx_.sample_time_s;
   const double y = in.sensors.slip;
   b0_ = inputGain(in.sensors.ground_speed_mps);
-  t_last_s_ = in.t_s;
 
   // ESO (Eq. 18), fed the torque rate that acted over the last sample.
   eso_.step(y, b0_ * eso_input_rate_, adrc::EsoGains{p_.beta01, p_.beta02, p_.beta03, p_.delta}, h);
@@ -87,24 +74,12 @@ double AdrcController::update(const ControllerInput& in) {
   // Compensation (Eq. 20 and its canonical form).
   const double u = p_.compensation == AdrcCompensation::Canonical ? (u0 - eso_.z3) / b0_ : u0 - eso_.z3 / b0_;
 
-  // Integrate the torque rate to a torque command, saturated at the pilot's ceiling: no windup,
-  // since the state is the saturated (and, after onCommandApplied, the applied) command.
-  const double pilot_Pa = std::min(in.pilot_pressure_Pa, ctx_.brake.pressure_max_Pa);
-  torque_ceiling_Nm_ = pressureToTorqueCommand(ctx_.brake, pilot_Pa);
-  const double torque_next = std::clamp(torque_command_Nm_ + h * u, 0.0, torque_ceiling_Nm_);
-  return torqueCommandToPressure(ctx_.brake, torque_next);
+  // Integrated to a torque command saturated at the pilot's ceiling (no windup), sent as pressure.
+  return output_.command(in.t_s, u, in.pilot_pressure_Pa, h);
 }
 
 void AdrcController::onCommandApplied(double applied_Pa) {
-  const double h = ctx_.sample_time_s;
-  const double applied_torque = std::min(pressureToTorqueCommand(ctx_.brake, applied_Pa),
-                                         std::max(torque_ceiling_Nm_, 0.0));
-  if (p_.eso_feed == AdrcEsoFeed::SaturatedRate) {
-    eso_input_rate_ = (applied_torque - torque_command_Nm_) / h;  // spec 10 (a)
-  } else {
-    eso_input_rate_ = valve_copy_.applyAndAdvance(t_last_s_, applied_Pa, h);  // spec 10 (b)
-  }
-  torque_command_Nm_ = applied_torque;
+  eso_input_rate_ = output_.applied(applied_Pa, ctx_.sample_time_s);
 }
 
 }  // namespace lgsim

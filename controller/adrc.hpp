@@ -26,11 +26,7 @@ enum class AdrcCompensation {
   Printed,    ///< the paper's Eq. 20, u = u0 - z3 / b0: k1, k2 act on the torque rate (k_paper = k_canonical / b0)
 };
 
-/// What the ESO is told the input was (spec 10).
-enum class AdrcEsoFeed {
-  SaturatedRate,  ///< (a) (sat(Tc + h u) - Tc) / h: the command's rate after saturation
-  ValveModel,     ///< (b) the rate of the torque from an internal open-loop copy of the valve (the default)
-};
+using AdrcEsoFeed = EsoFeed;  // spec 10: (a) saturated command rate, (b) valve-model copy (default)
 
 /// ADRC parameters. Defaults: spec 10 (h0 = h, r0, delta, alpha1, alpha2, b0 scheduled, ESO fed by the valve
 /// copy). Gains (canonical form): a grid search on the reduced model over dry, wet, ice, paper_mixed_runway and
@@ -70,7 +66,6 @@ struct AdrcParams {
 
 [[nodiscard]] const char* toString(AdrcB0Mode m);
 [[nodiscard]] const char* toString(AdrcCompensation c);
-[[nodiscard]] const char* toString(AdrcEsoFeed f);
 
 /// `adrc`: Han's ADRC (TD + ESO + NLSEF + compensation) on slip, output a brake-torque rate.
 class AdrcController final : public Controller {
@@ -85,7 +80,7 @@ class AdrcController final : public Controller {
   [[nodiscard]] const AdrcParams& params() const { return p_; }
   [[nodiscard]] const adrc::ExtendedStateObserver& observer() const { return eso_; }
   [[nodiscard]] const adrc::TrackingDifferentiator& differentiator() const { return td_; }
-  [[nodiscard]] double torqueCommand() const { return torque_command_Nm_; }
+  [[nodiscard]] double torqueCommand() const { return output_.torqueCommand(); }
 
  private:
   [[nodiscard]] double inputGain(double measured_speed_mps) const;
@@ -94,17 +89,9 @@ class AdrcController final : public Controller {
   ControllerContext ctx_;
   adrc::TrackingDifferentiator td_;
   adrc::ExtendedStateObserver eso_;
-  ValveModelCopy valve_copy_;
-  double torque_command_Nm_ = 0.0;   // Tc as last applied (the integrator's state)
-  double torque_ceiling_Nm_ = 0.0;   // Kb (pilot - P0): the saturation of Tc
+  TorqueRateOutput output_;          // Tc: the integrated, saturated torque command
   double eso_input_rate_ = 0.0;      // torque rate over the last sample, as the ESO is fed it [N m/s]
   double b0_ = 0.0;                  // b0 at the last sample
-  double t_last_s_ = 0.0;
 };
-
-/// Converts a torque command to the valve's command pressure: Tc/Kb + P0 for Tc > 0, else 0 (spec 10).
-[[nodiscard]] double torqueCommandToPressure(const BrakeActuatorParams& brake, double torque_Nm);
-/// The inverse on the applied command: Kb max(Pc - P0, 0).
-[[nodiscard]] double pressureToTorqueCommand(const BrakeActuatorParams& brake, double pressure_Pa);
 
 }  // namespace lgsim

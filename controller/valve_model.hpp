@@ -25,3 +25,43 @@ class ValveModelCopy {
 };
 
 }  // namespace lgsim
+
+namespace lgsim {
+
+/// What the ESO of a torque-rate controller is told the input was (spec 10, "What the ESO is fed").
+enum class EsoFeed {
+  SaturatedRate,  ///< (a) (sat(Tc + h u) - Tc) / h: the command's rate after saturation
+  ValveModel,     ///< (b) the rate of the torque from an internal open-loop copy of the valve (the default)
+};
+
+[[nodiscard]] const char* toString(EsoFeed f);
+
+/// The output stage of a controller whose output is a brake-torque rate (ADRC, linear ADRC): integrates
+/// the rate to a torque command Tc saturated at [0, Kb (pilot - P0)] (so it cannot wind up), converts it
+/// to pressure (Pc = Tc/Kb + P0 for Tc > 0, else 0: spec 10), and after the brake system's overrides
+/// takes the applied command as its state and tells the observer which torque rate acted.
+class TorqueRateOutput {
+ public:
+  TorqueRateOutput(BrakeActuatorParams brake, EsoFeed feed);
+  void reset(double t_s);
+  /// The command pressure for torque rate u over the next sample of length h [Pa].
+  [[nodiscard]] double command(double t_s, double torque_rate_Nm_s, double pilot_pressure_Pa, double h_s);
+  /// The applied command pressure; returns the torque rate the observer is to be fed [N m/s].
+  double applied(double applied_Pa, double h_s);
+  [[nodiscard]] double torqueCommand() const { return torque_command_Nm_; }
+
+ private:
+  BrakeActuatorParams brake_;
+  EsoFeed feed_;
+  ValveModelCopy valve_copy_;
+  double torque_command_Nm_ = 0.0;
+  double torque_ceiling_Nm_ = 0.0;
+  double t_s_ = 0.0;
+};
+
+/// Tc/Kb + P0 for Tc > 0, else 0 (spec 10).
+[[nodiscard]] double torqueCommandToPressure(const BrakeActuatorParams& brake, double torque_Nm);
+/// The inverse on an applied command: Kb max(Pc - P0, 0).
+[[nodiscard]] double pressureToTorqueCommand(const BrakeActuatorParams& brake, double pressure_Pa);
+
+}  // namespace lgsim
