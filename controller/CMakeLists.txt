@@ -5,5 +5,6 @@ target_sources(lgsim_core PRIVATE
   anti_skid.cpp
   basic_controllers.cpp
   controller_factory.cpp
+  linear_adrc.cpp
   valve_model.cpp
 )

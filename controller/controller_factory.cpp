@@ -3,13 +3,14 @@
 #include "controller/adrc.hpp"
 #include "controller/adrc_gains_file.hpp"
 #include "controller/basic_controllers.hpp"
+#include "controller/linear_adrc.hpp"
 
 #include <filesystem>
 
 namespace lgsim {
 
 const std::vector<std::string>& controllerTypes() {
-  static const std::vector<std::string> types = {"none", "constant_pressure", "bang_bang", "oracle", "adrc"};
+  static const std::vector<std::string> types = {"none", "constant_pressure", "bang_bang", "oracle", "adrc", "ladrc"};
   return types;
 }
 
@@ -75,6 +76,17 @@ std::unique_ptr<Controller> makeController(const ControllerSpec& spec, const Con
     c = std::make_unique<OracleController>(checked(p, m), ctx);
   } else if (spec.type == "adrc") {
     c = std::make_unique<AdrcController>(readAdrcSection(m, ctx), ctx);
+  } else if (spec.type == "ladrc") {
+    LadrcParams p;
+    constexpr double kAny = 1e300;
+    p.observer_bandwidth_radps = m.number("observer_bandwidth_radps", p.observer_bandwidth_radps, -kAny, kAny);
+    p.controller_bandwidth_radps = m.number("controller_bandwidth_radps", p.controller_bandwidth_radps, -kAny, kAny);
+    p.b0_scheduled = m.choice("b0_mode", "scheduled", {"scheduled", "constant"}) == "scheduled";
+    p.b0_speed_mps = m.number("b0_speed_mps", p.b0_speed_mps, -kAny, kAny);
+    p.eso_feed = m.choice("eso_feed", "valve_model", {"valve_model", "saturated_rate"}) == "valve_model"
+                     ? EsoFeed::ValveModel
+                     : EsoFeed::SaturatedRate;
+    c = std::make_unique<LinearAdrcController>(checked(p, m), ctx);
   } else {
     throw m.error("type", "unknown controller type '" + spec.type + "'");
   }
