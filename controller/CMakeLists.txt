@@ -6,5 +6,7 @@ target_sources(lgsim_core PRIVATE
   basic_controllers.cpp
   controller_factory.cpp
   linear_adrc.cpp
+  pbm.cpp
+  pid.cpp
   valve_model.cpp
 )

@@ -4,13 +4,15 @@
 #include "controller/adrc_gains_file.hpp"
 #include "controller/basic_controllers.hpp"
 #include "controller/linear_adrc.hpp"
+#include "controller/pbm.hpp"
+#include "controller/pid.hpp"
 
 #include <filesystem>
 
 namespace lgsim {
 
 const std::vector<std::string>& controllerTypes() {
-  static const std::vector<std::string> types = {"none", "constant_pressure", "bang_bang", "oracle", "adrc", "ladrc"};
+  static const std::vector<std::string> types = {"none", "constant_pressure", "bang_bang", "oracle", "adrc", "ladrc", "pbm", "pid"};
   return types;
 }
 
@@ -87,6 +89,22 @@ std::unique_ptr<Controller> makeController(const ControllerSpec& spec, const Con
                      ? EsoFeed::ValveModel
                      : EsoFeed::SaturatedRate;
     c = std::make_unique<LinearAdrcController>(checked(p, m), ctx);
+  } else if (spec.type == "pbm") {
+    PbmParams p;
+    constexpr double kAny = 1e300;
+    p.kp_Pa_per_mps = m.number("kp_Pa_per_mps", p.kp_Pa_per_mps, -kAny, kAny);
+    p.kd_Pa_s_per_mps = m.number("kd_Pa_s_per_mps", p.kd_Pa_s_per_mps, -kAny, kAny);
+    p.bias_drop_Pa_per_m = m.number("bias_drop_Pa_per_m", p.bias_drop_Pa_per_m, -kAny, kAny);
+    p.bias_creep_Pa_s = m.number("bias_creep_Pa_s", p.bias_creep_Pa_s, -kAny, kAny);
+    p.initial_bias_fraction = m.number("initial_bias_fraction", p.initial_bias_fraction, -kAny, kAny);
+    c = std::make_unique<PbmController>(checked(p, m), ctx);
+  } else if (spec.type == "pid") {
+    PidParams p;
+    constexpr double kAny = 1e300;
+    p.kp_Pa = m.number("kp_Pa", p.kp_Pa, -kAny, kAny);
+    p.ki_Pa_per_s = m.number("ki_Pa_per_s", p.ki_Pa_per_s, -kAny, kAny);
+    p.kd_Pa_s = m.number("kd_Pa_s", p.kd_Pa_s, -kAny, kAny);
+    c = std::make_unique<PidController>(checked(p, m), ctx);
   } else {
     throw m.error("type", "unknown controller type '" + spec.type + "'");
   }
