@@ -8,5 +8,6 @@ target_sources(lgsim_core PRIVATE
   linear_adrc.cpp
   pbm.cpp
   pid.cpp
+  sensors.cpp
   valve_model.cpp
 )

@@ -10,26 +10,29 @@ namespace lgsim {
 void AntiSkidSettings::validate() const {
   requireInRange("off_speed_mps", off_speed_mps, 0.0, 1000.0);
   requireInRange("spin_up_fraction", spin_up_fraction, 0.0, 1.0, true);
+  requireInRange("locked_wheel_slip", locked_wheel_slip, 0.0, 1.0, true);
+  requireInRange("locked_wheel_reapply_slip", locked_wheel_reapply_slip, 0.0, locked_wheel_slip, false, true);
 }
 
 AntiSkidBrakeSystem::AntiSkidBrakeSystem(std::unique_ptr<Controller> controller, AntiSkidSettings settings,
-                                         ControllerContext context)
-    : controller_(std::move(controller)), settings_(settings), context_(context) {}
+                                         ControllerContext context, SensorSettings sensors)
+    : controller_(std::move(controller)), settings_(settings), context_(context), sensors_(sensors) {
+  settings_.validate();
+}
 
-ControllerInput AntiSkidBrakeSystem::makeInput(const PlantTruth& truth, double pilot_pressure_Pa) const {
+ControllerInput AntiSkidBrakeSystem::makeInput(const PlantTruth& truth, double pilot_pressure_Pa) {
   ControllerInput in;
   in.t_s = truth.t_s;
   in.truth = truth;
   in.pilot_pressure_Pa = pilot_pressure_Pa;
-  // Ideal sensors (spec 10): the controller sees the tire element's own slip.
-  in.sensors.wheel_omega_radps = truth.wheel_omega_radps;
-  in.sensors.ground_speed_mps = truth.speed_mps;
-  in.sensors.slip = truth.slip;
+  in.sensors = sensors_.measure(truth, context_.wheel_radius_m);
   return in;
 }
 
 void AntiSkidBrakeSystem::reset(const PlantTruth& truth, double pilot_pressure_Pa, bool wheels_rolling) {
   armed_ = wheels_rolling;
+  locked_release_ = false;
+  sensors_.reset();
   controller_->reset(makeInput(truth, pilot_pressure_Pa));
 }
 
@@ -40,6 +43,15 @@ double AntiSkidBrakeSystem::sample(const PlantTruth& truth, double pilot_pressur
 
   const double requested = controller_->update(in);
   double applied = std::clamp(requested, 0.0, pilot_pressure_Pa);
+  // Locked-wheel protection: a full release while the wheel is far slower than the reference, latched
+  // until it has spun back up (hysteresis), whatever the controller asks.
+  if (settings_.locked_wheel_protection && controller_->isAntiSkid() && v > settings_.off_speed_mps) {
+    if (in.sensors.slip >= settings_.locked_wheel_slip) locked_release_ = true;
+    if (in.sensors.slip < settings_.locked_wheel_reapply_slip) locked_release_ = false;
+  } else {
+    locked_release_ = false;
+  }
+  if (locked_release_) applied = 0.0;
   if (v <= settings_.off_speed_mps) applied = pilot_pressure_Pa;  // anti-skid off: the pilot's pressure
   if (!armed_) applied = 0.0;                                      // touchdown protection
   controller_->onCommandApplied(applied);

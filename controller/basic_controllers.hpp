@@ -12,6 +12,7 @@ class PilotPressureController final : public Controller {
   [[nodiscard]] std::string type() const override { return "none"; }
   void reset(const ControllerInput&) override {}
   [[nodiscard]] double update(const ControllerInput& in) override { return in.pilot_pressure_Pa; }
+  [[nodiscard]] bool isAntiSkid() const override { return false; }
 };
 
 /// `constant_pressure`: a fixed command (open loop), capped by the pilot's pressure.
@@ -21,6 +22,7 @@ class ConstantPressureController final : public Controller {
   [[nodiscard]] std::string type() const override { return "constant_pressure"; }
   void reset(const ControllerInput&) override {}
   [[nodiscard]] double update(const ControllerInput&) override { return pressure_Pa_; }
+  [[nodiscard]] bool isAntiSkid() const override { return false; }
 
  private:
   double pressure_Pa_;

@@ -31,6 +31,8 @@ struct PlantTruth {
   double main_load_per_wheel_N = 0.0; ///< Fz on one braked wheel [N]
   double slip = 0.0;                  ///< the tire element's kinematic slip [-]
   double brake_pressure_Pa = 0.0;     ///< actuator pressure [Pa]
+  double nose_wheel_omega_radps = 0.0; ///< the free (unbraked) nose wheel's spin rate [rad/s]
+  double nose_wheel_radius_m = 0.0;   ///< its rolling radius [m]
   const Runway* runway = nullptr;     ///< the runway (for the oracle's look-ahead)
 };
 
@@ -66,6 +68,9 @@ class Controller {
   /// The command actually sent to the valve after the anti-skid system's clamps and overrides,
   /// so that a controller with internal state (an observer, an integrator) tracks what was applied.
   virtual void onCommandApplied(double /*applied_Pa*/) {}
+  /// False for the open-loop commands (none, constant_pressure): the anti-skid system then does not apply
+  /// its locked-wheel protection to them.
+  [[nodiscard]] virtual bool isAntiSkid() const { return true; }
 };
 
 }  // namespace lgsim

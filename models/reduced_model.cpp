@@ -92,6 +92,9 @@ RunRecord ReducedModel::run(const Scenario& sc, AntiSkidBrakeSystem& brakes) con
     truth.slip = e.slip;
     truth.brake_pressure_Pa = st.pressure_Pa;
     truth.runway = &sc.runway;
+    // The nose wheel rolls free: the reduced model has no nose-wheel dynamics, so omega = v / r_nose.
+    truth.nose_wheel_radius_m = ac.nose_leg.tire_free_radius_m;
+    truth.nose_wheel_omega_radps = truth.nose_wheel_radius_m > 0.0 ? st.v_mps / truth.nose_wheel_radius_m : 0.0;
     return truth;
   };
   auto evaluate = [&](double t, const ReducedState& st) {

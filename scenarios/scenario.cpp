@@ -22,7 +22,7 @@ ControllerContext Scenario::controllerContext() const {
 
 AntiSkidBrakeSystem Scenario::makeBrakeSystem() const {
   const ControllerContext ctx = controllerContext();
-  return AntiSkidBrakeSystem(makeController(controller, ctx), anti_skid, ctx);
+  return AntiSkidBrakeSystem(makeController(controller, ctx), anti_skid, ctx, sensors);
 }
 
 namespace {
@@ -58,6 +58,26 @@ RunwaySegment readSegment(YamlMap& m, bool& by_time, bool first) {
   }
   m.finish();
   return seg;
+}
+
+/// The `sensors:` section (issue 4 item 5). `ideal: true` (the default) admits no other key.
+SensorSettings readSensorSettings(YamlMap m) {
+  SensorSettings s;
+  s.ideal = m.boolean("ideal", true);
+  if (s.ideal) {
+    m.finish();  // any other key is unknown for ideal sensors
+    return s;
+  }
+  s.ground_speed = m.choice("ground_speed", "truth", {"truth", "nose_wheel"}) == "nose_wheel"
+                       ? GroundSpeedSource::NoseWheel
+                       : GroundSpeedSource::Truth;
+  s.wheel_speed_quantum_radps = m.number("wheel_speed_quantum_radps", 0.0, 0.0, 100.0);
+  s.wheel_speed_noise_radps = m.number("wheel_speed_noise_radps", 0.0, 0.0, 100.0);
+  s.ground_speed_noise_mps = m.number("ground_speed_noise_mps", 0.0, 0.0, 100.0);
+  s.latency_s = m.number("latency_s", 0.0, 0.0, 1.0);
+  s.seed = static_cast<std::uint64_t>(m.integer("seed", 1, 0, 2147483647));
+  m.finish();
+  return s;
 }
 
 Runway readRunway(YamlMap m) {
@@ -122,7 +142,18 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   YamlMap as = top.map("anti_skid", true);
   sc.anti_skid.off_speed_mps = as.number("off_speed_mps", 7.0, 0.0, 100.0);
   sc.anti_skid.spin_up_fraction = as.number("spin_up_fraction", sc.anti_skid.spin_up_fraction, 0.01, 1.0);
+  sc.anti_skid.locked_wheel_protection = as.boolean("locked_wheel_protection", true);
+  sc.anti_skid.locked_wheel_slip = as.number("locked_wheel_slip", sc.anti_skid.locked_wheel_slip, 0.0, 1.0);
+  sc.anti_skid.locked_wheel_reapply_slip =
+      as.number("locked_wheel_reapply_slip", sc.anti_skid.locked_wheel_reapply_slip, 0.0, 1.0);
+  try {
+    sc.anti_skid.validate();
+  } catch (const FieldRangeError& e) {
+    throw as.errorFromField(e);
+  }
   as.finish();
+
+  sc.sensors = readSensorSettings(top.map("sensors", true));
 
   sc.controller = readControllerSpec(top.map("controller", true));
 

@@ -46,6 +46,7 @@ struct Scenario {
   Runway runway;
   double pilot_pressure_Pa = 10e6;  ///< the pilot's metered pressure, the ceiling [Pa]
   AntiSkidSettings anti_skid;
+  SensorSettings sensors;           ///< the anti-skid's measurement model (ideal by default)
   ControllerSpec controller;
   ChuteSettings chute;
   EndConditions end;
