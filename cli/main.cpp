@@ -1,5 +1,6 @@
 // lgsim: the command line. Subcommands:
 //   lgsim run SCENARIO [--out DIR] [--set key.path=value ...]
+//   lgsim compare SCENARIO... [--controllers adrc,pbm,...] [--model reduced|multibody] [--out DIR] [--set ...]
 // Exit codes: 0 success, 2 bad input (one line naming file, line and key), 1 failure during a run.
 #include <CLI/CLI.hpp>
 
@@ -8,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/compare.hpp"
 #include "models/landing_model.hpp"
 #include "scenarios/run_output.hpp"
 #include "scenarios/runner.hpp"
@@ -51,6 +53,19 @@ int main(int argc, char** argv) {
       ->take_all()
       ->allow_extra_args(false);
 
+  lgsim::cli::CompareOptions compare;
+  CLI::App* compare_cmd = app.add_subcommand("compare", "run each controller on each scenario; one table");
+  compare_cmd->add_option("scenarios", compare.scenarios, "scenario files")->required();
+  compare_cmd->add_option("--controllers", compare.controllers, "comma-separated controller types")
+      ->capture_default_str();
+  compare_cmd->add_option("--model", compare.model, "override each scenario's model")
+      ->check(CLI::IsMember(lgsim::modelNames()));
+  compare_cmd->add_option("--out", compare.out_dir, "output folder for compare.csv and compare.md")
+      ->capture_default_str();
+  compare_cmd->add_option("--set", compare.overrides, "override a key of every scenario: key.path=value (repeatable)")
+      ->take_all()
+      ->allow_extra_args(false);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -60,6 +75,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*run_cmd) return commandRun(run);
+    if (*compare_cmd) return lgsim::cli::commandCompare(compare);
   } catch (const lgsim::InputError& e) {
     std::cerr << "lgsim: error: " << e.what() << "\n";
     return kExitBadInput;

@@ -1,0 +1,126 @@
+#include "cli/compare.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "controller/controller_factory.hpp"
+#include "scenarios/run_output.hpp"
+#include "scenarios/runner.hpp"
+#include "scenarios/scenario.hpp"
+#include "scenarios/strict_yaml.hpp"
+
+namespace lgsim::cli {
+namespace {
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    item.erase(0, item.find_first_not_of(" \t"));
+    item.erase(item.find_last_not_of(" \t") + 1);
+    if (!item.empty()) items.push_back(item);
+  }
+  return items;
+}
+
+struct Row {
+  std::string scenario, controller;
+  RunMetrics m;
+};
+
+std::string fixed(double v, int digits) {
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(digits) << v;
+  return o.str();
+}
+
+std::vector<std::string> cells(const Row& r) {
+  const RunMetrics& m = r.m;
+  return {r.scenario,
+          r.controller,
+          fixed(m.stop_distance_m, 1) + (m.stopped ? "" : " (not stopped)"),
+          m.braking_efficiency ? fixed(*m.braking_efficiency, 3) : "n/a",
+          fixed(m.slip_in_band_fraction, 3),
+          std::to_string(m.deep_skid_count),
+          m.wheel_locked ? "yes" : "no",
+          fixed(m.itae, 2),
+          fixed(m.peak_slip, 3)};
+}
+
+const std::vector<std::string> kHeader = {"scenario", "controller", "stop distance [m]", "braking efficiency",
+                                          "slip in band", "deep skids", "wheel lock", "ITAE [s^2]", "peak slip"};
+
+}  // namespace
+
+int commandCompare(const CompareOptions& o) {
+  const std::vector<std::string> controllers = splitList(o.controllers);
+  if (controllers.empty()) throw InputError("--controllers: give at least one controller type");
+  const auto& known = controllerTypes();
+  for (const auto& c : controllers) {
+    if (std::find(known.begin(), known.end(), c) == known.end()) {
+      std::string list;
+      for (const auto& k : known) list += (list.empty() ? "" : "|") + k;
+      throw InputError("--controllers: unknown controller type '" + c + "' (one of " + list + ")");
+    }
+  }
+  // Load (and so check) every scenario with every controller before running anything.
+  std::vector<Scenario> runs;
+  std::vector<std::string> labels;
+  for (const auto& file : o.scenarios) {
+    for (const auto& c : controllers) {
+      std::vector<std::string> overrides = o.overrides;
+      overrides.push_back("controller.type=" + c);
+      if (!o.model.empty()) overrides.push_back("model=" + o.model);
+      runs.push_back(loadScenarioFile(file, overrides));
+      labels.push_back(c);
+    }
+  }
+  std::vector<Row> rows;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const RunResult r = runScenario(runs[i]);
+    rows.push_back({runs[i].name, labels[i], r.metrics});
+  }
+
+  std::ostringstream csv, md;
+  for (std::size_t j = 0; j < kHeader.size(); ++j) csv << (j ? "," : "") << kHeader[j];
+  csv << "\n";
+  md << "|";
+  for (const auto& h : kHeader) md << " " << h << " |";
+  md << "\n|";
+  for (std::size_t j = 0; j < kHeader.size(); ++j) md << (j < 2 ? "---|" : "---:|");
+  md << "\n";
+  std::vector<std::size_t> width(kHeader.size());
+  for (std::size_t j = 0; j < kHeader.size(); ++j) width[j] = kHeader[j].size();
+  std::vector<std::vector<std::string>> table;
+  for (const Row& r : rows) {
+    auto c = cells(r);
+    for (std::size_t j = 0; j < c.size(); ++j) width[j] = std::max(width[j], c[j].size());
+    for (std::size_t j = 0; j < c.size(); ++j) csv << (j ? "," : "") << c[j];
+    csv << "\n";
+    md << "|";
+    for (const auto& s : c) md << " " << s << " |";
+    md << "\n";
+    table.push_back(std::move(c));
+  }
+  const std::filesystem::path out(o.out_dir);
+  std::filesystem::create_directories(out);
+  writeFileAtomically(out / "compare.csv", csv.str());
+  writeFileAtomically(out / "compare.md", md.str());
+
+  auto printRow = [&](const std::vector<std::string>& c) {
+    for (std::size_t j = 0; j < c.size(); ++j)
+      std::cout << (j < 2 ? std::left : std::right) << std::setw(static_cast<int>(width[j])) << c[j] << "  ";
+    std::cout << "\n";
+  };
+  printRow(kHeader);
+  for (const auto& c : table) printRow(c);
+  std::cout << std::left << "results: " << (out / "compare.csv").string() << ", " << (out / "compare.md").string()
+            << "\n";
+  return 0;
+}
+
+}  // namespace lgsim::cli

@@ -1,0 +1,22 @@
+// `lgsim compare SCENARIO... --controllers adrc,pbm,... [--model reduced|multibody] [--out DIR]`:
+// runs each controller on each scenario and writes one table (DIR/compare.csv, DIR/compare.md), also
+// printed: the table a user looks at to choose a controller.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace lgsim::cli {
+
+struct CompareOptions {
+  std::vector<std::string> scenarios;
+  std::string controllers = "adrc,ladrc,pbm,pid,bang_bang,none,oracle";  ///< comma-separated
+  std::string model;                       ///< empty: each scenario's own
+  std::string out_dir = "results/compare";
+  std::vector<std::string> overrides;      ///< --set, applied to every scenario
+};
+
+/// Throws InputError for bad input (unknown controller, scenario file errors).
+int commandCompare(const CompareOptions& options);
+
+}  // namespace lgsim::cli
