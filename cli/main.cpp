@@ -2,6 +2,7 @@
 //   lgsim run SCENARIO [--out DIR] [--set key.path=value ...]
 //   lgsim tune SCENARIO --out DIR [...]   (PSO tuning of the ADRC; lgsim tune --help)
 //   lgsim plot DIR            (draws DIR/plots.png from a run's timeseries.csv)
+//   lgsim compare SCENARIO... [--controllers adrc,pbm,...] [--model reduced|multibody] [--out DIR] [--set ...]
 // Exit codes: 0 success, 2 bad input (one line naming file, line and key), 1 failure during a run.
 #include <CLI/CLI.hpp>
 
@@ -10,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/compare.hpp"
 #include "models/landing_model.hpp"
 #include "cli/tune.hpp"
 #include "render/plots.hpp"
@@ -71,6 +73,19 @@ int main(int argc, char** argv) {
   CLI::App* plot_cmd = app.add_subcommand("plot", "draw DIR/plots.png from a run's timeseries.csv");
   plot_cmd->add_option("dir", plot_dir, "a run's output folder")->required();
 
+  lgsim::cli::CompareOptions compare;
+  CLI::App* compare_cmd = app.add_subcommand("compare", "run each controller on each scenario; one table");
+  compare_cmd->add_option("scenarios", compare.scenarios, "scenario files")->required();
+  compare_cmd->add_option("--controllers", compare.controllers, "comma-separated controller types")
+      ->capture_default_str();
+  compare_cmd->add_option("--model", compare.model, "override each scenario's model")
+      ->check(CLI::IsMember(lgsim::modelNames()));
+  compare_cmd->add_option("--out", compare.out_dir, "output folder for compare.csv and compare.md")
+      ->capture_default_str();
+  compare_cmd->add_option("--set", compare.overrides, "override a key of every scenario: key.path=value (repeatable)")
+      ->take_all()
+      ->allow_extra_args(false);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -87,6 +102,7 @@ int main(int argc, char** argv) {
       std::cout << "plots: " << (std::filesystem::path(plot_dir) / "plots.png").string() << "\n";
       return 0;
     }
+    if (*compare_cmd) return lgsim::cli::commandCompare(compare);
   } catch (const lgsim::InputError& e) {
     std::cerr << "lgsim: error: " << e.what() << "\n";
     return kExitBadInput;

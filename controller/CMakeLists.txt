@@ -5,6 +5,10 @@ target_sources(lgsim_core PRIVATE
   anti_skid.cpp
   basic_controllers.cpp
   controller_factory.cpp
+  linear_adrc.cpp
+  pbm.cpp
+  pid.cpp
+  sensors.cpp
   valve_model.cpp
 )
 add_subdirectory(tuning)
