@@ -1,6 +1,10 @@
 #include "controller/anti_skid.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "models/landing_model.hpp"
 
 #include "gear_dynamics/tire_slip.hpp"
 #include "models/param_check.hpp"
@@ -42,6 +46,12 @@ double AntiSkidBrakeSystem::sample(const PlantTruth& truth, double pilot_pressur
   if (!armed_ && in.sensors.wheel_omega_radps * context_.wheel_radius_m >= settings_.spin_up_fraction * v) armed_ = true;
 
   const double requested = controller_->update(in);
+  if (!std::isfinite(requested)) {
+    // A diverging controller (an unstable observer, say) is numerical trouble, not a command.
+    std::ostringstream m;
+    m << "controller '" << controller_->type() << "' returned a non-finite command at t = " << in.t_s << " s";
+    throw SimulationError(m.str());
+  }
   double applied = std::clamp(requested, 0.0, pilot_pressure_Pa);
   // Locked-wheel protection: a full release while the wheel is far slower than the reference, latched
   // until it has spun back up (hysteresis), whatever the controller asks.
