@@ -151,9 +151,18 @@ int runTuneCommand(const TuneOptions& o) {
 
   const AdrcParams best = objective.paramsFor(r.best_position);
   std::ostringstream how;
-  how << "tuned by: lgsim tune " << o.scenario << " --algorithm " << o.algorithm << " --particles " << o.particles
-      << " --iterations " << o.iterations << " --seed " << o.seed << " --fitness " << o.fitness << " --bounds "
-      << o.bounds << " (best fitness " << r.best_fitness << ")";
+  how << "tuned by: lgsim tune " << o.scenario;
+  if (!o.more_scenarios.empty()) {
+    how << " --scenarios";
+    for (const auto& f : o.more_scenarios) how << " " << f;
+  }
+  how << " --algorithm " << o.algorithm << " --particles " << o.particles << " --iterations " << o.iterations
+      << " --seed " << o.seed << " --fitness " << o.fitness << " --combine " << o.combine << " --bounds " << o.bounds
+      << " --compensation " << compensation << " --skid-penalty " << o.skid_penalty << " --lock-penalty "
+      << o.lock_penalty;
+  if (!o.model.empty()) how << " --model " << o.model;
+  if (!o.base_gains.empty()) how << " --base-gains " << o.base_gains;
+  how << " (best fitness " << r.best_fitness << ")";
   writeFileAtomically(out / "convergence.csv", csvOfHistory(r));
   writeAdrcGainsFile((out / "best_gains.yaml").string(), best, how.str());
 

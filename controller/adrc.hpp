@@ -29,11 +29,11 @@ enum class AdrcCompensation {
 using AdrcEsoFeed = EsoFeed;  // spec 10: (a) saturated command rate, (b) valve-model copy (default)
 
 /// ADRC parameters. Defaults: spec 10 (h0 = h, r0, delta, alpha1, alpha2, b0 scheduled, ESO fed by the valve
-/// copy). Gains (canonical form): a grid search on the reduced model over dry, wet, ice, paper_mixed_runway and
-/// ice_to_dry (k1 in 100..3000, k2 in 10..300, beta01 in 200..1000, beta02 in 1e4..3e5, beta03 in 3e4..1e6),
-/// scored on slip-in-band >= 0.8, efficiency >= 0.95, no deep skid, no lock; these met all targets with the
-/// most margin on the mixed runway. With fal's linear zone (|e| <= delta) the small-signal gains are
-/// k1 delta^(alpha1-1) ~ 1600 1/s^2 (a ~40 rad/s loop, below the valve's 20 ms) and beta0i scaled alike.
+/// copy). Gains (canonical form): the improved PSO on paper_mixed_runway + ice_to_dry, IAE with deep-skid and
+/// lock penalties, log10 search over several decades (the command heads controller/gains/adrc_default.yaml).
+/// They meet the targets of issue 4 on dry, wet and ice, which were not in the tuning set. An earlier grid
+/// search (k1 500, k2 50, beta01 300, beta02 3e4, beta03 1e5) also met them, with a thinner margin on the
+/// mixed runway (efficiency 0.957 against 0.963).
 struct AdrcParams {
   // Tracking differentiator (Eq. 17).
   double r0 = 100.0;             ///< r0: TD speed factor (slip acceleration limit) [1/s^2], > 0
@@ -43,12 +43,14 @@ struct AdrcParams {
   double alpha1 = 0.75;          ///< alpha1: fal exponent on the slip error [-], in (0, 2]
   double alpha2 = 1.5;           ///< alpha2: fal exponent on the slip-rate error [-], in (0, 2]
   // ESO (Eq. 18).
-  double beta01 = 300.0;         ///< beta01 [1/s], > 0
-  double beta02 = 3.0e4;         ///< beta02 [1/s^2], > 0
-  double beta03 = 1.0e5;         ///< beta03 [1/s^3], > 0
+  // The five tuned gains are those of controller/gains/adrc_default.yaml, found by the PSO tuning run whose
+  // command heads that file (README "Tuning"); tests/test_tuning.cpp checks that the two agree.
+  double beta01 = 598.9818216;   ///< beta01 [1/s], > 0
+  double beta02 = 91028.96115;   ///< beta02 [1/s^2], > 0
+  double beta03 = 6004.263931;   ///< beta03 [1/s^3], > 0
   // NLSEF (Eq. 19); units depend on `compensation`.
-  double k1 = 500.0;             ///< k1: gain on fal(e1) [1/s^2 canonical | N m/s printed], > 0
-  double k2 = 50.0;              ///< k2: gain on fal(e2) [1/s canonical | N m printed], >= 0
+  double k1 = 2507.016761;       ///< k1: gain on fal(e1) [1/s^2 canonical | N m/s printed], > 0
+  double k2 = 32.81601586;       ///< k2: gain on fal(e2) [1/s canonical | N m printed], >= 0
   // Input gain and compensation (Eq. 20).
   AdrcB0Mode b0_mode = AdrcB0Mode::Scheduled;
   double b0_speed_mps = 40.0;    ///< v_b0: speed at which a constant b0 = r/(Jw v_b0) is taken [m/s], > 0

@@ -3,6 +3,10 @@
 // is back in the band within 0.3 s of each high-to-low switch.
 #include <gtest/gtest.h>
 
+#include "controller/adrc.hpp"
+
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "scenarios/metrics.hpp"
@@ -60,13 +64,43 @@ TEST(AdrcMixedRunway, SlipReturnsToTheBandWithin300msOfEachHighToLowSwitch) {
 
 TEST(AdrcCompensationForms, PrintedFormWithGainsOverB0MatchesCanonicalAtConstantB0) {
   // Spec 6 step 4: u = u0 - z3/b0 equals (u0 - z3)/b0 when k_printed = k_canonical / b0 (constant b0).
-  const double b0 = 0.35 / (3.6 * 40.0);
-  const RunResult canonical = runScenario(load("wet", {"controller.type=adrc", "controller.b0_mode=constant"}));
-  const RunResult printed =
-      runScenario(load("wet", {"controller.type=adrc", "controller.b0_mode=constant", "controller.compensation=printed",
-                               "controller.k1=" + std::to_string(500.0 / b0), "controller.k2=" + std::to_string(50.0 / b0)}));
-  EXPECT_NEAR(printed.metrics.stop_distance_m, canonical.metrics.stop_distance_m, 1e-3);
-  EXPECT_NEAR(printed.metrics.slip_in_band_fraction, canonical.metrics.slip_in_band_fraction, 1e-3);
+  // An identity of the control law, so it is checked sample by sample on the same inputs (a closed loop
+  // would amplify rounding differences through the slip dynamics and say nothing more).
+  ControllerContext ctx;
+  AdrcParams canonical_params;
+  canonical_params.b0_mode = AdrcB0Mode::Constant;
+  const double b0 = ctx.wheel_radius_m / (ctx.wheel_inertia_kgm2 * canonical_params.b0_speed_mps);
+  AdrcParams printed_params = canonical_params;
+  printed_params.compensation = AdrcCompensation::Printed;
+  printed_params.k1 = canonical_params.k1 / b0;
+  printed_params.k2 = canonical_params.k2 / b0;
+  AdrcController canonical(canonical_params, ctx);
+  AdrcController printed(printed_params, ctx);
+
+  auto input = [&](int k) {
+    ControllerInput in;
+    in.t_s = k * ctx.sample_time_s;
+    in.pilot_pressure_Pa = 10e6;
+    in.sensors.ground_speed_mps = 60.0 - 3.0 * in.t_s;
+    in.sensors.slip = 0.1 + 0.05 * std::sin(20.0 * in.t_s) + 0.02 * std::sin(170.0 * in.t_s);
+    in.sensors.wheel_omega_radps = in.sensors.ground_speed_mps * (1.0 - in.sensors.slip) / ctx.wheel_radius_m;
+    in.truth.speed_mps = in.sensors.ground_speed_mps;
+    in.truth.slip = in.sensors.slip;
+    return in;
+  };
+  canonical.reset(input(0));
+  printed.reset(input(0));
+  double largest = 0.0;
+  for (int k = 1; k <= 2000; ++k) {
+    const ControllerInput in = input(k);
+    const double a = canonical.update(in);
+    const double b = printed.update(in);
+    EXPECT_NEAR(b, a, 1e-6 * std::max(1.0, std::abs(a))) << "sample " << k;
+    largest = std::max(largest, std::abs(a));
+    canonical.onCommandApplied(std::clamp(a, 0.0, in.pilot_pressure_Pa));
+    printed.onCommandApplied(std::clamp(a, 0.0, in.pilot_pressure_Pa));  // both see the same applied command
+  }
+  EXPECT_GT(largest, 1e5);  // the commands were not trivially zero
 }
 
 }  // namespace

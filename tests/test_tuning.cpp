@@ -2,6 +2,7 @@
 // defaults, and a tuning run is reproducible from its seed whatever the number of threads.
 #include <gtest/gtest.h>
 
+#include "controller/adrc_gains_file.hpp"
 #include "controller/tuning/pso.hpp"
 #include "scenarios/scenario.hpp"
 #include "scenarios/tuning_objective.hpp"
@@ -50,6 +51,18 @@ TEST(Tuning, SameSeedSameResultWithOneAndTwoThreads) {
   s.threads = 2;
   const PsoResult two = runPso(fn, adrcTuningBounds("wide"), s);
   EXPECT_TRUE(one.sameOutcome(two));
+}
+
+TEST(Tuning, ShippedDefaultGainsAreThoseOfTheDocumentedTuningRun) {
+  // controller/gains/adrc_default.yaml is the output of the README's tuning run; the code's defaults
+  // must be its gains, so that what the README says was tuned is what runs.
+  AdrcParams zero;
+  zero.k1 = zero.k2 = zero.beta01 = zero.beta02 = zero.beta03 = 1.0;
+  const AdrcParams file =
+      loadAdrcGainsFile(std::string(LGSIM_SOURCE_DIR) + "/controller/gains/adrc_default.yaml", zero);
+  const AdrcParams defaults;
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_DOUBLE_EQ(file.gains()[i], defaults.gains()[i]) << i;
+  EXPECT_EQ(file.compensation, defaults.compensation);
 }
 
 TEST(Tuning, InvalidGainsAreAnErrorNotANumber) {
