@@ -6,3 +6,4 @@ target_sources(lgsim_core PRIVATE
   reduced_model.cpp
   landing_model.cpp
 )
+add_subdirectory(multibody)

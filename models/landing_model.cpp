@@ -1,5 +1,6 @@
 #include "models/landing_model.hpp"
 
+#include "models/multibody/multibody_model.hpp"
 #include "models/reduced_model.hpp"
 #include "scenarios/strict_yaml.hpp"
 
@@ -7,6 +8,7 @@ namespace lgsim {
 
 std::unique_ptr<LandingModel> makeLandingModel(const std::string& name) {
   if (name == "reduced") return std::make_unique<ReducedModel>();
+  if (name == "multibody") return std::make_unique<MultibodyModel>();
   throw InputError("model '" + name + "' is not available in this build");
 }
 

@@ -147,7 +147,12 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   sc.reduced.rel_tolerance = red.number("rel_tolerance", 1e-8, 1e-12, 1e-3);
   red.finish();
 
-  top.accept("multibody");  // the multibody model's own section, read by that model
+  YamlMap mb = top.map("multibody", true);
+  sc.multibody.integrator = mb.choice("integrator", sc.multibody.integrator,
+                                      {"rk_merson", "rk3", "rk_feldberg", "semi_explicit_euler2", "verlet", "cpodes"});
+  sc.multibody.accuracy = mb.number("accuracy", sc.multibody.accuracy, 1e-10, 1e-1);
+  sc.multibody.tire_relaxation = mb.boolean("tire_relaxation", sc.multibody.tire_relaxation);
+  mb.finish();
   top.finish();
 
   // Build the controller once now, so that its keys are checked before anything runs.

@@ -36,6 +36,14 @@ struct ReducedModelOptions {
   double rel_tolerance = 1e-8;    ///< adaptive integrator tolerance (relative) [-]
 };
 
+/// The multibody model's options (scenario section `multibody:`).
+struct MultibodyOptions {
+  /// Simbody integrator: rk_merson | rk3 | rk_feldberg | semi_explicit_euler2 | verlet | cpodes.
+  std::string integrator = "rk3";
+  double accuracy = 1e-4;        ///< integrator accuracy setting (relative) [-]
+  bool tire_relaxation = true;   ///< relaxation-length tire (spec 2: default in the multibody model)
+};
+
 struct Scenario {
   std::string name;
   std::string file;                 ///< the scenario file, for messages
@@ -51,6 +59,7 @@ struct Scenario {
   EndConditions end;
   double output_sample_time_s = 0.01;
   ReducedModelOptions reduced;
+  MultibodyOptions multibody;
 
   /// The controller context this scenario's controller is built with (nominal plant values).
   [[nodiscard]] ControllerContext controllerContext() const;

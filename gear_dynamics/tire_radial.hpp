@@ -1,0 +1,43 @@
+// Radial (vertical) tire force: a spring-damper against the runway plane that only pushes.
+// Reference: spec section 1 (tire free radius, vertical stiffness and damping) and section 10
+// (the tire's radial force is clamped >= 0: no adhesion to the runway).
+#pragma once
+
+#include <algorithm>
+
+namespace lgsim {
+
+struct TireRadialParams {
+  double free_radius_m = 0.0;   ///< R0: unloaded tire radius [m], > 0
+  double stiffness_Npm = 0.0;   ///< k_t: radial stiffness [N/m], > 0
+  double damping_Nspm = 0.0;    ///< c_t: radial damping [N s/m], >= 0
+};
+
+struct TireRadialForce {
+  double deflection_m = 0.0;  ///< delta = R0 - h (h: hub height above the runway), 0 off the ground
+  double load_N = 0.0;        ///< Fz = max(k_t delta + c_t delta_dot, 0) on the ground, else 0
+  double dissipated_W = 0.0;  ///< power taken out beyond the spring's potential energy, >= 0
+};
+
+/// @param hub_height_m       h: hub height above the runway plane [m]
+/// @param hub_vertical_rate_mps h_dot: hub velocity normal to the runway, up positive [m/s]
+[[nodiscard]] inline TireRadialForce calcTireRadialForce(const TireRadialParams& p, double hub_height_m,
+                                                         double hub_vertical_rate_mps) {
+  TireRadialForce f;
+  const double delta = p.free_radius_m - hub_height_m;
+  if (delta <= 0.0) return f;
+  const double delta_dot = -hub_vertical_rate_mps;
+  const double spring = p.stiffness_Npm * delta;
+  f.deflection_m = delta;
+  f.load_N = std::max(spring + p.damping_Nspm * delta_dot, 0.0);
+  f.dissipated_W = (f.load_N - spring) * delta_dot;
+  return f;
+}
+
+/// 1/2 k_t delta^2 on the ground, 0 off it [J].
+[[nodiscard]] inline double tireRadialPotentialEnergy(const TireRadialParams& p, double hub_height_m) {
+  const double delta = std::max(p.free_radius_m - hub_height_m, 0.0);
+  return 0.5 * p.stiffness_Npm * delta * delta;
+}
+
+}  // namespace lgsim

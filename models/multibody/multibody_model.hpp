@@ -1,0 +1,16 @@
+// The multibody landing-roll model (spec section 5): the articulated aircraft of landing_system.hpp,
+// the same controller objects as the reduced model sampled by a Simbody PeriodicEventHandler
+// (sample and hold into a discrete variable the brake element reads), Simbody's integrators.
+#pragma once
+
+#include "models/landing_model.hpp"
+
+namespace lgsim {
+
+class MultibodyModel final : public LandingModel {
+ public:
+  [[nodiscard]] std::string name() const override { return "multibody"; }
+  [[nodiscard]] RunRecord run(const Scenario& scenario, AntiSkidBrakeSystem& brakes) const override;
+};
+
+}  // namespace lgsim
