@@ -1,0 +1,21 @@
+# touchdown_mixed: the multibody model's touchdown onto the paper's mixed runway (dry, wet from 300 m,
+# ice from 450 m; spec 9).
+# What it demonstrates: a touchdown transient (spin-up, strut stroke, derotation) followed by braking
+# across two high-to-low friction switches, with pitch and strut motion under the load transfer.
+# Strategy: model multibody only; the oracle brakes once touchdown protection has armed.
+# Alternatives: --set controller.type=adrc to see a real controller through the same roll; touchdown_dry.yaml.
+name: touchdown_mixed
+aircraft: ../models/aircraft/fighter_chute.yaml
+model: multibody
+initial: {speed_mps: 72, start: touchdown, sink_rate_mps: 3.05, pitch_deg: 6, height_m: 0.05}
+runway:
+  segments:
+    - {from_m: 0,   condition: dry}
+    - {from_m: 300, condition: wet}
+    - {from_m: 450, condition: ice}
+brakes: {pilot_pressure_MPa: 10}
+anti_skid: {off_speed_mps: 7}
+controller: {type: oracle, sample_time_s: 0.001, slip_ref: 0.10}
+chute: {deploy_time_s: 0}
+end: {speed_mps: 7, time_max_s: 120}
+output: {sample_time_s: 0.01}
