@@ -53,7 +53,8 @@ TEST(OleoStrut, EndStopsAreTheSpecPenaltyAndTheExtensionStopHoldsTheWheel) {
 
 TEST(OleoStrut, PotentialEnergyIsTheIntegralOfTheConservativeForce) {
   const OleoStrutParams p = mainLeg();
-  for (double s : {-2e-3, 1e-3, 0.05, 0.146, 0.24, 0.252})  // away from the kinks at 0 and the stroke {
+  // Points away from the kinks at 0 and at the stroke.
+  for (double s : {-2e-3, 1e-3, 0.05, 0.146, 0.24, 0.252}) {
     const double ds = 1e-6;
     const double dE = (oleoStrutPotentialEnergy(p, s + ds) - oleoStrutPotentialEnergy(p, s - ds)) / (2 * ds);
     EXPECT_NEAR(dE, calcOleoStrutForce(p, s, 0.0).total_N, 1e-4 * std::abs(dE) + 1e-3) << "s = " << s;
