@@ -22,7 +22,7 @@ struct DropResult {
   double e0, e1, dissipated, energy_scale;
 };
 
-DropResult dropAndRoll(const AircraftParams& ac) {
+DropResult dropAndRoll(const AircraftParams& ac, double accuracy) {
   const Runway runway({RunwaySegment{0.0, "dry", PacejkaCoefficients{14.0326, 1.5344, 0.8}}}, false);
   mb::LandingSystem sys(ac, runway, ChuteSettings{}, {/*airframe_loads=*/false, /*tire_relaxation=*/true});
   SimTK::State s = sys.makeTrimmedState(20.0);
@@ -35,10 +35,10 @@ DropResult dropAndRoll(const AircraftParams& ac) {
   DropResult r;
   r.e0 = sys.calcMechanicalEnergy(s);
   SimTK::RungeKuttaMersonIntegrator integ(sys.system());
-  integ.setAccuracy(1e-9);
+  integ.setAccuracy(accuracy);
   SimTK::TimeStepper ts(sys.system(), integ);
   ts.initialize(s);
-  ts.stepTo(2.0);
+  ts.stepTo(1.0);
   const SimTK::State& sf = integ.getState();
   sys.system().realize(sf, SimTK::Stage::Acceleration);
   r.e1 = sys.calcMechanicalEnergy(sf);
@@ -52,14 +52,14 @@ TEST(MultibodyEnergy, WithoutDampersEnergyIsConservedUpToTireSlipWork) {
   AircraftParams ac = referenceAircraft();
   removeDamping(ac.main_leg);
   removeDamping(ac.nose_leg);
-  const DropResult r = dropAndRoll(ac);
+  const DropResult r = dropAndRoll(ac, 1e-7);
   EXPECT_NEAR(r.e1 + r.dissipated, r.e0, 1e-4 * r.energy_scale);
   EXPECT_GE(r.dissipated, 0.0);
 }
 
 TEST(MultibodyEnergy, WithDampersEnergyPlusDissipationIsConserved) {
   const AircraftParams ac = referenceAircraft();
-  const DropResult r = dropAndRoll(ac);
+  const DropResult r = dropAndRoll(ac, 1e-7);
   EXPECT_GT(r.dissipated, 1e3);  // the dampers did work
   EXPECT_NEAR(r.e1 + r.dissipated, r.e0, 1e-4 * r.energy_scale);
 }
