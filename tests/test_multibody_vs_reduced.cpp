@@ -28,7 +28,8 @@ class VsReduced : public ::testing::TestWithParam<Case> {};
 TEST_P(VsReduced, StopDistanceWithinTwoPercentAndMainLoadWithinThreePercent) {
   std::vector<std::string> common = {std::string("controller.type=") + GetParam().controller,
                                      "output.sample_time_s=0.01"};
-  if (std::string(GetParam().controller) == "constant_pressure") common.push_back("controller.pressure_MPa=3");
+  // 2 MPa (Tb = 3.4 kN m per wheel) stays below the ice friction torque (about 4.5 kN m): no lock on any runway.
+  if (std::string(GetParam().controller) == "constant_pressure") common.push_back("controller.pressure_MPa=2");
   auto red = common, mbo = common;
   red.push_back("model=reduced");
   red.push_back("reduced_model.tire_relaxation=true");
