@@ -31,6 +31,12 @@ CLI::App* addTuneCommand(CLI::App& app, TuneOptions& o) {
   c->add_option("--threads", o.threads, "threads evaluating particles (0: all cores)")->check(CLI::Range(0, 1024));
   c->add_option("--model", o.model, "reduced | multibody (default: the scenario's)")
       ->check(CLI::IsMember({"reduced", "multibody"}));
+  c->add_option("--set", o.overrides, "override a key of every scenario: key.path=value (repeatable)")
+      ->take_all()
+      ->allow_extra_args(false);
+  c->add_flag("--both-tire-laws", o.both_tire_laws,
+              "evaluate each reduced-model scenario with instantaneous slip and with the relaxation-length tire "
+              "(robustness to the tire transient, which the multibody model has)");
   c->add_option("--fitness", o.fitness, "itae (Eq. 28, the paper's) | iae | inefficiency (1 - braking efficiency)")
       ->check(CLI::IsMember({"itae", "iae", "inefficiency"}));
   c->add_option("--combine", o.combine, "sum | worst over the scenarios")->check(CLI::IsMember({"sum", "worst"}));
@@ -55,9 +61,15 @@ std::vector<Scenario> loadScenarios(const TuneOptions& o) {
   files.insert(files.end(), o.more_scenarios.begin(), o.more_scenarios.end());
   std::vector<Scenario> out;
   for (const auto& f : files) {
-    std::vector<std::string> overrides;
+    std::vector<std::string> overrides = o.overrides;
     if (!o.model.empty()) overrides.push_back("model=" + o.model);
     out.push_back(loadScenarioFile(f, overrides));
+    if (o.both_tire_laws && out.back().model == "reduced") {
+      Scenario other = out.back();
+      other.reduced.tire_relaxation = !other.reduced.tire_relaxation;
+      other.name += other.reduced.tire_relaxation ? " (relaxed tire)" : " (instantaneous slip)";
+      out.push_back(std::move(other));
+    }
   }
   return out;
 }
@@ -161,6 +173,8 @@ int runTuneCommand(const TuneOptions& o) {
       << " --compensation " << compensation << " --skid-penalty " << o.skid_penalty << " --lock-penalty "
       << o.lock_penalty;
   if (!o.model.empty()) how << " --model " << o.model;
+  for (const auto& kv : o.overrides) how << " --set " << kv;
+  if (o.both_tire_laws) how << " --both-tire-laws";
   if (!o.base_gains.empty()) how << " --base-gains " << o.base_gains;
   how << " (best fitness " << r.best_fitness << ")";
   writeFileAtomically(out / "convergence.csv", csvOfHistory(r));

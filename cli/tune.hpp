@@ -17,6 +17,8 @@ struct TuneOptions {
   unsigned long long seed = 1;
   int threads = 0;
   std::string model;  // empty: each scenario's own
+  std::vector<std::string> overrides;  // --set, applied to every scenario
+  bool both_tire_laws = false;         // each reduced-model scenario with instantaneous and relaxed slip
   std::string fitness = "itae";
   std::string combine = "sum";
   std::string bounds = "table3";
