@@ -1,5 +1,8 @@
 #include "models/ground_loads.hpp"
 
+#include <sstream>
+#include <stdexcept>
+
 namespace lgsim {
 
 AirframeForces airframeForces(const AircraftParams& ac, double speed_mps, bool chute_out) {
@@ -10,6 +13,20 @@ AirframeForces airframeForces(const AircraftParams& ac, double speed_mps, bool c
   f.chute_N = chute_out ? q * ac.chute_drag_coefficient * ac.chute_area_m2 : 0.0;
   f.thrust_N = ac.thrust_at_rest_N + ac.thrust_slope_N_per_mps * speed_mps;
   return f;
+}
+
+double touchdownLiftSlope(const AircraftParams& ac, double speed_mps, double pitch_rad, double lift_fraction) {
+  const double q_S = 0.5 * ac.air_density_kgpm3 * speed_mps * speed_mps * ac.reference_area_m2;
+  const double required_cy = lift_fraction * ac.weight_N() / q_S;
+  if (required_cy == ac.lift_coefficient) return 0.0;
+  if (!(pitch_rad > 0.0) || required_cy < ac.lift_coefficient) {
+    std::ostringstream m;
+    m << "a touchdown lift of " << lift_fraction << " of the weight at " << speed_mps << " m/s and " << pitch_rad
+      << " rad needs Cy = " << required_cy << ": it must be reached nose-up from the ground-roll Cy = "
+      << ac.lift_coefficient;
+    throw std::invalid_argument(m.str());
+  }
+  return (required_cy - ac.lift_coefficient) / pitch_rad;
 }
 
 GearLoads quasiStaticGearLoads(const AircraftParams& ac, const AirframeForces& f, double mu_main) {

@@ -27,6 +27,14 @@ struct GearLoads {
 /// `mu_main` is the friction coefficient at the braked main wheels (the braking load transfer).
 [[nodiscard]] GearLoads quasiStaticGearLoads(const AircraftParams& ac, const AirframeForces& f, double mu_main);
 
+/// The nose-up lift slope dCy/dtheta [1/rad] that makes the lift at a touchdown at `speed` and nose-up
+/// `pitch` equal `lift_fraction` of the weight (14 CFR 25.473 assesses the limit sink rate with lift
+/// not exceeding weight): (lift_fraction m g / (q S) - Cy) / pitch, q = 1/2 rho v^2. The multibody
+/// airframe element applies Cy(theta) = Cy + dCy/dtheta max(theta, 0). Throws std::invalid_argument
+/// when pitch <= 0 or the fraction asks for less lift than the ground-roll Cy already gives.
+[[nodiscard]] double touchdownLiftSlope(const AircraftParams& ac, double speed_mps, double pitch_rad,
+                                        double lift_fraction);
+
 /// Longitudinal acceleration m v_dot = T0 - Fxa - Fs - n mu Fzm (spec 3) [m/s^2].
 [[nodiscard]] double longitudinalAcceleration(const AircraftParams& ac, const AirframeForces& f, double mu_main,
                                               double main_load_per_wheel_N);

@@ -1,6 +1,10 @@
 #include "scenarios/scenario.hpp"
 
 #include <filesystem>
+#include <numbers>
+#include <stdexcept>
+
+#include "models/ground_loads.hpp"
 
 namespace lgsim {
 
@@ -126,8 +130,16 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   sc.initial.sink_rate_mps = init.number("sink_rate_mps", sc.initial.sink_rate_mps, 0.0, 6.0);
   sc.initial.pitch_deg = init.number("pitch_deg", sc.initial.pitch_deg, -5.0, 20.0);
   sc.initial.height_m = init.number("height_m", sc.initial.height_m, 0.0, 5.0);
-  if (!sc.initial.touchdown) {
-    for (const char* k : {"sink_rate_mps", "pitch_deg", "height_m"})
+  sc.initial.lift_fraction = init.number("lift_fraction", sc.initial.lift_fraction, 0.0, 1.5);
+  if (sc.initial.touchdown) {
+    try {
+      (void)touchdownLiftSlope(sc.aircraft, sc.initial.speed_mps, sc.initial.pitch_deg * std::numbers::pi / 180.0,
+                               sc.initial.lift_fraction);
+    } catch (const std::invalid_argument& e) {
+      throw init.error("lift_fraction", e.what());
+    }
+  } else {
+    for (const char* k : {"sink_rate_mps", "pitch_deg", "height_m", "lift_fraction"})
       if (init.has(k)) throw init.error(k, "only applies to start: touchdown");
   }
   init.finish();

@@ -18,6 +18,10 @@ struct InitialConditions {
   double sink_rate_mps = 3.05;    ///< touchdown: vertical speed down [m/s] (14 CFR 25.473 limit)
   double pitch_deg = 6.0;         ///< touchdown: nose-up pitch [deg]
   double height_m = 0.05;         ///< touchdown: main-tire clearance above the runway at t = 0 [m]
+  /// touchdown: lift at the touchdown speed and pitch as a fraction of the weight [-], in [0, 1.5]
+  /// (14 CFR 25.473: lift not exceeding weight). The multibody airframe element's nose-up lift slope
+  /// is derived from it (touchdownLiftSlope, models/ground_loads.hpp); ground starts have none.
+  double lift_fraction = 1.0;
 };
 
 struct ChuteSettings {

@@ -11,6 +11,8 @@
 
 #include "models/multibody/simbody_includes.hpp"
 
+#include <algorithm>
+
 #include "gear_dynamics/brake_actuator.hpp"
 #include "gear_dynamics/oleo_strut.hpp"
 #include "gear_dynamics/tire_radial.hpp"
@@ -77,6 +79,8 @@ class TireElement final : public SimTK::Force::Custom::Implementation {
 
   [[nodiscard]] TireContact calcContact(const SimTK::State& s) const;  // needs Stage::Velocity
   [[nodiscard]] double getRelaxedSlip(const SimTK::State& s) const { return matter_.getZ(s)[kappa_ix_]; }
+  /// kappa_dot [1/s]; needs Stage::Acceleration.
+  [[nodiscard]] double getRelaxedSlipRate(const SimTK::State& s) const { return matter_.getZDot(s)[kappa_ix_]; }
   void setRelaxedSlip(SimTK::State& s, double kappa) const { matter_.updZ(s)[kappa_ix_] = kappa; }
   [[nodiscard]] double getDissipatedWork(const SimTK::State& s) const { return matter_.getZ(s)[work_ix_]; }
   [[nodiscard]] const TireRadialParams& radialParams() const { return radial_; }
@@ -141,13 +145,28 @@ class WheelBrakeElement final : public SimTK::Force::Custom::Implementation {
 /// Airframe loads on the fuselage at the points the reduced model assumes (spec 10): drag along the
 /// runway and lift normal to it through the CG, chute along the runway hs above the CG, thrust along the
 /// body x axis ht above the CG. Integrates the work these loads do (for the energy balance).
+///
+/// Lift coefficient: Cy(theta) = Cy + dCy/dtheta max(theta, 0), theta the fuselage pitch (nose up
+/// positive; on the runway the angle of attack is about the pitch). dCy/dtheta is 0 for ground starts
+/// (the ground-roll lift of spec 3, as in the reduced model) and, for touchdown starts, set so that the
+/// lift at the touchdown attitude is the scenario's fraction of the weight (touchdownLiftSlope,
+/// models/ground_loads.hpp; 14 CFR 25.473). Only nose-up pitch adds lift: the slope that puts the weight
+/// on the wing at 6 deg (about 11 /rad) is the rotation from the ground-roll configuration, not a wing's
+/// lift curve, and applied to the degree or so of nose-down squat under braking it would take away the
+/// whole ground-roll lift of spec 1, which Eqs. 2-3 assume.
 class AirframeLoadsElement final : public SimTK::Force::Custom::Implementation {
  public:
   AirframeLoadsElement(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::MobilizedBody& fuselage,
-                       const AircraftParams& ac, ChuteSettings chute, bool enabled)
-      : matter_(matter), fuselage_(fuselage), ac_(ac), chute_(chute), enabled_(enabled) {}
+                       const AircraftParams& ac, ChuteSettings chute, bool enabled, double lift_slope_per_rad = 0.0)
+      : matter_(matter), fuselage_(fuselage), ac_(ac), chute_(chute), enabled_(enabled),
+        lift_slope_per_rad_(lift_slope_per_rad) {}
 
   [[nodiscard]] double getExternalWork(const SimTK::State& s) const { return matter_.getZ(s)[work_ix_]; }
+  /// Cy(theta) as above [-].
+  [[nodiscard]] double calcLiftCoefficient(double pitch_rad) const {
+    return ac_.lift_coefficient + lift_slope_per_rad_ * std::max(pitch_rad, 0.0);
+  }
+  [[nodiscard]] double getLiftSlope() const { return lift_slope_per_rad_; }
 
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector_<SimTK::Vec3>& particle_forces, SimTK::Vector& mobility_forces) const override;
@@ -167,6 +186,7 @@ class AirframeLoadsElement final : public SimTK::Force::Custom::Implementation {
   const AircraftParams& ac_;
   ChuteSettings chute_;
   bool enabled_;
+  double lift_slope_per_rad_;      // dCy/dtheta for nose-up pitch [1/rad], >= 0
   mutable SimTK::ZIndex work_ix_;  // work done by the airframe loads [J]
 };
 

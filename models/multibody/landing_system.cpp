@@ -100,20 +100,21 @@ LandingSystem::LandingSystem(const AircraftParams& ac, const Runway& runway, con
     L.strut.setDefaultQ(s_static);
 
     auto* oleo = new OleoStrutElement(matter_, L.strut, L.oleo_params);
-    SimTK::Force::Custom(forces_, oleo);  // the force subsystem owns the element
+    L.oleo_ix = SimTK::Force::Custom(forces_, oleo).getForceIndex();  // the force subsystem owns the element
     L.oleo = oleo;
     auto* tire = new TireElement(matter_, L.wheel, L.tire_params, p.relaxation_length_m, options.tire_relaxation, runway);
-    SimTK::Force::Custom(forces_, tire);
+    L.tire_ix = SimTK::Force::Custom(forces_, tire).getForceIndex();
     L.tire = tire;
     BrakeActuatorParams brake = ac.brake;
     brake.torque_gain_Nm_per_Pa *= k;  // n brakes on the lumped wheel, one command channel
     auto* wb = new WheelBrakeElement(matter_, L.wheel, *tire, brake, /*braked=*/i == int(Leg::Main),
                                      k * p.wheel_bearing_damping_Nms);
-    SimTK::Force::Custom(forces_, wb);
+    L.brake_ix = SimTK::Force::Custom(forces_, wb).getForceIndex();
     L.brake = wb;
   }
-  auto* air = new AirframeLoadsElement(matter_, fuselage_, ac_, chute, options.airframe_loads);
-  SimTK::Force::Custom(forces_, air);
+  auto* air =
+      new AirframeLoadsElement(matter_, fuselage_, ac_, chute, options.airframe_loads, options.lift_slope_per_rad);
+  airframe_ix_ = SimTK::Force::Custom(forces_, air).getForceIndex();
   airframe_ = air;
 
   fuselage_.setDefaultQ(Vec3(0.0, 0.0, hc));

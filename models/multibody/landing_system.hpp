@@ -38,6 +38,7 @@ struct LegReadout {
 struct LandingSystemOptions {
   bool airframe_loads = true;   ///< drag, lift, chute and thrust
   bool tire_relaxation = true;  ///< relaxation-length slip state (spec 2: default in the multibody model)
+  double lift_slope_per_rad = 0.0;  ///< dCy/dtheta nose-up (AirframeLoadsElement); 0: ground-roll lift [1/rad]
 };
 
 class LandingSystem {
@@ -67,6 +68,16 @@ class LandingSystem {
   [[nodiscard]] const TireElement& tire(Leg leg) const { return *legs_[int(leg)].tire; }
   [[nodiscard]] const OleoStrutElement& oleo(Leg leg) const { return *legs_[int(leg)].oleo; }
   [[nodiscard]] const WheelBrakeElement& brake(Leg leg) const { return *legs_[int(leg)].brake; }
+  [[nodiscard]] const AirframeLoadsElement& airframe() const { return *airframe_; }
+  [[nodiscard]] const SimTK::MobilizedBody::Planar& fuselage() const { return fuselage_; }
+
+  /// The force subsystem and each element's Force handle, so that a test can read one element's
+  /// contribution alone (Force::calcForceContribution).
+  [[nodiscard]] const SimTK::GeneralForceSubsystem& forces() const { return forces_; }
+  [[nodiscard]] const SimTK::Force& oleoForce(Leg leg) const { return forces_.getForce(legs_[int(leg)].oleo_ix); }
+  [[nodiscard]] const SimTK::Force& tireForce(Leg leg) const { return forces_.getForce(legs_[int(leg)].tire_ix); }
+  [[nodiscard]] const SimTK::Force& brakeForce(Leg leg) const { return forces_.getForce(legs_[int(leg)].brake_ix); }
+  [[nodiscard]] const SimTK::Force& airframeForce() const { return forces_.getForce(airframe_ix_); }
 
   /// Kinetic plus potential energy (gravity, gas springs, end stops, tire springs) [J]; Stage::Position+.
   [[nodiscard]] double calcMechanicalEnergy(const SimTK::State& s) const;
@@ -103,6 +114,7 @@ class LandingSystem {
     const OleoStrutElement* oleo = nullptr;    // owned by the force subsystem
     const TireElement* tire = nullptr;         // owned by the force subsystem
     const WheelBrakeElement* brake = nullptr;  // owned by the force subsystem
+    SimTK::ForceIndex oleo_ix, tire_ix, brake_ix;
   };
   void setWheelsRollingFree(SimTK::State& s) const;
 
@@ -113,6 +125,7 @@ class LandingSystem {
   SimTK::MobilizedBody::Planar fuselage_;
   LegModel legs_[2];
   const AirframeLoadsElement* airframe_ = nullptr;  // owned by the force subsystem
+  SimTK::ForceIndex airframe_ix_;
 };
 
 }  // namespace lgsim::mb

@@ -5,6 +5,7 @@
 #include <memory>
 #include <sstream>
 
+#include "models/ground_loads.hpp"
 #include "models/multibody/landing_system.hpp"
 #include "scenarios/scenario.hpp"
 
@@ -64,6 +65,11 @@ struct RunContext {
     t.main_load_per_wheel_N = main.tire.radial.load_N / sys.legCount();
     t.slip = main.tire.slip;
     t.brake_pressure_Pa = main.pressure_Pa;
+    // The free nose wheel (the sensors' nose_wheel ground-speed reference): its rolling rate in ground and
+    // loaded radius, the same conventions as the braked wheel's.
+    const mb::TireContact nose = sys.tire(Leg::Nose).calcContact(s);
+    t.nose_wheel_omega_radps = nose.omega_radps;
+    t.nose_wheel_radius_m = nose.loaded_radius_m;
     t.runway = &sc.runway;
     return t;
   }
@@ -205,7 +211,13 @@ class OutputReporter final : public SimTK::PeriodicEventReporter {
 
 RunRecord MultibodyModel::run(const Scenario& sc, AntiSkidBrakeSystem& brakes) const {
   const MultibodyOptions& opt = sc.multibody;
-  LandingSystem sys(sc.aircraft, sc.runway, sc.chute, {true, opt.tire_relaxation});
+  // Touchdown starts: the lift at the touchdown attitude is the scenario's fraction of the weight (spec 10,
+  // 14 CFR 25.473); ground starts keep the ground-roll lift of spec 3.
+  const double lift_slope =
+      sc.initial.touchdown ? touchdownLiftSlope(sc.aircraft, sc.initial.speed_mps, sc.initial.pitch_deg * SimTK::Pi / 180.0,
+                                                sc.initial.lift_fraction)
+                           : 0.0;
+  LandingSystem sys(sc.aircraft, sc.runway, sc.chute, {true, opt.tire_relaxation, lift_slope});
   RunRecord rec;
   rec.extra_columns = {"strut_stroke_main_m", "strut_stroke_nose_m", "strut_force_main_gear_N",
                        "strut_force_nose_gear_N", "tire_load_main_gear_N", "tire_load_nose_gear_N",
