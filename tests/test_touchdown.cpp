@@ -1,0 +1,157 @@
+// The multibody touchdown (spec 5, 10; scenarios/touchdown_dry.yaml): a 3.05 m/s sink at 6 deg nose-up with
+// the wing carrying the weight (14 CFR 25.473, initial.lift_fraction = 1), the wheels not turning, the
+// anti-skid's touchdown protection holding the brakes until spin-up, then the oracle brakes on dry.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <numbers>
+#include <string>
+
+#include "models/ground_loads.hpp"
+#include "scenarios/runner.hpp"
+#include "scenarios/scenario.hpp"
+
+namespace lgsim {
+namespace {
+
+std::string path(const std::string& n) { return std::string(LGSIM_SOURCE_DIR) + "/scenarios/" + n + ".yaml"; }
+
+struct Touchdown {
+  Scenario sc = loadScenarioFile(path("touchdown_dry"));
+  RunResult r = runScenario(sc);
+
+  [[nodiscard]] std::size_t column(const std::string& name) const {
+    const auto& cols = r.record.extra_columns;
+    return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin());
+  }
+  /// First controller sample with the main tire loaded [s].
+  [[nodiscard]] double mainContactTime() const {
+    for (const ControlSample& c : r.record.control)
+      if (c.Fz_main_N > 0.0) return c.t_s;
+    return -1.0;
+  }
+  [[nodiscard]] double noseContactTime() const {
+    for (const ControlSample& c : r.record.control)
+      if (c.Fz_nose_N > 0.0) return c.t_s;
+    return -1.0;
+  }
+};
+
+const Touchdown& touchdown() {
+  static const Touchdown t;  // one run shared by the tests below
+  return t;
+}
+
+TEST(Touchdown, MainWheelsSpinUpInTheTimeTheirFrictionTorqueAllows) {
+  const Touchdown& td = touchdown();
+  const AircraftParams& ac = td.sc.aircraft;
+  const double t_contact = td.mainContactTime();
+  ASSERT_GE(t_contact, 0.0);
+  // Free rolling: the same criterion that arms the brakes, omega R >= 0.9 v, i.e. slip <= 0.1.
+  double t_spun = -1.0, load_sum = 0.0, v_spun = 0.0;
+  int n = 0;
+  for (const ControlSample& c : td.r.record.control) {
+    if (c.t_s < t_contact) continue;
+    if (c.slip <= 1.0 - td.sc.anti_skid.spin_up_fraction) {
+      t_spun = c.t_s;
+      v_spun = c.v_mps;
+      break;
+    }
+    load_sum += c.Fz_main_N;
+    ++n;
+  }
+  ASSERT_GT(t_spun, t_contact);
+  const double spin_up_s = t_spun - t_contact;
+  const double mean_load_N = load_sum / n;  // per wheel, over the spin-up
+  // J omega_dot = mu Fz R - Bw omega with mu <= D and R <= R0: omega R reaches 0.9 v no sooner than
+  // 0.9 J v / (D R0^2 Fz). The tire needs a relaxation length to build its force and mu falls beyond
+  // the peak slip (0.596 locked on dry), so the spin-up takes longer, but of the same order: within 3x.
+  const double J = ac.main_leg.wheel_spin_inertia_kgm2, R0 = ac.main_leg.tire_free_radius_m, D = 0.8;
+  const double bound_s = 0.9 * J * v_spun / (D * R0 * R0 * mean_load_N);
+  EXPECT_GE(spin_up_s, bound_s);
+  EXPECT_LE(spin_up_s, 3.0 * bound_s);
+  // The brakes arm at the end of the spin-up, by the anti-skid's own test omega r >= 0.9 v with the nominal
+  // radius r = 0.35 m (the tire's loaded radius under the touchdown load is a little smaller, so arming
+  // may come a sample or two before the kinematic slip reaches 0.1).
+  EXPECT_GE(td.r.record.t_brake_s, t_contact + 0.8 * spin_up_s);
+  EXPECT_LE(td.r.record.t_brake_s, t_spun + 1e-3);
+  std::cout << "touchdown: main contact at " << t_contact << " s, spin-up " << spin_up_s << " s (bound " << bound_s
+            << " s, mean load " << mean_load_N << " N per wheel), brakes armed at " << td.r.record.t_brake_s
+            << " s, spin-up drag peak " << td.r.record.extra_summary.at("spin_up_drag_peak_N").get<double>()
+            << " N (lumped)\n";
+}
+
+TEST(Touchdown, BrakesStayOffUntilSpinUpAndCauseNoDeepSkid) {
+  const Touchdown& td = touchdown();
+  EXPECT_GT(td.r.record.t_brake_s, td.mainContactTime());
+  for (const OutputRow& row : td.r.record.rows) {
+    if (row.t_s >= td.r.record.t_brake_s) break;
+    EXPECT_EQ(row.brake_pressure_Pa, 0.0) << "t = " << row.t_s;
+    EXPECT_EQ(row.command_pressure_Pa, 0.0) << "t = " << row.t_s;
+  }
+  EXPECT_EQ(td.r.metrics.deep_skid_count, 0);
+  EXPECT_FALSE(td.r.metrics.wheel_locked);
+  EXPECT_TRUE(td.r.metrics.stopped);
+}
+
+TEST(Touchdown, NoStrutBottomsOutAtTheLimitSinkRate) {
+  const Touchdown& td = touchdown();
+  const AircraftParams& ac = td.sc.aircraft;
+  const auto& peaks = td.r.record.extra_summary.at("strut_stroke_peak_m");
+  EXPECT_LT(peaks.at("main").get<double>(), ac.main_leg.stroke_max_m);
+  EXPECT_LT(peaks.at("nose").get<double>(), ac.nose_leg.stroke_max_m);
+  std::cout << "peak strokes: main " << peaks.at("main").get<double>() << " m, nose " << peaks.at("nose").get<double>()
+            << " m; peak main load " << td.r.metrics.main_load_peak_N << " N per wheel\n";
+}
+
+// After derotation the nose carries the braking load transfer of Eqs. 2-3 (spec 3). The multibody
+// fuselage brakes nose down (about 2.3 deg) and rides at hc' ~ 1.64 m, which moves the contacts hc' theta
+// forward relative to the CG (test_multibody_vs_reduced.cpp explains the same shift): Eqs. 2-3 are taken
+// with that measured geometry, a + hc' theta, b - hc' theta, hc', at each output row's speed and main-tire
+// friction, and averaged over 4 s from 1.5 s after the nose touches (the pitch-heave modes ring at
+// 0.6-1.5 Hz, so 4 s spans several of their periods).
+TEST(Touchdown, NoseLoadAfterDerotationIsTheBrakingLoadTransferOfEqs2And3) {
+  const Touchdown& td = touchdown();
+  const double t_nose = td.noseContactTime();
+  ASSERT_GE(t_nose, 0.0);
+  const double t0 = t_nose + 1.5, t1 = t0 + 4.0;
+  const std::size_t i_pitch = td.column("pitch_deg"), i_height = td.column("cg_height_m");
+  double pitch_sum = 0.0, height_sum = 0.0;
+  int n = 0;
+  for (const OutputRow& row : td.r.record.rows) {
+    if (row.t_s < t0 || row.t_s >= t1) continue;
+    pitch_sum += row.extra[i_pitch];
+    height_sum += row.extra[i_height];
+    ++n;
+  }
+  ASSERT_GT(n, 300);
+  const double theta = -pitch_sum / n * std::numbers::pi / 180.0;  // nose down positive [rad]
+  const double hc = height_sum / n;
+  EXPECT_GT(theta, 0.0);
+  AircraftParams attitude = td.sc.aircraft;
+  attitude.main_gear_aft_m += hc * theta;
+  attitude.nose_gear_ahead_m -= hc * theta;
+  attitude.cg_height_m = hc;
+  double model_sum = 0.0, eqs_sum = 0.0, eqs_nominal_sum = 0.0;
+  for (const OutputRow& row : td.r.record.rows) {
+    if (row.t_s < t0 || row.t_s >= t1) continue;
+    const AirframeForces f = airframeForces(td.sc.aircraft, row.v_mps, td.sc.chute.outAt(row.t_s));
+    model_sum += row.Fz_nose_N;
+    eqs_sum += quasiStaticGearLoads(attitude, f, row.mu).nose_N;
+    eqs_nominal_sum += quasiStaticGearLoads(td.sc.aircraft, f, row.mu).nose_N;
+  }
+  EXPECT_NEAR(model_sum / eqs_sum, 1.0, 0.05);
+  std::cout << "nose load " << t0 << "-" << t1 << " s: model / Eqs. 2-3 at the braking attitude " << model_sum / eqs_sum
+            << ", at the nominal geometry " << model_sum / eqs_nominal_sum << " (theta " << theta << " rad, hc' " << hc
+            << " m)\n";
+  // The nose-down attitude moves load onto the nose: the nominal geometry's nose load is the smaller.
+  EXPECT_LT(eqs_nominal_sum, eqs_sum);
+  // The braking load transfer itself: well above the static nose load W a / (a + b) less the lift share.
+  const AircraftParams& ac = td.sc.aircraft;
+  EXPECT_GT(model_sum / n, 1.5 * ac.weight_N() * ac.staticNoseShare());
+}
+
+}  // namespace
+}  // namespace lgsim
