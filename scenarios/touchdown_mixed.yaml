@@ -10,7 +10,7 @@ model: multibody
 # lift_fraction: the lift at the touchdown speed and pitch as a fraction of the weight (14 CFR 25.473 assesses
 # the limit sink rate with lift not exceeding weight); the multibody airframe element derives its nose-up lift
 # slope from it, Cy(theta) = Cy + dCy/dtheta max(theta, 0) (about 11 /rad here), so that the ground-roll Cy
-# is back once the nose is down. With the ground-roll lift alone (lift_fraction 0.178) the main strut bottoms.
+# is back once the nose is down. With about the ground-roll lift alone (lift_fraction 0.1781) the main strut bottoms.
 initial: {speed_mps: 72, start: touchdown, sink_rate_mps: 3.05, pitch_deg: 6, height_m: 0.05, lift_fraction: 1.0}
 runway:
   segments:
