@@ -6,3 +6,4 @@ function(lgsim_bench name)
 endfunction()
 
 lgsim_bench(bench_reduced_model)
+lgsim_bench(bench_multibody)

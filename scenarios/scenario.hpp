@@ -38,7 +38,8 @@ struct ReducedModelOptions {
 
 /// The multibody model's options (scenario section `multibody:`).
 struct MultibodyOptions {
-  /// Simbody integrator: rk_merson | rk3 | rk_feldberg | semi_explicit_euler2 | verlet | cpodes.
+  /// Simbody integrator: rk_merson | rk2 | rk3 | rk_feldberg | semi_explicit_euler2 | verlet | cpodes
+  /// | explicit_euler.
   std::string integrator = "rk3";
   double accuracy = 1e-4;        ///< integrator accuracy setting (relative) [-]
   bool tire_relaxation = true;   ///< relaxation-length tire (spec 2: default in the multibody model)

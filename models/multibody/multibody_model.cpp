@@ -20,6 +20,8 @@ const double kRadToDeg = 180.0 / SimTK::Pi;
 
 std::unique_ptr<SimTK::Integrator> makeIntegrator(const std::string& name, const SimTK::MultibodySystem& system) {
   if (name == "rk_merson") return std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system);
+  if (name == "rk2") return std::make_unique<SimTK::RungeKutta2Integrator>(system);
+  if (name == "explicit_euler") return std::make_unique<SimTK::ExplicitEulerIntegrator>(system);
   if (name == "rk3") return std::make_unique<SimTK::RungeKutta3Integrator>(system);
   if (name == "rk_feldberg") return std::make_unique<SimTK::RungeKuttaFeldbergIntegrator>(system);
   if (name == "semi_explicit_euler2") return std::make_unique<SimTK::SemiExplicitEuler2Integrator>(system);
@@ -248,6 +250,7 @@ RunRecord MultibodyModel::run(const Scenario& sc, AntiSkidBrakeSystem& brakes) c
     throw SimulationError(m.str());
   }
   rec.steps = integ->getNumStepsTaken();
+  rec.extra_summary["eom_evaluations"] = sys.system().getNumRealizationsOfThisStage(SimTK::Stage::Acceleration);
   const State& sf = integ->getState();
   if (ctx.ended) {
     rec.end_reason = EndReason::EndSpeed;

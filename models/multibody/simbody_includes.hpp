@@ -31,6 +31,8 @@ bool operator==(const Index& a, const Index& b) {
 }  // namespace SimTK
 
 #include <simmath/CPodesIntegrator.h>
+#include <simmath/ExplicitEulerIntegrator.h>
+#include <simmath/RungeKutta2Integrator.h>
 #include <simmath/RungeKutta3Integrator.h>
 #include <simmath/RungeKuttaFeldbergIntegrator.h>
 #include <simmath/RungeKuttaMersonIntegrator.h>
