@@ -236,6 +236,7 @@ RunRecord MultibodyModel::run(const Scenario& sc, AntiSkidBrakeSystem& brakes) c
 
   std::unique_ptr<SimTK::Integrator> integ = makeIntegrator(opt.integrator, sys.system());
   integ->setAccuracy(opt.accuracy);
+  if (opt.fixed_step_s > 0.0) integ->setFixedStepSize(opt.fixed_step_s);
   rec.integrator = "simbody-" + opt.integrator;
   SimTK::TimeStepper ts(sys.system(), *integ);
   ts.setReportAllSignificantStates(false);
