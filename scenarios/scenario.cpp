@@ -181,7 +181,7 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   YamlMap mb = top.map("multibody", true);
   sc.multibody.integrator = mb.choice("integrator", sc.multibody.integrator,
                                       {"rk_merson", "rk2", "rk3", "rk_feldberg", "semi_explicit_euler2", "verlet", "cpodes",
-                                       "explicit_euler"});
+                                       "explicit_euler", "semi_explicit_euler"});
   sc.multibody.accuracy = mb.number("accuracy", sc.multibody.accuracy, 1e-10, 1e-1);
   sc.multibody.fixed_step_s = mb.number("fixed_step_s", sc.multibody.fixed_step_s, 0.0, 0.1);
   sc.multibody.tire_relaxation = mb.boolean("tire_relaxation", sc.multibody.tire_relaxation);

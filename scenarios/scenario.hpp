@@ -39,7 +39,7 @@ struct ReducedModelOptions {
 /// The multibody model's options (scenario section `multibody:`).
 struct MultibodyOptions {
   /// Simbody integrator: rk_merson | rk2 | rk3 | rk_feldberg | semi_explicit_euler2 | verlet | cpodes
-  /// | explicit_euler.
+  /// | explicit_euler | semi_explicit_euler (fixed step).
   std::string integrator = "rk3";
   double accuracy = 1e-4;        ///< integrator accuracy setting (relative) [-]
   double fixed_step_s = 0.0;     ///< > 0: fixed integrator step (no step-size control) [s]; 0: adaptive

@@ -18,13 +18,19 @@ namespace {
 
 const double kRadToDeg = 180.0 / SimTK::Pi;
 
-std::unique_ptr<SimTK::Integrator> makeIntegrator(const std::string& name, const SimTK::MultibodySystem& system) {
+std::unique_ptr<SimTK::Integrator> makeIntegrator(const std::string& name, const SimTK::MultibodySystem& system,
+                                                  double fixed_step_s, double controller_period_s) {
   if (name == "rk_merson") return std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system);
   if (name == "rk2") return std::make_unique<SimTK::RungeKutta2Integrator>(system);
   if (name == "explicit_euler") return std::make_unique<SimTK::ExplicitEulerIntegrator>(system);
   if (name == "rk3") return std::make_unique<SimTK::RungeKutta3Integrator>(system);
   if (name == "rk_feldberg") return std::make_unique<SimTK::RungeKuttaFeldbergIntegrator>(system);
   if (name == "semi_explicit_euler2") return std::make_unique<SimTK::SemiExplicitEuler2Integrator>(system);
+  if (name == "semi_explicit_euler") {
+    // No error control: a fixed step (multibody.fixed_step_s, default the controller period).
+    const double h = fixed_step_s > 0.0 ? fixed_step_s : controller_period_s;
+    return std::make_unique<SimTK::SemiExplicitEulerIntegrator>(system, h);
+  }
   if (name == "verlet") return std::make_unique<SimTK::VerletIntegrator>(system);
   if (name == "cpodes") return std::make_unique<SimTK::CPodesIntegrator>(system);
   throw SimulationError("unknown multibody integrator '" + name + "'");
@@ -234,7 +240,7 @@ RunRecord MultibodyModel::run(const Scenario& sc, AntiSkidBrakeSystem& brakes) c
   ctx.tick(s, terminate);  // the first sample at t = 0 (brakes applied, or touchdown protection armed)
   ctx.report(s);
 
-  std::unique_ptr<SimTK::Integrator> integ = makeIntegrator(opt.integrator, sys.system());
+  std::unique_ptr<SimTK::Integrator> integ = makeIntegrator(opt.integrator, sys.system(), opt.fixed_step_s, h);
   integ->setAccuracy(opt.accuracy);
   if (opt.fixed_step_s > 0.0) integ->setFixedStepSize(opt.fixed_step_s);
   rec.integrator = "simbody-" + opt.integrator;

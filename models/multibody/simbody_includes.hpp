@@ -37,6 +37,7 @@ bool operator==(const Index& a, const Index& b) {
 #include <simmath/RungeKuttaFeldbergIntegrator.h>
 #include <simmath/RungeKuttaMersonIntegrator.h>
 #include <simmath/SemiExplicitEuler2Integrator.h>
+#include <simmath/SemiExplicitEulerIntegrator.h>
 #include <simmath/TimeStepper.h>
 #include <simmath/VerletIntegrator.h>
 #include <simbody/internal/Body.h>
