@@ -31,10 +31,13 @@ bool operator==(const Index& a, const Index& b) {
 }  // namespace SimTK
 
 #include <simmath/CPodesIntegrator.h>
+#include <simmath/ExplicitEulerIntegrator.h>
+#include <simmath/RungeKutta2Integrator.h>
 #include <simmath/RungeKutta3Integrator.h>
 #include <simmath/RungeKuttaFeldbergIntegrator.h>
 #include <simmath/RungeKuttaMersonIntegrator.h>
 #include <simmath/SemiExplicitEuler2Integrator.h>
+#include <simmath/SemiExplicitEulerIntegrator.h>
 #include <simmath/TimeStepper.h>
 #include <simmath/VerletIntegrator.h>
 #include <simbody/internal/Body.h>
