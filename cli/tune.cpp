@@ -47,6 +47,9 @@ CLI::App* addTuneCommand(CLI::App& app, TuneOptions& o) {
       ->check(CLI::IsMember({"printed", "canonical"}));
   c->add_option("--skid-penalty", o.skid_penalty, "fitness added per deep skid")->check(CLI::NonNegativeNumber);
   c->add_option("--lock-penalty", o.lock_penalty, "fitness added for a wheel lock")->check(CLI::NonNegativeNumber);
+  c->add_option("--recovery-penalty", o.recovery_penalty,
+                "fitness added per second of recovery after a high-to-low switch beyond 0.3 s")
+      ->check(CLI::NonNegativeNumber);
   c->add_option("--base-gains", o.base_gains, "gains file whose other ADRC parameters are kept");
   c->add_option("--out", o.out_dir, "output folder")->required();
   c->add_flag("--compare-algorithms", o.compare_algorithms, "run both algorithms over --seeds seeds (Figure 8)");
@@ -107,6 +110,7 @@ int runTuneCommand(const TuneOptions& o) {
   ts.combine = o.combine == "sum" ? TuningCombine::Sum : TuningCombine::Worst;
   ts.deep_skid_penalty = o.skid_penalty;
   ts.lock_penalty = o.lock_penalty;
+  ts.recovery_penalty_per_s = o.recovery_penalty;
   ts.log_scale = o.bounds == "wide";
   const TuningObjective objective(scenarios, base, ts);
   const PsoBounds bounds = adrcTuningBounds(o.bounds);
@@ -172,6 +176,7 @@ int runTuneCommand(const TuneOptions& o) {
       << " --seed " << o.seed << " --fitness " << o.fitness << " --combine " << o.combine << " --bounds " << o.bounds
       << " --compensation " << compensation << " --skid-penalty " << o.skid_penalty << " --lock-penalty "
       << o.lock_penalty;
+  if (o.recovery_penalty > 0.0) how << " --recovery-penalty " << o.recovery_penalty;
   if (!o.model.empty()) how << " --model " << o.model;
   for (const auto& kv : o.overrides) how << " --set " << kv;
   if (o.both_tire_laws) how << " --both-tire-laws";

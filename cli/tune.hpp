@@ -25,6 +25,7 @@ struct TuneOptions {
   std::string compensation;  // empty: printed for table3 bounds, canonical for wide
   double skid_penalty = 0.0;
   double lock_penalty = 0.0;
+  double recovery_penalty = 0.0;
   std::string base_gains;
   std::string out_dir;
   bool compare_algorithms = false;

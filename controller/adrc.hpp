@@ -30,8 +30,8 @@ using AdrcEsoFeed = EsoFeed;  // spec 10: (a) saturated command rate, (b) valve-
 
 /// ADRC parameters. Defaults: spec 10 (h0 = h, r0, delta, alpha1, alpha2, b0 scheduled, ESO fed by the valve
 /// copy). Gains (canonical form): the improved PSO on paper_mixed_runway, ice_to_dry and wet, each with
-/// instantaneous slip and with the relaxation-length tire, down to 4 m/s, IAE with deep-skid and lock
-/// penalties, log10 search over several decades (the command heads controller/gains/adrc_default.yaml).
+/// instantaneous slip and with the relaxation-length tire, down to 4 m/s, IAE with deep-skid, lock and
+/// switch-recovery penalties, log10 search over several decades (the command heads controller/gains/adrc_default.yaml).
 /// Tuning with one tire law only gave gains that go unstable below about 12 m/s with the other (the
 /// relaxation length adds a lag sigma/v that grows as the aircraft slows), so both are in the tuning set.
 struct AdrcParams {
@@ -45,12 +45,12 @@ struct AdrcParams {
   // ESO (Eq. 18).
   // The five tuned gains are those of controller/gains/adrc_default.yaml, found by the PSO tuning run whose
   // command heads that file (README "Tuning"); tests/test_tuning.cpp checks that the two agree.
-  double beta01 = 600.4995525;   ///< beta01 [1/s], > 0
-  double beta02 = 60127.7183;   ///< beta02 [1/s^2], > 0
-  double beta03 = 282323.969;   ///< beta03 [1/s^3], > 0
+  double beta01 = 402.4483835;   ///< beta01 [1/s], > 0
+  double beta02 = 49924.9915;   ///< beta02 [1/s^2], > 0
+  double beta03 = 320734.8638;   ///< beta03 [1/s^3], > 0
   // NLSEF (Eq. 19); units depend on `compensation`.
-  double k1 = 468.314552;       ///< k1: gain on fal(e1) [1/s^2 canonical | N m/s printed], > 0
-  double k2 = 46.49729792;       ///< k2: gain on fal(e2) [1/s canonical | N m printed], >= 0
+  double k1 = 1470.44033;       ///< k1: gain on fal(e1) [1/s^2 canonical | N m/s printed], > 0
+  double k2 = 33.03300291;       ///< k2: gain on fal(e2) [1/s canonical | N m printed], >= 0
   // Input gain and compensation (Eq. 20).
   AdrcB0Mode b0_mode = AdrcB0Mode::Scheduled;
   double b0_speed_mps = 40.0;    ///< v_b0: speed at which a constant b0 = r/(Jw v_b0) is taken [m/s], > 0

@@ -141,6 +141,7 @@ RunRecord ReducedModel::run(const Scenario& sc, AntiSkidBrakeSystem& brakes) con
       valve.issue(t, held_command);
       ControlSample cs{t, s.x_m, s.v_mps, e.slip, e.Fz_main_N, e.Fz_nose_N,
                        brakes.armed() && s.v_mps > sc.anti_skid.off_speed_mps};
+      cs.wheel_x_m = s.x_m;
       rec.control.push_back(cs);
       ++tick;
     }

@@ -35,6 +35,7 @@ struct ControlSample {
   double Fz_main_N = 0.0;  ///< per braked wheel
   double Fz_nose_N = 0.0;
   bool braking = false;    ///< armed (after touchdown protection) and v > v_off
+  double wheel_x_m = 0.0;  ///< runway distance of the braked wheel's contact (where the runway is looked up)
 };
 
 enum class EndReason { EndSpeed, TimeLimit };

@@ -8,6 +8,39 @@
 
 namespace lgsim {
 
+std::vector<double> switchRecoveryTimes(const Scenario& sc, const RunRecord& rec) {
+  std::vector<double> out;
+  const auto& c = rec.control;
+  auto inBand = [](double slip) { return slip >= kSlipBandLow && slip <= kSlipBandHigh; };
+  for (std::size_t i = 1; i < c.size(); ++i) {
+    if (!c[i].braking) continue;
+    const PacejkaCoefficients& before = sc.runway.segmentAt(c[i - 1].wheel_x_m, c[i - 1].t_s).tire;
+    const PacejkaCoefficients& after = sc.runway.segmentAt(c[i].wheel_x_m, c[i].t_s).tire;
+    if (!(after.peakMu() < before.peakMu())) continue;
+    const double t_switch = c[i].t_s;
+    // The start of the first stretch in band, lasting kSettleTime_s, after the slip has left the band.
+    bool left = false;
+    double settled_from = -1.0;
+    double recovery = -1.0;
+    for (std::size_t j = i; j < c.size() && c[j].braking; ++j) {
+      if (!inBand(c[j].slip)) {
+        left = true;
+        settled_from = -1.0;
+        continue;
+      }
+      if (settled_from < 0.0) settled_from = c[j].t_s;
+      if (c[j].t_s - settled_from >= kSettleTime_s - 1e-9) {
+        recovery = left ? settled_from - t_switch : 0.0;
+        break;
+      }
+    }
+    // Never settled before braking ended: the whole remaining braking time.
+    if (recovery < 0.0) recovery = (left ? rec.t_end_s - t_switch : 0.0);
+    out.push_back(recovery);
+  }
+  return out;
+}
+
 RunMetrics computeMetrics(const Scenario& sc, const RunRecord& rec) {
   RunMetrics m;
   m.stopped = rec.end_reason == EndReason::EndSpeed;
@@ -75,6 +108,8 @@ RunMetrics computeMetrics(const Scenario& sc, const RunRecord& rec) {
   m.ideal_stop_distance_m = limit.stop_distance_m;
   m.ideal_stop_time_s = limit.stop_time_s;
   if (m.stopped && m.stop_distance_m > 0.0) m.braking_efficiency = limit.stop_distance_m / m.stop_distance_m;
+  const std::vector<double> recoveries = switchRecoveryTimes(sc, rec);
+  if (!recoveries.empty()) m.switch_recovery_max_s = *std::max_element(recoveries.begin(), recoveries.end());
   return m;
 }
 

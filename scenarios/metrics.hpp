@@ -2,6 +2,7 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include "models/run_record.hpp"
 
@@ -39,7 +40,17 @@ struct RunMetrics {
   double main_load_mean_N = 0.0;
   double nose_load_transfer = 0.0;      ///< peak Fzf / static Fzf
   double braking_time_s = 0.0;
+  /// Recovery after a high-to-low friction switch: from the switch until the slip has stayed in
+  /// [0.08, 0.12] for kSettleTime_s (0 if it never left); the largest over the run's switches. Empty when
+  /// the run has no such switch while braking.
+  std::optional<double> switch_recovery_max_s;
 };
+
+/// How long the slip must stay in the band to count as recovered after a switch [s].
+inline constexpr double kSettleTime_s = 0.100;
+
+/// Recovery times after each high-to-low friction switch met while braking (see RunMetrics).
+[[nodiscard]] std::vector<double> switchRecoveryTimes(const Scenario& scenario, const RunRecord& record);
 
 /// Computes every metric; the physical limit is integrated from the speed at brake application.
 [[nodiscard]] RunMetrics computeMetrics(const Scenario& scenario, const RunRecord& record);

@@ -31,6 +31,8 @@ nlohmann::json makeSummary(const Scenario& sc, const RunRecord& rec, const RunMe
   j["itae"] = m.itae;
   j["iae"] = m.iae;
   j["braking_time_s"] = m.braking_time_s;
+  j["switch_recovery_max_s"] =
+      m.switch_recovery_max_s ? nlohmann::json(*m.switch_recovery_max_s) : nlohmann::json(nullptr);
   j["nose_load_peak_N"] = m.nose_load_peak_N;
   j["nose_load_mean_N"] = m.nose_load_mean_N;
   j["main_load_peak_N"] = m.main_load_peak_N;

@@ -50,6 +50,8 @@ std::vector<TuningCaseResult> TuningObjective::evaluate(const std::vector<double
       case TuningFitness::Inefficiency: r.fitness = 1.0 - r.braking_efficiency; break;
     }
     r.fitness += settings_.deep_skid_penalty * m.deep_skid_count + (m.wheel_locked ? settings_.lock_penalty : 0.0);
+    if (m.switch_recovery_max_s)
+      r.fitness += settings_.recovery_penalty_per_s * std::max(0.0, *m.switch_recovery_max_s - settings_.recovery_target_s);
     if (!m.stopped) r.fitness += settings_.time_limit_penalty;  // ITAE up to the limit plus a fixed penalty
     out.push_back(r);
   }

@@ -21,6 +21,8 @@ struct TuningObjectiveSettings {
   double deep_skid_penalty = 0.0;    ///< added per deep skid [fitness units], >= 0
   double lock_penalty = 0.0;         ///< added when a wheel locks [fitness units], >= 0
   double time_limit_penalty = 1e6;   ///< added when the run ends at the time limit (spec 10), >= 0
+  double recovery_penalty_per_s = 0.0;  ///< added per second of switch recovery beyond the target, >= 0
+  double recovery_target_s = 0.3;       ///< switch recovery the controller should meet (issue 4) [s]
   bool log_scale = false;            ///< positions are log10 of the gains (the "wide" bounds)
 };
 

@@ -128,7 +128,7 @@ struct RunContext {
 
     rec.control.push_back(ControlSample{t, x, v, main.tire.slip, truth.main_load_per_wheel_N,
                                         sys.tire(Leg::Nose).calcContact(s).radial.load_N,
-                                        brakes.armed() && v > sc.anti_skid.off_speed_mps});
+                                        brakes.armed() && v > sc.anti_skid.off_speed_mps, truth.wheel_x_m});
     if (!was_armed && brakes.armed()) {
       rec.t_brake_s = t;
       rec.x_brake_m = x;
