@@ -20,7 +20,7 @@ ControllerContext Scenario::controllerContext() const {
   ctx.wheel_radius_m = aircraft.wheel_radius_m;
   ctx.wheel_inertia_kgm2 = aircraft.wheel_inertia_kgm2;
   ctx.wheel_bearing_damping_Nms = aircraft.wheel_bearing_damping_Nms;
-  ctx.brake = aircraft.brake;
+  ctx.brake = nominal_valve;  // controllers are designed for the nominal valve, not the plant's variation
   return ctx;
 }
 
@@ -149,6 +149,12 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   YamlMap brakes = top.map("brakes", true);
   const double pmax_MPa = sc.aircraft.brake.pressure_max_Pa * 1e-6;
   sc.pilot_pressure_Pa = brakes.number("pilot_pressure_MPa", pmax_MPa, 0.0, pmax_MPa) * 1e6;
+  // A valve that differs from the aircraft file's (the plant only; the controllers keep the nominal one).
+  sc.nominal_valve = sc.aircraft.brake;
+  sc.aircraft.brake.delay_s = brakes.number("valve_delay_s", sc.aircraft.brake.delay_s, 0.0, 0.1);
+  sc.aircraft.brake.lag_s = brakes.number("valve_lag_s", sc.aircraft.brake.lag_s, 1e-4, 0.5);
+  sc.aircraft.brake.rate_limit_Pa_s =
+      brakes.number("valve_rate_limit_MPa_per_s", sc.aircraft.brake.rate_limit_Pa_s * 1e-6, 1.0, 1e5) * 1e6;
   brakes.finish();
 
   YamlMap as = top.map("anti_skid", true);

@@ -59,6 +59,9 @@ struct Scenario {
   InitialConditions initial;
   Runway runway;
   double pilot_pressure_Pa = 10e6;  ///< the pilot's metered pressure, the ceiling [Pa]
+  /// The valve as the controller's designer knows it: the aircraft file's. `aircraft.brake` is the plant's
+  /// valve, which `brakes.valve_*` keys may make differ from it (a valve variation, spec 10).
+  BrakeActuatorParams nominal_valve;
   AntiSkidSettings anti_skid;
   SensorSettings sensors;           ///< the anti-skid's measurement model (ideal by default)
   ControllerSpec controller;

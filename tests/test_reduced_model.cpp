@@ -1,6 +1,7 @@
 // The reduced model (spec 3) against closed forms, the energy balance and the physical limit (spec 8).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "models/ground_loads.hpp"
@@ -76,6 +77,23 @@ TEST(ReducedModel, ConstantPressureRollBalancesKineticEnergyAndWork) {
   EXPECT_NEAR(work, ke_lost, 0.005 * ke_lost);
   // The tire friction does most of the work; the balance would fail without it.
   EXPECT_GT(r.metrics.stop_distance_m, 0.0);
+}
+
+TEST(ReducedModel, AValveVariationChangesThePlantNotTheControllersModel) {
+  // brakes.valve_delay_s = 7 ms: the pressure stays at zero until the command issued at t = 0 arrives,
+  // then follows the lag; the controllers keep the aircraft file's 5 ms valve as their model.
+  const Scenario sc = load("dry", {"controller.type=constant_pressure", "controller.pressure_MPa=5",
+                                   "brakes.valve_delay_s=0.007", "output.sample_time_s=0.001", "end.time_max_s=0.02"});
+  EXPECT_DOUBLE_EQ(sc.aircraft.brake.delay_s, 0.007);
+  EXPECT_DOUBLE_EQ(sc.controllerContext().brake.delay_s, 0.005);
+  const RunResult r = runScenario(sc);
+  for (const OutputRow& row : r.record.rows) {
+    if (row.t_s <= 0.007 + 1e-9) EXPECT_DOUBLE_EQ(row.brake_pressure_Pa, 0.0) << row.t_s;
+    // (Pc - P)/tau = 333 MPa/s at P = 0, below the 400 MPa/s rate limit, so the lag binds at once:
+    // P(t) = 5 (1 - exp(-(t - 7 ms)/tau)) MPa.
+    if (row.t_s > 0.007 + 1e-9)
+      EXPECT_NEAR(row.brake_pressure_Pa, 5e6 * (1.0 - std::exp(-(row.t_s - 0.007) / 0.015)), 2e3) << row.t_s;
+  }
 }
 
 TEST(ReducedModel, PilotPressureOnIceLocksTheWheelAndMissesTheEndSpeed) {
