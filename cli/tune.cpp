@@ -37,6 +37,10 @@ CLI::App* addTuneCommand(CLI::App& app, TuneOptions& o) {
   c->add_flag("--both-tire-laws", o.both_tire_laws,
               "evaluate each reduced-model scenario with instantaneous slip and with the relaxation-length tire "
               "(robustness to the tire transient, which the multibody model has)");
+  c->add_option("--valve-variant", o.valve_variants,
+                "DELAY_S:LAG_S, e.g. 0.007:0.020: each scenario also with a plant valve that differs from the "
+                "controller's model (repeatable)")
+      ->take_all();
   c->add_option("--fitness", o.fitness, "itae (Eq. 28, the paper's) | iae | inefficiency (1 - braking efficiency)")
       ->check(CLI::IsMember({"itae", "iae", "inefficiency"}));
   c->add_option("--combine", o.combine, "sum | worst over the scenarios")->check(CLI::IsMember({"sum", "worst"}));
@@ -59,6 +63,22 @@ CLI::App* addTuneCommand(CLI::App& app, TuneOptions& o) {
 
 namespace {
 
+/// "0.007:0.020" -> (delay, lag); InputError otherwise.
+std::pair<double, double> parseValveVariant(const std::string& text) {
+  const std::size_t colon = text.find(':');
+  try {
+    if (colon == std::string::npos) throw std::invalid_argument(text);
+    std::size_t used_a = 0, used_b = 0;
+    const std::string a = text.substr(0, colon), b = text.substr(colon + 1);
+    const double delay = std::stod(a, &used_a), lag = std::stod(b, &used_b);
+    if (used_a != a.size() || used_b != b.size() || !(delay >= 0.0 && delay <= 0.1) || !(lag > 0.0 && lag <= 0.5))
+      throw std::invalid_argument(text);
+    return {delay, lag};
+  } catch (const std::exception&) {
+    throw InputError("--valve-variant " + text + ": expected DELAY_S:LAG_S with delay in [0, 0.1] s and lag in (0, 0.5] s");
+  }
+}
+
 std::vector<Scenario> loadScenarios(const TuneOptions& o) {
   std::vector<std::string> files = {o.scenario};
   files.insert(files.end(), o.more_scenarios.begin(), o.more_scenarios.end());
@@ -72,6 +92,18 @@ std::vector<Scenario> loadScenarios(const TuneOptions& o) {
       other.reduced.tire_relaxation = !other.reduced.tire_relaxation;
       other.name += other.reduced.tire_relaxation ? " (relaxed tire)" : " (instantaneous slip)";
       out.push_back(std::move(other));
+    }
+  }
+  // Valve variations: the plant's valve differs, the controllers keep the nominal one as their model.
+  const std::size_t base_count = out.size();
+  for (const auto& text : o.valve_variants) {
+    const auto [delay, lag] = parseValveVariant(text);
+    for (std::size_t k = 0; k < base_count; ++k) {
+      Scenario v = out[k];
+      v.aircraft.brake.delay_s = delay;
+      v.aircraft.brake.lag_s = lag;
+      v.name += " (valve " + text + ")";
+      out.push_back(std::move(v));
     }
   }
   return out;
@@ -180,6 +212,7 @@ int runTuneCommand(const TuneOptions& o) {
   if (!o.model.empty()) how << " --model " << o.model;
   for (const auto& kv : o.overrides) how << " --set " << kv;
   if (o.both_tire_laws) how << " --both-tire-laws";
+  for (const auto& v : o.valve_variants) how << " --valve-variant " << v;
   if (!o.base_gains.empty()) how << " --base-gains " << o.base_gains;
   how << " (best fitness " << r.best_fitness << ")";
   writeFileAtomically(out / "convergence.csv", csvOfHistory(r));

@@ -18,7 +18,8 @@ struct TuneOptions {
   int threads = 0;
   std::string model;  // empty: each scenario's own
   std::vector<std::string> overrides;  // --set, applied to every scenario
-  bool both_tire_laws = false;         // each reduced-model scenario with instantaneous and relaxed slip
+  bool both_tire_laws = false;
+  std::vector<std::string> valve_variants;  // "delay_s:lag_s": each scenario also with this plant valve         // each reduced-model scenario with instantaneous and relaxed slip
   std::string fitness = "itae";
   std::string combine = "sum";
   std::string bounds = "table3";

@@ -1,5 +1,7 @@
 #include "render/plots.hpp"
 
+#include "scenarios/strict_yaml.hpp"
+
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
@@ -17,7 +19,7 @@ std::string shellQuote(const std::string& s) {
 
 void drawRunPlots(const std::filesystem::path& run_dir) {
   if (!std::filesystem::exists(run_dir / "timeseries.csv"))
-    throw std::runtime_error(run_dir.string() + ": no timeseries.csv to plot (run `lgsim run` first)");
+    throw InputError(run_dir.string() + ": no timeseries.csv to plot (run `lgsim run` first)");
   const std::string dir = std::filesystem::absolute(run_dir).string();
   if (dir.find('\'') != std::string::npos || dir.find('"') != std::string::npos)
     throw std::runtime_error("plot: the folder name must not contain quotes");

@@ -5,8 +5,8 @@
 
 namespace lgsim {
 
-/// Draws DIR/plots.png from DIR/timeseries.csv. Throws std::runtime_error when the time series is
-/// missing or gnuplot fails.
+/// Draws DIR/plots.png from DIR/timeseries.csv. Throws InputError when the time series is missing,
+/// std::runtime_error when gnuplot fails.
 void drawRunPlots(const std::filesystem::path& run_dir);
 
 }  // namespace lgsim
