@@ -27,7 +27,8 @@ CLI::App* addTuneCommand(CLI::App& app, TuneOptions& o) {
       ->check(CLI::IsMember({"improved", "standard"}));
   c->add_option("--particles", o.particles, "swarm size")->check(CLI::Range(2, 10000));
   c->add_option("--iterations", o.iterations, "iterations (swarm evaluations)")->check(CLI::Range(1, 10000));
-  c->add_option("--seed", o.seed, "random seed (the result depends on it only, not on --threads)");
+  c->add_option("--seed", o.seed, "random seed >= 0 (the result depends on it only, not on --threads)")
+      ->check(CLI::NonNegativeNumber);
   c->add_option("--threads", o.threads, "threads evaluating particles (0: all cores)")->check(CLI::Range(0, 1024));
   c->add_option("--model", o.model, "reduced | multibody (default: the scenario's)")
       ->check(CLI::IsMember({"reduced", "multibody"}));

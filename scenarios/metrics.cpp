@@ -41,28 +41,45 @@ std::vector<double> switchRecoveryTimes(const Scenario& sc, const RunRecord& rec
   return out;
 }
 
+double stopSpeed(const Scenario& sc) { return std::max(sc.end.speed_mps, sc.anti_skid.off_speed_mps); }
+
 RunMetrics computeMetrics(const Scenario& sc, const RunRecord& rec) {
   RunMetrics m;
   m.stopped = rec.end_reason == EndReason::EndSpeed;
   m.stop_time_s = rec.t_end_s - rec.t_brake_s;
   m.stop_distance_m = rec.x_end_m - rec.x_brake_m;
   m.speed_at_end_mps = rec.v_end_mps;
+  // Spec 8: the stop is at v <= v_off. A run that goes on below v_off (end.speed_mps < off_speed_mps) is
+  // measured at the v_off crossing, interpolated between the two controller samples around it.
+  const double v_stop = stopSpeed(sc);
+  if (m.stopped && v_stop > rec.v_end_mps) {
+    for (std::size_t i = 1; i < rec.control.size(); ++i) {
+      const ControlSample& a = rec.control[i - 1];
+      const ControlSample& b = rec.control[i];
+      if (b.t_s < rec.t_brake_s || b.v_mps > v_stop) continue;
+      const double f = a.v_mps > b.v_mps ? (a.v_mps - v_stop) / (a.v_mps - b.v_mps) : 1.0;
+      m.stop_time_s = a.t_s + f * (b.t_s - a.t_s) - rec.t_brake_s;
+      m.stop_distance_m = a.x_m + f * (b.x_m - a.x_m) - rec.x_brake_m;
+      break;
+    }
+  }
 
   const double h = sc.controller.sample_time_s;
   const double slip_ref = sc.controller.slip_ref;
   long braking = 0;
   long in_band = 0;
-  double skid_start = -1.0;
+  long skid_samples = 0;  // length of the current run of samples with slip > 0.3
+  // "Longer than 50 ms" counted in samples, so that rounding of the sample times cannot decide it.
+  const long min_skid_samples = std::lround(kDeepSkidMinDuration_s / h);
   double load_sum_nose = 0.0;
   double load_sum_main = 0.0;
-  auto closeSkid = [&](double t_now) {
-    if (skid_start < 0.0) return;
-    const double duration = t_now - skid_start;
-    if (duration > kDeepSkidMinDuration_s) {
+  long load_samples = 0;
+  auto closeSkid = [&]() {
+    if (skid_samples > min_skid_samples) {
       ++m.deep_skid_count;
-      m.deep_skid_longest_s = std::max(m.deep_skid_longest_s, duration);
+      m.deep_skid_longest_s = std::max(m.deep_skid_longest_s, skid_samples * h);
     }
-    skid_start = -1.0;
+    skid_samples = 0;
   };
   for (const ControlSample& c : rec.control) {
     if (c.t_s < rec.t_brake_s) continue;
@@ -70,8 +87,9 @@ RunMetrics computeMetrics(const Scenario& sc, const RunRecord& rec) {
     m.main_load_peak_N = std::max(m.main_load_peak_N, c.Fz_main_N);
     load_sum_nose += c.Fz_nose_N;
     load_sum_main += c.Fz_main_N;
+    ++load_samples;
     if (!c.braking) {
-      closeSkid(c.t_s);
+      closeSkid();
       continue;
     }
     ++braking;
@@ -82,13 +100,13 @@ RunMetrics computeMetrics(const Scenario& sc, const RunRecord& rec) {
     m.itae += (c.t_s - rec.t_brake_s) * err * h;  // Eq. 28
     m.iae += err * h;
     if (c.slip > kDeepSkidSlip) {
-      if (skid_start < 0.0) skid_start = c.t_s;
+      ++skid_samples;
     } else {
-      closeSkid(c.t_s);
+      closeSkid();
     }
   }
-  closeSkid(rec.t_end_s);
-  const auto n = static_cast<double>(std::max<std::size_t>(rec.control.size(), 1));
+  closeSkid();
+  const auto n = static_cast<double>(std::max<long>(load_samples, 1));
   m.nose_load_mean_N = load_sum_nose / n;
   m.main_load_mean_N = load_sum_main / n;
   m.braking_time_s = braking * h;

@@ -1,5 +1,6 @@
 #include "scenarios/physical_limit.hpp"
 
+#include <algorithm>
 #include <array>
 #include <boost/numeric/odeint.hpp>
 #include <stdexcept>
@@ -23,7 +24,8 @@ PhysicalLimit physicalLimit(const Scenario& sc, double v_start_mps, double x_sta
   auto stepper = odeint::make_dense_output(1e-10, 1e-10, odeint::runge_kutta_dopri5<State>());
   State y{x_start_m, v_start_mps};
   stepper.initialize(y, t_start_s, 1e-3);
-  const double v_end = sc.end.speed_mps;
+  // Down to the stop speed of spec 8 (v_off), or the end speed if that is higher (as stopSpeed()).
+  const double v_end = std::max(sc.end.speed_mps, sc.anti_skid.off_speed_mps);
   while (stepper.current_state()[1] > v_end) {
     if (stepper.current_time() > t_start_s + 3600.0)
       throw std::runtime_error("the physical limit does not reach the end speed within an hour");

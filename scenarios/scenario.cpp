@@ -117,8 +117,8 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   std::filesystem::path ap(aircraft_rel);
   if (ap.is_relative()) ap = std::filesystem::path(file).parent_path() / ap;
   sc.aircraft_file = ap.lexically_normal().string();
-  if (!std::filesystem::exists(sc.aircraft_file))
-    throw top.error("aircraft", "file '" + sc.aircraft_file + "' does not exist");
+  if (!std::filesystem::is_regular_file(sc.aircraft_file))
+    throw top.error("aircraft", "file '" + sc.aircraft_file + "' does not exist or is not a file");
   sc.aircraft = loadAircraftFile(sc.aircraft_file);
 
   sc.model = top.choice("model", "reduced", modelNames());

@@ -1,6 +1,7 @@
 #include "scenarios/strict_yaml.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -9,6 +10,18 @@ namespace lgsim {
 YamlMap::YamlMap(YAML::Node node, std::shared_ptr<const YamlSource> source, std::string path)
     : node_(std::move(node)), source_(std::move(source)), path_(std::move(path)) {
   if (node_ && !node_.IsNull() && !node_.IsMap()) throw error("", "expected a mapping of keys to values");
+  // yaml-cpp keeps both entries of a repeated key; reading would silently take the first.
+  if (node_ && node_.IsMap()) {
+    std::set<std::string> seen;
+    for (const auto& kv : node_) {
+      const std::string k = kv.first.Scalar();
+      if (!seen.insert(k).second) {
+        std::ostringstream s;
+        s << source_->file << ":" << (kv.first.Mark().line + 1) << ": key '" << keyPath(k) << "': duplicate key";
+        throw InputError(s.str());
+      }
+    }
+  }
 }
 
 std::string YamlMap::keyPath(const std::string& key) const {
@@ -42,6 +55,12 @@ std::string YamlMap::location(const std::string& key) const {
     }
   }
   if (line < 0 && node_) line = node_.Mark().line;
+  if (line < 0) {
+    // A node that an override created (no line in the file): name the override below it.
+    for (const auto& p : source_->overridden_paths) {
+      if (p.rfind(kp + ".", 0) == 0 || p.rfind(kp + "[", 0) == 0) return source_->file + " (--set " + p + ")";
+    }
+  }
   std::ostringstream s;
   s << source_->file;
   if (line >= 0) s << ":" << (line + 1);
@@ -186,6 +205,8 @@ void YamlMap::finish() const {
 }
 
 YAML::Node loadYamlFile(const std::string& file) {
+  if (std::filesystem::exists(file) && !std::filesystem::is_regular_file(file))
+    throw InputError(file + ": not a file");
   std::ifstream in(file);
   if (!in) throw InputError(file + ": cannot open file");
   YAML::Node root;

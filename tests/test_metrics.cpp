@@ -91,6 +91,49 @@ TEST(Metrics, SwitchRecoveryIsTheTimeUntilTheSlipStaysInTheBand) {
   EXPECT_NEAR(*m.switch_recovery_max_s, 0.23, 1.5e-3);
 }
 
+TEST(Metrics, ADeepSkidIsLongerThan50msCountedInSamplesWhereverItStarts) {
+  // Spec 8: "longer than 50 ms". At h = 1 ms, 50 samples above 0.3 are not a deep skid, 51 are, for any
+  // start sample (sample times k * 1e-3 do not round the same way everywhere).
+  const Scenario sc = mixed();
+  for (int start : {1000, 1234, 4567, 9999}) {
+    for (int length : {50, 51}) {
+      auto slip = [&](double t, double) {
+        const long k = std::lround(t * 1e3);
+        return (k >= start && k < start + length) ? 0.5 : 0.1;
+      };
+      const RunMetrics m = computeMetrics(sc, syntheticRecord(slip));
+      EXPECT_EQ(m.deep_skid_count, length > 50 ? 1 : 0) << "start " << start << " length " << length;
+    }
+  }
+}
+
+TEST(Metrics, StopIsMeasuredAtTheAntiSkidOffSpeedWhenTheRunGoesOnBelowIt) {
+  // v(t) = 72 - 3.2 t reaches v_off = 7 m/s at t = 65 / 3.2 = 20.3125 s; x there = 72 t - 1.6 t^2.
+  Scenario sc = mixed();
+  sc.end.speed_mps = 4.0;
+  RunRecord rec;
+  double x = 0.0;
+  for (int k = 0; k <= 21500; ++k) {
+    const double t = k * 1e-3, v = 72.0 - 3.2 * t;
+    ControlSample c;
+    c.t_s = t;
+    c.x_m = c.wheel_x_m = 72.0 * t - 1.6 * t * t;
+    c.v_mps = v;
+    c.slip = 0.1;
+    c.braking = v > 7.0;
+    rec.control.push_back(c);
+    x = c.x_m;
+  }
+  rec.end_reason = EndReason::EndSpeed;
+  rec.t_end_s = 21.5;
+  rec.x_end_m = x;
+  rec.v_end_mps = 72.0 - 3.2 * 21.5;
+  const RunMetrics m = computeMetrics(sc, rec);
+  const double t_off = 65.0 / 3.2;
+  EXPECT_NEAR(m.stop_time_s, t_off, 1e-6);
+  EXPECT_NEAR(m.stop_distance_m, 72.0 * t_off - 1.6 * t_off * t_off, 1e-3);
+}
+
 TEST(Metrics, NoSwitchNoRecovery) {
   const Scenario dry = loadScenarioFile(std::string(LGSIM_SOURCE_DIR) + "/scenarios/dry.yaml");
   const RunMetrics m = computeMetrics(dry, syntheticRecord([](double, double) { return 0.1; }));

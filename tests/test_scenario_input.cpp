@@ -152,6 +152,27 @@ TEST_F(BadInput, ImpossibleEndSpeed) {
   expectBadInput(runLgsim("run " + run(f)), "scenario.yaml:10: key 'end.speed_mps'");
 }
 
+TEST_F(BadInput, DuplicateKeyIsNamedWithTheLineOfTheSecond) {
+  const std::string f = writeScenario(base() + "name: again\n");
+  expectBadInput(runLgsim("run " + run(f)), "scenario.yaml:11: key 'name': duplicate key");
+}
+
+TEST_F(BadInput, AFolderGivenAsScenarioOrAircraft) {
+  expectBadInput(runLgsim("run " + run(dir_.string())), "not a file");
+  const std::string f = writeScenario(withLine(2, "aircraft: " + dir_.string()));
+  expectBadInput(runLgsim("run " + run(f)), "scenario.yaml:2: key 'aircraft'");
+}
+
+TEST_F(BadInput, AnItemCreatedByAnOverrideIsNamedByThatOverride) {
+  const std::string f = writeScenario(base());
+  expectBadInput(runLgsim("run " + run(f, "--set runway.segments[2].condition=wet")), "(--set runway.segments[2].condition)");
+}
+
+TEST_F(BadInput, NegativeTuningSeed) {
+  const std::string f = writeScenario(base());
+  expectBadInput(runLgsim("tune " + f + " --seed -1 --out " + (dir_ / "out").string()), "--seed");
+}
+
 TEST_F(BadInput, OverridesChangeTheRun) {
   // --set is not only checked: it changes the scenario (a wet first segment brakes less).
   const std::string f = writeScenario(base());
