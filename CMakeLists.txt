@@ -20,16 +20,16 @@ find_package(Boost 1.74 REQUIRED)
 find_package(Simbody REQUIRED)
 find_package(Threads REQUIRED)
 
-# One library holds every model, law, controller and the scenario runner; the executable and the
-# tests link it. Each folder lists its own sources in its CMakeLists.txt.
-add_library(lgsim_core STATIC)
-target_include_directories(lgsim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(lgsim_core PRIVATE -Wall -Wextra -Wpedantic)
-target_link_libraries(lgsim_core PUBLIC
-  Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json Boost::headers
-  ${Simbody_LIBRARIES} Threads::Threads)
-target_include_directories(lgsim_core SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})
-target_compile_definitions(lgsim_core PUBLIC LGSIM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# One static library per layer, linked in one direction only (docs/architecture.md):
+#   lgsim_laws (gear_dynamics/) -> lgsim_models (models/) -> lgsim_control (controller/, controller/tuning/)
+#   -> lgsim_scenarios (scenarios/) -> lgsim_render (render/) and the lgsim executable (cli/).
+# Each layer's CMakeLists.txt links only the layer below it; scripts/check_layers.sh (run by the test suite)
+# fails when a file includes a header of a higher layer.
+function(lgsim_layer target)
+  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  target_compile_definitions(${target} PUBLIC LGSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
 
 add_subdirectory(gear_dynamics)
 add_subdirectory(models)

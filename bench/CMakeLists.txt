@@ -2,7 +2,7 @@ find_package(benchmark REQUIRED)
 
 function(lgsim_bench name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE lgsim_core benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE lgsim_scenarios benchmark::benchmark)
 endfunction()
 
 lgsim_bench(bench_reduced_model)

@@ -5,8 +5,8 @@
 #include <benchmark/benchmark.h>
 
 #include "models/multibody/landing_system.hpp"
-#include "scenarios/runner.hpp"
-#include "scenarios/scenario.hpp"
+#include "scenarios/run/runner.hpp"
+#include "scenarios/io/scenario_file.hpp"
 
 namespace {
 
@@ -18,7 +18,7 @@ lgsim::Scenario load(const std::string& name, const std::vector<std::string>& ov
 /// explicit integrator costs (forces, articulated-body solve, the elements' z derivatives).
 void BM_MultibodyEquationsOfMotion(benchmark::State& state) {
   const lgsim::Scenario sc = load("paper_mixed_runway", {"model=multibody"});
-  lgsim::mb::LandingSystem sys(sc.aircraft, sc.runway, sc.chute, {true, sc.multibody.tire_relaxation});
+  lgsim::mb::LandingSystem sys(sc.setup.aircraft, sc.setup.runway, sc.setup.chute, {true, sc.setup.multibody.tire_relaxation});
   // Rolling at 50 m/s, braking at 5 MPa with the main wheel at 10 % slip.
   SimTK::State s = sys.makeTrimmedState(50.0);
   sys.system().realize(s, SimTK::Stage::Velocity);

@@ -3,8 +3,8 @@
 #include <benchmark/benchmark.h>
 
 #include "models/reduced_model.hpp"
-#include "scenarios/runner.hpp"
-#include "scenarios/scenario.hpp"
+#include "scenarios/run/runner.hpp"
+#include "scenarios/io/scenario_file.hpp"
 
 namespace {
 
@@ -20,7 +20,7 @@ void BM_ReducedModelRightHandSide(benchmark::State& state) {
   s.omega_radps = 0.9 * 50.0 / 0.35;
   s.pressure_Pa = 5e6;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(lgsim::evaluateReducedModel(sc.aircraft, sc.runway, false, true, 1.0, s, 6e6));
+    benchmark::DoNotOptimize(lgsim::evaluateReducedModel(sc.setup.aircraft, sc.setup.runway, false, true, 1.0, s, 6e6));
     s.v_mps += 1e-12;  // a new state each time
   }
 }

@@ -1,5 +1,6 @@
+# The lgsim executable: command-line parsing over the scenarios and render layers.
 add_executable(lgsim main.cpp tune.cpp compare.cpp)
-target_link_libraries(lgsim PRIVATE lgsim_core CLI11::CLI11)
-target_include_directories(lgsim PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(lgsim PRIVATE lgsim_scenarios lgsim_render CLI11::CLI11)
+target_compile_options(lgsim PRIVATE -Wall -Wextra -Wpedantic)
 # The executable lives at build/lgsim (README contract).
 set_target_properties(lgsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -6,11 +6,11 @@
 #include <iostream>
 #include <sstream>
 
-#include "controller/controller_factory.hpp"
-#include "scenarios/run_output.hpp"
-#include "scenarios/runner.hpp"
-#include "scenarios/scenario.hpp"
-#include "scenarios/strict_yaml.hpp"
+#include "controller/controller_config.hpp"
+#include "scenarios/run/run_output.hpp"
+#include "scenarios/run/runner.hpp"
+#include "scenarios/io/scenario_file.hpp"
+#include "gear_dynamics/errors.hpp"
 
 namespace lgsim::cli {
 namespace {

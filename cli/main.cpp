@@ -15,10 +15,10 @@
 #include "models/landing_model.hpp"
 #include "cli/tune.hpp"
 #include "render/plots.hpp"
-#include "scenarios/run_output.hpp"
-#include "scenarios/runner.hpp"
-#include "scenarios/scenario.hpp"
-#include "scenarios/strict_yaml.hpp"
+#include "scenarios/run/run_output.hpp"
+#include "scenarios/run/runner.hpp"
+#include "scenarios/io/scenario_file.hpp"
+#include "gear_dynamics/errors.hpp"
 
 namespace {
 

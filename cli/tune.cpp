@@ -9,13 +9,13 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "controller/adrc_gains_file.hpp"
+#include "scenarios/io/adrc_gains_file.hpp"
 #include "controller/tuning/pso.hpp"
 #include "controller/tuning/pso_comparison.hpp"
-#include "scenarios/run_output.hpp"
-#include "scenarios/scenario.hpp"
-#include "scenarios/strict_yaml.hpp"
-#include "scenarios/tuning_objective.hpp"
+#include "scenarios/run/run_output.hpp"
+#include "scenarios/io/scenario_file.hpp"
+#include "gear_dynamics/errors.hpp"
+#include "scenarios/run/tuning_objective.hpp"
 
 namespace lgsim::cli {
 
@@ -80,18 +80,29 @@ std::pair<double, double> parseValveVariant(const std::string& text) {
   }
 }
 
-std::vector<Scenario> loadScenarios(const TuneOptions& o) {
+/// The scenarios to tune on, each loaded exactly as `lgsim run SCENARIO --gains FILE` would load it: its
+/// controller section read as an ADRC (type adrc; the base gains file, if any, under the section's own keys),
+/// so that the tuned controller is the one that later runs (same sensors, sample time, anti-skid settings).
+std::vector<Scenario> loadScenarios(const TuneOptions& o, const std::string& default_compensation) {
   std::vector<std::string> files = {o.scenario};
   files.insert(files.end(), o.more_scenarios.begin(), o.more_scenarios.end());
+  std::vector<std::string> overrides = {"controller.type=adrc"};
+  if (!o.base_gains.empty()) {
+    if (!std::filesystem::is_regular_file(o.base_gains)) throw InputError(o.base_gains + ": cannot open file");
+    overrides.push_back("controller.gains_file=" + std::filesystem::absolute(o.base_gains).string());
+  }
+  // The compensation form the bounds are meant for, unless the user says otherwise (--compensation wins).
+  if (o.compensation.empty()) overrides.push_back("controller.compensation=" + default_compensation);
+  overrides.insert(overrides.end(), o.overrides.begin(), o.overrides.end());
+  if (!o.compensation.empty()) overrides.push_back("controller.compensation=" + o.compensation);
+  if (!o.model.empty()) overrides.push_back("model=" + o.model);
   std::vector<Scenario> out;
   for (const auto& f : files) {
-    std::vector<std::string> overrides = o.overrides;
-    if (!o.model.empty()) overrides.push_back("model=" + o.model);
     out.push_back(loadScenarioFile(f, overrides));
     if (o.both_tire_laws && out.back().model == "reduced") {
       Scenario other = out.back();
-      other.reduced.tire_relaxation = !other.reduced.tire_relaxation;
-      other.name += other.reduced.tire_relaxation ? " (relaxed tire)" : " (instantaneous slip)";
+      other.setup.reduced.tire_relaxation = !other.setup.reduced.tire_relaxation;
+      other.name += other.setup.reduced.tire_relaxation ? " (relaxed tire)" : " (instantaneous slip)";
       out.push_back(std::move(other));
     }
   }
@@ -101,8 +112,8 @@ std::vector<Scenario> loadScenarios(const TuneOptions& o) {
     const auto [delay, lag] = parseValveVariant(text);
     for (std::size_t k = 0; k < base_count; ++k) {
       Scenario v = out[k];
-      v.aircraft.brake.delay_s = delay;
-      v.aircraft.brake.lag_s = lag;
+      v.setup.aircraft.brake.delay_s = delay;
+      v.setup.aircraft.brake.lag_s = lag;
       v.name += " (valve " + text + ")";
       out.push_back(std::move(v));
     }
@@ -132,11 +143,8 @@ void progressLine(const PsoIterationRecord& h, int iterations) {
 }  // namespace
 
 int runTuneCommand(const TuneOptions& o) {
-  const std::vector<Scenario> scenarios = loadScenarios(o);
-  AdrcParams base;
-  if (!o.base_gains.empty()) base = loadAdrcGainsFile(o.base_gains, base);
   const std::string compensation = !o.compensation.empty() ? o.compensation : (o.bounds == "table3" ? "printed" : "canonical");
-  base.compensation = compensation == "printed" ? AdrcCompensation::Printed : AdrcCompensation::Canonical;
+  const std::vector<Scenario> scenarios = loadScenarios(o, compensation);
 
   TuningObjectiveSettings ts;
   ts.fitness = o.fitness == "itae" ? TuningFitness::Itae : o.fitness == "iae" ? TuningFitness::Iae : TuningFitness::Inefficiency;
@@ -145,7 +153,7 @@ int runTuneCommand(const TuneOptions& o) {
   ts.lock_penalty = o.lock_penalty;
   ts.recovery_penalty_per_s = o.recovery_penalty;
   ts.log_scale = o.bounds == "wide";
-  const TuningObjective objective(scenarios, base, ts);
+  const TuningObjective objective(scenarios, ts);
   const PsoBounds bounds = adrcTuningBounds(o.bounds);
 
   PsoSettings ps;

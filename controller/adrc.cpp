@@ -4,22 +4,22 @@
 #include <cmath>
 
 #include "gear_dynamics/tire_slip.hpp"
-#include "models/param_check.hpp"
+#include "gear_dynamics/param_check.hpp"
 
 namespace lgsim {
 
 void AdrcParams::validate() const {
-  requireInRange("r0", r0, 0.0, 1e9, true);
-  requireInRange("h0_s", h0_s, 0.0, 1.0, true);
-  requireInRange("delta", delta, 0.0, 1.0, true);
-  requireInRange("alpha1", alpha1, 0.0, 2.0, true);
-  requireInRange("alpha2", alpha2, 0.0, 2.0, true);
-  requireInRange("beta01", beta01, 0.0, 1e9, true);
-  requireInRange("beta02", beta02, 0.0, 1e12, true);
-  requireInRange("beta03", beta03, 0.0, 1e15, true);
-  requireInRange("k1", k1, 0.0, 1e12, true);
-  requireInRange("k2", k2, 0.0, 1e12);
-  requireInRange("b0_speed_mps", b0_speed_mps, 0.0, 1000.0, true);
+  requireInRange("r0", "", r0, 0.0, 1e9, true);
+  requireInRange("h0", "s", h0_s, 0.0, 1.0, true);
+  requireInRange("delta", "", delta, 0.0, 1.0, true);
+  requireInRange("alpha1", "", alpha1, 0.0, 2.0, true);
+  requireInRange("alpha2", "", alpha2, 0.0, 2.0, true);
+  requireInRange("beta01", "", beta01, 0.0, 1e9, true);
+  requireInRange("beta02", "", beta02, 0.0, 1e12, true);
+  requireInRange("beta03", "", beta03, 0.0, 1e15, true);
+  requireInRange("k1", "", k1, 0.0, 1e12, true);
+  requireInRange("k2", "", k2, 0.0, 1e12);
+  requireInRange("b0_speed", "mps", b0_speed_mps, 0.0, 1000.0, true);
 }
 
 AdrcParams AdrcParams::withGains(const std::array<double, 5>& g) const {

@@ -4,30 +4,29 @@
 #include <cmath>
 #include <sstream>
 
-#include "models/landing_model.hpp"
-
-#include "gear_dynamics/tire_slip.hpp"
-#include "models/param_check.hpp"
+#include "gear_dynamics/errors.hpp"
+#include "gear_dynamics/param_check.hpp"
 
 namespace lgsim {
 
 void AntiSkidSettings::validate() const {
-  requireInRange("off_speed_mps", off_speed_mps, 0.0, 1000.0);
-  requireInRange("spin_up_fraction", spin_up_fraction, 0.0, 1.0, true);
-  requireInRange("locked_wheel_slip", locked_wheel_slip, 0.0, 1.0, true);
-  requireInRange("locked_wheel_reapply_slip", locked_wheel_reapply_slip, 0.0, locked_wheel_slip, false, true);
+  requireInRange("off_speed", "mps", off_speed_mps, 0.0, 1000.0);
+  requireInRange("spin_up_fraction", "", spin_up_fraction, 0.0, 1.0, true);
+  requireInRange("locked_wheel_slip", "", locked_wheel_slip, 0.0, 1.0, true);
+  requireInRange("locked_wheel_reapply_slip", "", locked_wheel_reapply_slip, 0.0, locked_wheel_slip, false, true);
 }
 
 AntiSkidBrakeSystem::AntiSkidBrakeSystem(std::unique_ptr<Controller> controller, AntiSkidSettings settings,
                                          ControllerContext context, SensorSettings sensors)
     : controller_(std::move(controller)), settings_(settings), context_(context), sensors_(sensors) {
   settings_.validate();
+  plant_aware_ = dynamic_cast<PlantAwareController*>(controller_.get());
 }
 
 ControllerInput AntiSkidBrakeSystem::makeInput(const PlantTruth& truth, double pilot_pressure_Pa) {
   ControllerInput in;
   in.t_s = truth.t_s;
-  in.truth = truth;
+  if (plant_aware_ != nullptr) plant_aware_->observePlant(truth);
   in.pilot_pressure_Pa = pilot_pressure_Pa;
   in.sensors = sensors_.measure(truth, context_.wheel_radius_m);
   return in;

@@ -9,6 +9,7 @@
 
 #include "controller/controller.hpp"
 #include "controller/sensors.hpp"
+#include "models/brake_port.hpp"
 
 namespace lgsim {
 
@@ -21,26 +22,35 @@ struct AntiSkidSettings {
   void validate() const;
 };
 
-class AntiSkidBrakeSystem {
+/// The models' brake port (models/brake_port.hpp), implemented by the anti-skid logic around a controller.
+/// Built by assembleBrakeSystem (controller/brake_system.hpp), the one place its parts are put together.
+class AntiSkidBrakeSystem final : public BrakePort {
  public:
   AntiSkidBrakeSystem(std::unique_ptr<Controller> controller, AntiSkidSettings settings, ControllerContext context,
                       SensorSettings sensors = {});
 
+  [[nodiscard]] double samplePeriod() const override { return context_.sample_time_s; }
   /// Fresh state for a run. `wheels_rolling`: false for touchdown starts (brakes held until spin-up).
-  void reset(const PlantTruth& truth, double pilot_pressure_Pa, bool wheels_rolling);
+  void reset(const PlantTruth& truth, double pilot_pressure_Pa, bool wheels_rolling) override;
   /// One sample: the command pressure held until the next sample [Pa].
-  [[nodiscard]] double sample(const PlantTruth& truth, double pilot_pressure_Pa);
+  [[nodiscard]] double sample(const PlantTruth& truth, double pilot_pressure_Pa) override;
+  /// Armed and above the anti-skid's off speed v_off.
+  [[nodiscard]] bool isBraking(double ground_speed_mps) const override {
+    return armed_ && ground_speed_mps > settings_.off_speed_mps;
+  }
+  [[nodiscard]] bool isArmed() const override { return armed_; }
 
-  [[nodiscard]] double sampleTime() const { return context_.sample_time_s; }
   [[nodiscard]] const ControllerContext& context() const { return context_; }
   [[nodiscard]] const Controller& controller() const { return *controller_; }
-  [[nodiscard]] bool armed() const { return armed_; }
+  [[nodiscard]] const AntiSkidSettings& settings() const { return settings_; }
+  [[nodiscard]] const SensorSettings& sensorSettings() const { return sensors_.settings(); }
   [[nodiscard]] bool lockedWheelRelease() const { return locked_release_; }
 
  private:
   [[nodiscard]] ControllerInput makeInput(const PlantTruth& truth, double pilot_pressure_Pa);
 
   std::unique_ptr<Controller> controller_;
+  PlantAwareController* plant_aware_ = nullptr;  // controller_ when it reads the plant (the oracle), else null
   AntiSkidSettings settings_;
   ControllerContext context_;
   SensorModel sensors_;

@@ -3,14 +3,16 @@
 #include <algorithm>
 #include <cmath>
 
-#include "models/param_check.hpp"
+#include "gear_dynamics/param_check.hpp"
 #include "models/runway.hpp"
 
 namespace lgsim {
 
+void ConstantPressureParams::validate() const { requireInRange("pressure", "Pa", pressure_Pa, 0.0, 1e9); }
+
 void BangBangParams::validate() const {
-  requireInRange("release_slip", release_slip, 0.0, 1.0, true, true);
-  requireInRange("reapply_slip", reapply_slip, 0.0, release_slip, false, true);
+  requireInRange("release_slip", "", release_slip, 0.0, 1.0, true, true);
+  requireInRange("reapply_slip", "", reapply_slip, 0.0, release_slip, false, true);
 }
 
 BangBangController::BangBangController(BangBangParams p) : p_(p) { p_.validate(); }
@@ -22,19 +24,19 @@ double BangBangController::update(const ControllerInput& in) {
 }
 
 void OracleParams::validate() const {
-  requireInRange("loop_time_constant_s", loop_time_constant_s, 0.0, 10.0, true);
-  requireInRange("slip_margin", slip_margin, 0.0, 0.1);
+  requireInRange("loop_time_constant", "s", loop_time_constant_s, 0.0, 10.0, true);
+  requireInRange("slip_margin", "", slip_margin, 0.0, 0.1);
 }
 
 OracleController::OracleController(OracleParams p, ControllerContext ctx) : p_(p), ctx_(ctx) { p_.validate(); }
 
 void OracleController::reset(const ControllerInput& first) {
-  previous_speed_mps_ = first.truth.speed_mps;
+  previous_speed_mps_ = truth_.speed_mps;
   previous_t_s_ = first.t_s;
 }
 
 double OracleController::update(const ControllerInput& in) {
-  const PlantTruth& s = in.truth;
+  const PlantTruth& s = truth_;
   const double v = s.speed_mps;
   const double dt = in.t_s - previous_t_s_;
   const double accel = dt > 0.0 ? (v - previous_speed_mps_) / dt : 0.0;
@@ -57,8 +59,7 @@ double OracleController::update(const ControllerInput& in) {
   const double tire_torque = target_tire.mu(s.slip) * s.main_load_per_wheel_N * r;
   const double torque = tire_torque - ctx_.wheel_bearing_damping_Nms * s.wheel_omega_radps - J * omega_target_rate -
                         J * (omega_target - s.wheel_omega_radps) / p_.loop_time_constant_s;
-  if (torque <= 0.0) return 0.0;  // a full release
-  return torque / ctx_.brake.torque_gain_Nm_per_Pa + ctx_.brake.return_pressure_Pa;
+  return brakePressureForTorque(ctx_.brake, torque);  // a full release when torque <= 0
 }
 
 }  // namespace lgsim

@@ -6,6 +6,17 @@
 
 namespace lgsim {
 
+/// `none` has no parameters.
+struct PilotPressureParams {
+  void validate() const {}
+};
+
+/// `constant_pressure`: the fixed command.
+struct ConstantPressureParams {
+  double pressure_Pa = 0.0;  ///< the command [Pa], >= 0 (the brake system caps it at the pilot's pressure)
+  void validate() const;
+};
+
 /// `none`: the pilot's metered pressure, no anti-skid action.
 class PilotPressureController final : public Controller {
  public:
@@ -18,7 +29,7 @@ class PilotPressureController final : public Controller {
 /// `constant_pressure`: a fixed command (open loop), capped by the pilot's pressure.
 class ConstantPressureController final : public Controller {
  public:
-  explicit ConstantPressureController(double pressure_Pa) : pressure_Pa_(pressure_Pa) {}
+  explicit ConstantPressureController(ConstantPressureParams p) : pressure_Pa_(p.pressure_Pa) { p.validate(); }
   [[nodiscard]] std::string type() const override { return "constant_pressure"; }
   void reset(const ControllerInput&) override {}
   [[nodiscard]] double update(const ControllerInput&) override { return pressure_Pa_; }
@@ -62,16 +73,18 @@ struct OracleParams {
   void validate() const;
 };
 
-class OracleController final : public Controller {
+class OracleController final : public PlantAwareController {
  public:
   OracleController(OracleParams p, ControllerContext ctx);
   [[nodiscard]] std::string type() const override { return "oracle"; }
+  void observePlant(const PlantTruth& truth) override { truth_ = truth; }
   void reset(const ControllerInput& first) override;
   [[nodiscard]] double update(const ControllerInput& in) override;
 
  private:
   OracleParams p_;
   ControllerContext ctx_;
+  PlantTruth truth_;                 // the plant at this sample (observePlant)
   double previous_speed_mps_ = 0.0;  // for the aircraft's deceleration, by difference over one sample
   double previous_t_s_ = 0.0;
 };

@@ -8,11 +8,10 @@
 #include <string>
 
 #include "gear_dynamics/brake_actuator.hpp"
-#include "gear_dynamics/pacejka.hpp"
+#include "models/aircraft.hpp"
+#include "models/brake_port.hpp"
 
 namespace lgsim {
-
-class Runway;
 
 /// What the anti-skid's sensors report at a sample (ideal by default: the model's true values).
 struct WheelSensors {
@@ -21,26 +20,10 @@ struct WheelSensors {
   double slip = 0.0;               ///< lambda computed from the two above (spec 10 convention) [-]
 };
 
-/// The model's true state at a sample. Only the oracle and the sensor models may read it.
-struct PlantTruth {
-  double t_s = 0.0;                   ///< time [s]
-  double wheel_x_m = 0.0;             ///< runway distance of the braked wheel's contact [m]
-  double speed_mps = 0.0;             ///< hub speed along the runway [m/s]
-  double wheel_omega_radps = 0.0;     ///< [rad/s]
-  double rolling_radius_m = 0.0;      ///< R: loaded radius [m]
-  double main_load_per_wheel_N = 0.0; ///< Fz on one braked wheel [N]
-  double slip = 0.0;                  ///< the tire element's kinematic slip [-]
-  double brake_pressure_Pa = 0.0;     ///< actuator pressure [Pa]
-  double nose_wheel_omega_radps = 0.0; ///< the free (unbraked) nose wheel's spin rate [rad/s]
-  double nose_wheel_radius_m = 0.0;   ///< its rolling radius [m]
-  const Runway* runway = nullptr;     ///< the runway (for the oracle's look-ahead)
-};
-
-/// Everything a controller sees at one sample.
+/// Everything a controller sees at one sample: what its sensors measure, nothing of the plant's true state.
 struct ControllerInput {
   double t_s = 0.0;               ///< sample time t_k [s]
   WheelSensors sensors;           ///< measurements
-  PlantTruth truth;               ///< true state: the oracle only
   double pilot_pressure_Pa = 0.0; ///< the pilot's metered pressure: the ceiling [Pa]
 };
 
@@ -53,6 +36,11 @@ struct ControllerContext {
   double wheel_bearing_damping_Nms = 1.0;  ///< Bw [N m s]
   BrakeActuatorParams brake;        ///< the valve and brake (for the torque-pressure law, and valve models)
 };
+
+/// The design context of an aircraft's anti-skid: its braked main wheel (the one source of r, Jw, Bw:
+/// AircraftParams::mainWheel) and the nominal valve, at sample time h and desired slip lambda_ref.
+[[nodiscard]] ControllerContext designContext(const AircraftParams& aircraft, const BrakeActuatorParams& nominal_valve,
+                                              double sample_time_s, double slip_ref);
 
 /// A sampled anti-skid controller. Parameters are fixed at construction (a PSO particle is one
 /// parameter set); reset() gives a fresh state, so one object can run many landings.
@@ -71,6 +59,14 @@ class Controller {
   /// False for the open-loop commands (none, constant_pressure): the anti-skid system then does not apply
   /// its locked-wheel protection to them.
   [[nodiscard]] virtual bool isAntiSkid() const { return true; }
+};
+
+/// A controller that reads the plant's true state besides its sensors: only the oracle, which by design
+/// knows the runway under the wheel and the wheel's true load (spec 6). The anti-skid system hands it the
+/// truth before each reset() and update().
+class PlantAwareController : public Controller {
+ public:
+  virtual void observePlant(const PlantTruth& truth) = 0;
 };
 
 }  // namespace lgsim

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "gear_dynamics/tire_slip.hpp"
-#include "models/param_check.hpp"
+#include "gear_dynamics/param_check.hpp"
 
 namespace lgsim {
 
@@ -23,9 +23,9 @@ double linearAdrcLaw(double reference, const LinearEso& z, double wc) {
 }
 
 void LadrcParams::validate() const {
-  requireInRange("observer_bandwidth_radps", observer_bandwidth_radps, 0.0, 1e5, true);
-  requireInRange("controller_bandwidth_radps", controller_bandwidth_radps, 0.0, 1e5, true);
-  requireInRange("b0_speed_mps", b0_speed_mps, 0.0, 1000.0, true);
+  requireInRange("observer_bandwidth", "radps", observer_bandwidth_radps, 0.0, 1e5, true);
+  requireInRange("controller_bandwidth", "radps", controller_bandwidth_radps, 0.0, 1e5, true);
+  requireInRange("b0_speed", "mps", b0_speed_mps, 0.0, 1000.0, true);
 }
 
 LinearAdrcController::LinearAdrcController(LadrcParams p, ControllerContext ctx)

@@ -2,16 +2,16 @@
 
 #include <algorithm>
 
-#include "models/param_check.hpp"
+#include "gear_dynamics/param_check.hpp"
 
 namespace lgsim {
 
 void PbmParams::validate() const {
-  requireInRange("kp_Pa_per_mps", kp_Pa_per_mps, 0.0, 1e10);
-  requireInRange("kd_Pa_s_per_mps", kd_Pa_s_per_mps, 0.0, 1e10);
-  requireInRange("bias_drop_Pa_per_m", bias_drop_Pa_per_m, 0.0, 1e12);
-  requireInRange("bias_creep_Pa_s", bias_creep_Pa_s, 0.0, 1e12);
-  requireInRange("initial_bias_fraction", initial_bias_fraction, 0.0, 1.0);
+  requireInRange("kp", "Pa_per_mps", kp_Pa_per_mps, 0.0, 1e10);
+  requireInRange("kd", "Pa_s_per_mps", kd_Pa_s_per_mps, 0.0, 1e10);
+  requireInRange("bias_drop", "Pa_per_m", bias_drop_Pa_per_m, 0.0, 1e12);
+  requireInRange("bias_creep", "Pa_s", bias_creep_Pa_s, 0.0, 1e12);
+  requireInRange("initial_bias_fraction", "", initial_bias_fraction, 0.0, 1.0);
 }
 
 PbmController::PbmController(PbmParams p, ControllerContext ctx) : p_(p), ctx_(ctx) { p_.validate(); }

@@ -2,14 +2,14 @@
 
 #include <algorithm>
 
-#include "models/param_check.hpp"
+#include "gear_dynamics/param_check.hpp"
 
 namespace lgsim {
 
 void PidParams::validate() const {
-  requireInRange("kp_Pa", kp_Pa, 0.0, 1e12);
-  requireInRange("ki_Pa_per_s", ki_Pa_per_s, 0.0, 1e14);
-  requireInRange("kd_Pa_s", kd_Pa_s, 0.0, 1e12);
+  requireInRange("kp", "Pa", kp_Pa, 0.0, 1e12);
+  requireInRange("ki", "Pa_per_s", ki_Pa_per_s, 0.0, 1e14);
+  requireInRange("kd", "Pa_s", kd_Pa_s, 0.0, 1e12);
 }
 
 PidController::PidController(PidParams p, ControllerContext ctx) : p_(p), ctx_(ctx) { p_.validate(); }

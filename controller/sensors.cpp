@@ -3,15 +3,15 @@
 #include <cmath>
 
 #include "gear_dynamics/tire_slip.hpp"
-#include "models/param_check.hpp"
+#include "gear_dynamics/param_check.hpp"
 
 namespace lgsim {
 
 void SensorSettings::validate() const {
-  requireInRange("wheel_speed_quantum_radps", wheel_speed_quantum_radps, 0.0, 100.0);
-  requireInRange("wheel_speed_noise_radps", wheel_speed_noise_radps, 0.0, 100.0);
-  requireInRange("ground_speed_noise_mps", ground_speed_noise_mps, 0.0, 100.0);
-  requireInRange("latency_s", latency_s, 0.0, 1.0);
+  requireInRange("wheel_speed_quantum", "radps", wheel_speed_quantum_radps, 0.0, 100.0);
+  requireInRange("wheel_speed_noise", "radps", wheel_speed_noise_radps, 0.0, 100.0);
+  requireInRange("ground_speed_noise", "mps", ground_speed_noise_mps, 0.0, 100.0);
+  requireInRange("latency", "s", latency_s, 0.0, 1.0);
 }
 
 SensorModel::SensorModel(SensorSettings settings) : settings_(settings), rng_(settings.seed) { settings_.validate(); }

@@ -34,15 +34,6 @@ namespace lgsim {
 
 const char* toString(EsoFeed f) { return f == EsoFeed::ValveModel ? "valve_model" : "saturated_rate"; }
 
-double torqueCommandToPressure(const BrakeActuatorParams& brake, double torque_Nm) {
-  if (torque_Nm <= 0.0) return 0.0;
-  return torque_Nm / brake.torque_gain_Nm_per_Pa + brake.return_pressure_Pa;
-}
-
-double pressureToTorqueCommand(const BrakeActuatorParams& brake, double pressure_Pa) {
-  return brake.torque_gain_Nm_per_Pa * std::max(pressure_Pa - brake.return_pressure_Pa, 0.0);
-}
-
 TorqueRateOutput::TorqueRateOutput(BrakeActuatorParams brake, EsoFeed feed)
     : brake_(brake), feed_(feed), valve_copy_(brake) {}
 
@@ -55,13 +46,13 @@ void TorqueRateOutput::reset(double t_s) {
 
 double TorqueRateOutput::command(double t_s, double torque_rate_Nm_s, double pilot_pressure_Pa, double h_s) {
   t_s_ = t_s;
-  torque_ceiling_Nm_ = pressureToTorqueCommand(brake_, std::min(pilot_pressure_Pa, brake_.pressure_max_Pa));
+  torque_ceiling_Nm_ = brakeTorqueCapacity(brake_, std::min(pilot_pressure_Pa, brake_.pressure_max_Pa));
   const double next = std::clamp(torque_command_Nm_ + h_s * torque_rate_Nm_s, 0.0, torque_ceiling_Nm_);
-  return torqueCommandToPressure(brake_, next);
+  return brakePressureForTorque(brake_, next);
 }
 
 double TorqueRateOutput::applied(double applied_Pa, double h_s) {
-  const double applied_torque = std::min(pressureToTorqueCommand(brake_, applied_Pa), torque_ceiling_Nm_);
+  const double applied_torque = std::min(brakeTorqueCapacity(brake_, applied_Pa), torque_ceiling_Nm_);
   const double rate = feed_ == EsoFeed::SaturatedRate ? (applied_torque - torque_command_Nm_) / h_s  // spec 10 (a)
                                                       : valve_copy_.applyAndAdvance(t_s_, applied_Pa, h_s);  // (b)
   torque_command_Nm_ = applied_torque;

@@ -38,7 +38,7 @@ enum class EsoFeed {
 
 /// The output stage of a controller whose output is a brake-torque rate (ADRC, linear ADRC): integrates
 /// the rate to a torque command Tc saturated at [0, Kb (pilot - P0)] (so it cannot wind up), converts it
-/// to pressure (Pc = Tc/Kb + P0 for Tc > 0, else 0: spec 10), and after the brake system's overrides
+/// to pressure (brakePressureForTorque: Pc = Tc/Kb + P0 for Tc > 0, else 0, spec 10), and after the brake system's overrides
 /// takes the applied command as its state and tells the observer which torque rate acted.
 class TorqueRateOutput {
  public:
@@ -58,10 +58,5 @@ class TorqueRateOutput {
   double torque_ceiling_Nm_ = 0.0;
   double t_s_ = 0.0;
 };
-
-/// Tc/Kb + P0 for Tc > 0, else 0 (spec 10).
-[[nodiscard]] double torqueCommandToPressure(const BrakeActuatorParams& brake, double torque_Nm);
-/// The inverse on an applied command: Kb max(Pc - P0, 0).
-[[nodiscard]] double pressureToTorqueCommand(const BrakeActuatorParams& brake, double pressure_Pa);
 
 }  // namespace lgsim

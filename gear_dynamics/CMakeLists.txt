@@ -1,5 +1,11 @@
-target_sources(lgsim_core PRIVATE
+# Layer 1, the laws: pure functions and parameter structs (Pacejka, tire, strut, brake, wheel), the error types
+# and the range check. Depends on the standard library only.
+add_library(lgsim_laws STATIC
+  param_check.cpp
   pacejka.cpp
   brake_actuator.cpp
   oleo_strut.cpp
+  tire_radial.cpp
+  wheel_brake.cpp
 )
+lgsim_layer(lgsim_laws)

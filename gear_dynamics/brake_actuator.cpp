@@ -2,26 +2,32 @@
 
 #include <algorithm>
 #include <limits>
-#include "models/param_check.hpp"
+
+#include "gear_dynamics/param_check.hpp"
 
 namespace lgsim {
 
 void BrakeActuatorParams::validate() const {
-  requireInRange("delay_s", delay_s, 0.0, 1.0);
-  requireInRange("lag_s", lag_s, 0.0, 1.0, true);
-  requireInRange("rate_limit_Pa_per_s", rate_limit_Pa_s, 0.0, 1e12, true);
-  requireInRange("pressure_max_Pa", pressure_max_Pa, 0.0, 100e6, true);
-  requireInRange("return_pressure_Pa", return_pressure_Pa, 0.0, pressure_max_Pa, false, true);
-  requireInRange("torque_gain_Nm_per_Pa", torque_gain_Nm_per_Pa, 0.0, 1.0, true);
+  requireInRange("delay", "s", delay_s, 0.0, 1.0);
+  requireInRange("lag", "s", lag_s, 0.0, 1.0, true);
+  requireInRange("rate_limit", "Pa_per_s", rate_limit_Pa_per_s, 0.0, 1e12, true);
+  requireInRange("pressure_max", "Pa", pressure_max_Pa, 0.0, 100e6, true);
+  requireInRange("return_pressure", "Pa", return_pressure_Pa, 0.0, pressure_max_Pa, false, true);
+  requireInRange("torque_gain", "Nm_per_Pa", torque_gain_Nm_per_Pa, 0.0, 1.0, true);
 }
 
 double brakePressureRate(const BrakeActuatorParams& p, double delayed_command_Pa, double pressure_Pa) {
   const double target = std::clamp(delayed_command_Pa, 0.0, p.pressure_max_Pa);
-  return std::clamp((target - pressure_Pa) / p.lag_s, -p.rate_limit_Pa_s, p.rate_limit_Pa_s);
+  return std::clamp((target - pressure_Pa) / p.lag_s, -p.rate_limit_Pa_per_s, p.rate_limit_Pa_per_s);
 }
 
 double brakeTorqueCapacity(const BrakeActuatorParams& p, double pressure_Pa) {
   return p.torque_gain_Nm_per_Pa * std::max(pressure_Pa - p.return_pressure_Pa, 0.0);
+}
+
+double brakePressureForTorque(const BrakeActuatorParams& p, double torque_Nm) {
+  if (torque_Nm <= 0.0) return 0.0;
+  return torque_Nm / p.torque_gain_Nm_per_Pa + p.return_pressure_Pa;
 }
 
 CommandDelayLine::CommandDelayLine(double delay_s, double initial_command_Pa)

@@ -12,7 +12,7 @@ namespace lgsim {
 struct BrakeActuatorParams {
   double delay_s = 0.005;          ///< transport delay of the command [s], >= 0
   double lag_s = 0.015;            ///< tau: first-order lag time constant [s], > 0
-  double rate_limit_Pa_s = 400e6;  ///< |P_dot| max [Pa/s], > 0
+  double rate_limit_Pa_per_s = 400e6;  ///< |P_dot| max [Pa/s], > 0
   double pressure_max_Pa = 10e6;   ///< Pmax: supply pressure, the clamp [Pa], > 0
   double return_pressure_Pa = 0.3e6;  ///< P0: return-spring pressure [Pa], in [0, Pmax)
   double torque_gain_Nm_per_Pa = 2000.0 / 1e6;  ///< Kb: torque per pressure above P0 [N m/Pa], > 0
@@ -31,6 +31,9 @@ struct BrakeActuatorParams {
 /// Torque capacity of the brake at pressure P: Kb max(P - P0, 0) [N m] (spec 4). How much of it acts
 /// on a wheel depends on the wheel's motion: see brakeTorqueOnWheel.
 [[nodiscard]] double brakeTorqueCapacity(const BrakeActuatorParams& p, double pressure_Pa);
+
+/// The pressure to command for a brake torque Tc: Tc / Kb + P0 for Tc > 0, else 0, a full release (spec 10).
+[[nodiscard]] double brakePressureForTorque(const BrakeActuatorParams& p, double torque_Nm);
 
 /// The transport delay: commands issued at sample instants reach the valve `delay` later.
 /// Zero-order hold between instants. Keeps only the history it still needs.

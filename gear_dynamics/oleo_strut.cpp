@@ -2,8 +2,38 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+
+#include "gear_dynamics/param_check.hpp"
 
 namespace lgsim {
+
+void OleoStrutParams::validate() const {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  requireInRange("gas_preload", "Pa", gas_preload_Pa, 0.0, 1e9, true);
+  requireInRange("piston_area", "m2", piston_area_m2, 0.0, 10.0, true);
+  requireInRange("polytropic_exponent", "", polytropic_exponent, 1.0, 1.4);
+  requireInRange("orifice_compression", "N_per_mps2", orifice_compression_N_per_mps2, 0.0, kInf);
+  requireInRange("orifice_rebound", "N_per_mps2", orifice_rebound_N_per_mps2, 0.0, kInf);
+  requireInRange("linear_damping", "Nspm", linear_damping_Nspm, 0.0, kInf);
+  requireInRange("stroke_max", "m", stroke_max_m, 0.0, 5.0, true);
+  // The gas must not be compressed to zero volume within the stroke.
+  requireInRange("gas_volume", "m3", gas_volume_m3, piston_area_m2 * stroke_max_m, 100.0, true);
+  requireInRange("end_stop_stiffness", "Npm", end_stop_stiffness_Npm, 0.0, kInf, true);
+  requireInRange("end_stop_damping", "Nspm", end_stop_damping_Nspm, 0.0, kInf);
+}
+
+OleoStrutParams OleoStrutParams::lumped(double legs) const {
+  OleoStrutParams o = *this;
+  o.piston_area_m2 *= legs;
+  o.gas_volume_m3 *= legs;
+  o.orifice_compression_N_per_mps2 *= legs;
+  o.orifice_rebound_N_per_mps2 *= legs;
+  o.linear_damping_Nspm *= legs;
+  o.end_stop_stiffness_Npm *= legs;
+  o.end_stop_damping_Nspm *= legs;
+  return o;
+}
 
 namespace {
 // The gas law is singular at V0 - A s = 0; strokes beyond the compression stop are resisted by the
@@ -20,7 +50,7 @@ double oleoGasForce(const OleoStrutParams& p, double stroke_m) {
 OleoStrutForce calcOleoStrutForce(const OleoStrutParams& p, double s, double s_dot) {
   OleoStrutForce f;
   f.gas_N = oleoGasForce(p, s);
-  const double c_q = s_dot >= 0.0 ? p.orifice_compression_Ns2pm2 : p.orifice_rebound_Ns2pm2;
+  const double c_q = s_dot >= 0.0 ? p.orifice_compression_N_per_mps2 : p.orifice_rebound_N_per_mps2;
   f.damping_N = c_q * s_dot * std::abs(s_dot) + p.linear_damping_Nspm * s_dot;
   f.fluid_N = std::max(f.gas_N + f.damping_N, 0.0);
   // The power the fluid dissipates: what it takes out beyond the gas spring's conservative work.

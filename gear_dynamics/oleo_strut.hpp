@@ -1,7 +1,7 @@
 // Oleo-pneumatic shock strut: the force along the strut as a function of stroke and stroke rate.
 // Reference: spec section 1 (oleo force law, gear table) and section 10 (end stops, the gear only pushes).
 // A pure law: tests call it without building a Simbody system; the Simbody element
-// (models/multibody/gear_elements.hpp) applies it along the strut's slider.
+// (models/multibody/force_elements.hpp) applies it along the strut's slider.
 #pragma once
 
 namespace lgsim {
@@ -11,13 +11,21 @@ struct OleoStrutParams {
   double gas_preload_Pa = 0.0;         ///< p0: gas pressure at full extension [Pa], > 0
   double piston_area_m2 = 0.0;         ///< A: gas piston area [m^2], > 0
   double gas_volume_m3 = 0.0;          ///< V0: gas volume at full extension [m^3], > A * stroke_max
-  double polytropic_exponent = 1.1;    ///< n_poly [-], >= 1
-  double orifice_compression_Ns2pm2 = 0.0;  ///< c_q for s_dot > 0 [N/(m/s)^2], >= 0
-  double orifice_rebound_Ns2pm2 = 0.0;      ///< c_q for s_dot < 0 [N/(m/s)^2], >= 0
+  double polytropic_exponent = 1.1;    ///< n_poly [-], in [1, 1.4] (isothermal to adiabatic)
+  double orifice_compression_N_per_mps2 = 0.0;  ///< c_q for s_dot > 0 [N/(m/s)^2], >= 0
+  double orifice_rebound_N_per_mps2 = 0.0;      ///< c_q for s_dot < 0 [N/(m/s)^2], >= 0
   double linear_damping_Nspm = 0.0;    ///< c_lin [N s/m], >= 0
   double stroke_max_m = 0.0;           ///< stroke at full compression [m], > 0
   double end_stop_stiffness_Npm = 5e7; ///< k_stop: end-stop penalty spring [N/m], > 0
   double end_stop_damping_Nspm = 5e4;  ///< c_stop: end-stop penalty damping [N s/m], >= 0
+
+  /// Throws FieldRangeError naming the field (spec 1 gear table, spec 10 end stops).
+  void validate() const;
+
+  /// The strut of `legs` identical legs in parallel (the planar model's lumped main leg): the force is
+  /// `legs` times one leg's at the same stroke, so area, gas volume (the ratio V0 / (V0 - A s) is unchanged),
+  /// damping and end-stop coefficients scale; preload pressure, exponent and stroke do not.
+  [[nodiscard]] OleoStrutParams lumped(double legs) const;
 };
 
 /// The parts of the strut force at one state [N]; positive pushes the wheel away from the fuselage.

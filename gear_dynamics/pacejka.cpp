@@ -3,15 +3,16 @@
 #include <array>
 #include <cmath>
 #include <numbers>
-#include "models/param_check.hpp"
 #include <utility>
+
+#include "gear_dynamics/param_check.hpp"
 
 namespace lgsim {
 
 void PacejkaCoefficients::validate() const {
-  requireInRange("B", B, 0.0, 1000.0, true);
-  requireInRange("C", C, 1.0, 3.0, true, true);  // C > 1: a friction peak below full lock
-  requireInRange("D", D, 0.0, 1.5, true);
+  requireInRange("B", "", B, 0.0, 1000.0, true);
+  requireInRange("C", "", C, 1.0, 3.0, true, true);  // C > 1: a friction peak below full lock
+  requireInRange("D", "", D, 0.0, 1.5, true);
 }
 
 double PacejkaCoefficients::mu(double slip) const { return D * std::sin(C * std::atan(B * slip)); }

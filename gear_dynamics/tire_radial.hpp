@@ -1,16 +1,28 @@
-// Radial (vertical) tire force: a spring-damper against the runway plane that only pushes.
-// Reference: spec section 1 (tire free radius, vertical stiffness and damping) and section 10
-// (the tire's radial force is clamped >= 0: no adhesion to the runway).
+// Tire parameters and the radial (vertical) tire force: a spring-damper against the runway plane that only pushes.
+// Reference: spec section 1 (tire free radius, vertical stiffness and damping), section 2 (relaxation length)
+// and section 10 (the tire's radial force is clamped >= 0: no adhesion to the runway).
 #pragma once
 
 #include <algorithm>
 
 namespace lgsim {
 
-struct TireRadialParams {
-  double free_radius_m = 0.0;   ///< R0: unloaded tire radius [m], > 0
-  double stiffness_Npm = 0.0;   ///< k_t: radial stiffness [N/m], > 0
-  double damping_Nspm = 0.0;    ///< c_t: radial damping [N s/m], >= 0
+/// One tire (or, lumped, several in parallel).
+struct TireParams {
+  double free_radius_m = 0.0;        ///< R0: unloaded tire radius [m], > 0
+  double stiffness_Npm = 0.0;        ///< k_t: radial stiffness [N/m], > 0
+  double damping_Nspm = 0.0;         ///< c_t: radial damping [N s/m], >= 0
+  double relaxation_length_m = 0.25; ///< sigma: longitudinal relaxation length (spec 2) [m], > 0
+
+  /// Throws FieldRangeError naming the field.
+  void validate() const;
+  /// `legs` identical tires in parallel: stiffness and damping scale, radius and relaxation length do not.
+  [[nodiscard]] TireParams lumped(double legs) const {
+    TireParams t = *this;
+    t.stiffness_Npm *= legs;
+    t.damping_Nspm *= legs;
+    return t;
+  }
 };
 
 struct TireRadialForce {
@@ -21,7 +33,7 @@ struct TireRadialForce {
 
 /// @param hub_height_m       h: hub height above the runway plane [m]
 /// @param hub_vertical_rate_mps h_dot: hub velocity normal to the runway, up positive [m/s]
-[[nodiscard]] inline TireRadialForce calcTireRadialForce(const TireRadialParams& p, double hub_height_m,
+[[nodiscard]] inline TireRadialForce calcTireRadialForce(const TireParams& p, double hub_height_m,
                                                          double hub_vertical_rate_mps) {
   TireRadialForce f;
   const double delta = p.free_radius_m - hub_height_m;
@@ -35,7 +47,7 @@ struct TireRadialForce {
 }
 
 /// 1/2 k_t delta^2 on the ground, 0 off it [J].
-[[nodiscard]] inline double tireRadialPotentialEnergy(const TireRadialParams& p, double hub_height_m) {
+[[nodiscard]] inline double tireRadialPotentialEnergy(const TireParams& p, double hub_height_m) {
   const double delta = std::max(p.free_radius_m - hub_height_m, 0.0);
   return 0.5 * p.stiffness_Npm * delta * delta;
 }

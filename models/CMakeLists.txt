@@ -1,9 +1,17 @@
-target_sources(lgsim_core PRIVATE
-  param_check.cpp
+# Layer 2, the models: aircraft parameters as plain data, runway, gear loads (Eqs. 2-3), the physical limit,
+# the landing setup and brake port, the reduced model and the multibody model (Simbody). Links the laws only.
+add_library(lgsim_models STATIC
   aircraft.cpp
   ground_loads.cpp
   runway.cpp
+  physical_limit.cpp
   reduced_model.cpp
   landing_model.cpp
+  multibody/force_elements.cpp
+  multibody/landing_system.cpp
+  multibody/multibody_model.cpp
 )
-add_subdirectory(multibody)
+lgsim_layer(lgsim_models)
+target_link_libraries(lgsim_models PUBLIC lgsim_laws Eigen3::Eigen nlohmann_json::nlohmann_json Boost::headers
+  ${Simbody_LIBRARIES})
+target_include_directories(lgsim_models SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})

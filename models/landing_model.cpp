@@ -2,9 +2,19 @@
 
 #include "models/multibody/multibody_model.hpp"
 #include "models/reduced_model.hpp"
-#include "scenarios/strict_yaml.hpp"
 
 namespace lgsim {
+
+const std::vector<std::string>& modelNames() {
+  static const std::vector<std::string> names = {"reduced", "multibody"};
+  return names;
+}
+
+const std::vector<std::string>& multibodyIntegratorNames() {
+  static const std::vector<std::string> names = {"rk_merson", "rk2", "rk3", "rk_feldberg", "semi_explicit_euler2",
+                                                 "verlet", "cpodes", "explicit_euler", "semi_explicit_euler"};
+  return names;
+}
 
 std::unique_ptr<LandingModel> makeLandingModel(const std::string& name) {
   if (name == "reduced") return std::make_unique<ReducedModel>();

@@ -3,30 +3,28 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
-#include "controller/anti_skid.hpp"
+#include "gear_dynamics/errors.hpp"
+#include "models/brake_port.hpp"
+#include "models/landing_setup.hpp"
 #include "models/run_record.hpp"
 
 namespace lgsim {
-
-struct Scenario;
-
-/// Numerical trouble during a run (NaN, integrator failure): the CLI exits with code 1.
-class SimulationError : public std::runtime_error {
- public:
-  explicit SimulationError(const std::string& m) : std::runtime_error(m) {}
-};
 
 class LandingModel {
  public:
   virtual ~LandingModel() = default;
   [[nodiscard]] virtual std::string name() const = 0;
-  /// Simulates the scenario's landing roll with the given brake system (already built, reset here).
-  /// Throws SimulationError on numerical trouble.
-  [[nodiscard]] virtual RunRecord run(const Scenario& scenario, AntiSkidBrakeSystem& brakes) const = 0;
+  /// Simulates the landing roll, braked through `brakes` (reset here). Throws SimulationError on numerical
+  /// trouble, InputError when the setup asks for something this model cannot do.
+  [[nodiscard]] virtual RunRecord run(const LandingSetup& setup, BrakePort& brakes) const = 0;
 };
 
-/// "reduced" or "multibody".
+/// The model names: "reduced", "multibody".
+[[nodiscard]] const std::vector<std::string>& modelNames();
+
+/// "reduced" or "multibody"; InputError otherwise.
 [[nodiscard]] std::unique_ptr<LandingModel> makeLandingModel(const std::string& name);
 
 }  // namespace lgsim

@@ -8,14 +8,15 @@
 #include "gear_dynamics/tire_slip.hpp"
 #include "gear_dynamics/wheel_brake.hpp"
 #include "models/ground_loads.hpp"
-#include "scenarios/scenario.hpp"
+#include "models/run_scaffold.hpp"
 
 namespace lgsim {
 
 ReducedEvaluation evaluateReducedModel(const AircraftParams& ac, const Runway& runway, bool tire_relaxation,
                                        bool chute_out, double t_s, const ReducedState& s, double delayed_command_Pa) {
   ReducedEvaluation e;
-  const double r = ac.wheel_radius_m;
+  const WheelParams& wheel = ac.mainWheel();
+  const double r = wheel.rolling_radius_m;
   const PacejkaCoefficients& tire = runway.segmentAt(s.x_m, t_s).tire;
   e.slip = kinematicSlip(s.v_mps, s.omega_radps, r);
   e.mu = tire.mu(tire_relaxation ? s.relaxed_slip : e.slip);
@@ -35,12 +36,11 @@ ReducedEvaluation evaluateReducedModel(const AircraftParams& ac, const Runway& r
   e.rate.x_m = s.v_mps;
   e.rate.v_mps = longitudinalAcceleration(ac, f, e.mu, e.Fz_main_N);  // Eq. 1
   e.rate.omega_radps =
-      wheelSpinAcceleration(s.omega_radps, drive, ac.wheel_bearing_damping_Nms, capacity, ac.wheel_inertia_kgm2);
-  const bool held = s.omega_radps <= 0.0 && e.rate.omega_radps == 0.0;
-  e.brake_torque_Nm = held ? drive - ac.wheel_bearing_damping_Nms * s.omega_radps : capacity;
+      wheelSpinAcceleration(s.omega_radps, drive, wheel.bearing_damping_Nms, capacity, wheel.spin_inertia_kgm2);
+  e.brake_torque_Nm = brakeTorqueOnWheel(s.omega_radps, drive, wheel.bearing_damping_Nms, capacity);
   e.rate.pressure_Pa = brakePressureRate(ac.brake, delayed_command_Pa, s.pressure_Pa);
   e.rate.relaxed_slip =
-      tire_relaxation ? relaxedSlipRate(s.relaxed_slip, s.v_mps, s.omega_radps, r, ac.relaxation_length_m) : 0.0;
+      tire_relaxation ? relaxedSlipRate(s.relaxed_slip, s.v_mps, s.omega_radps, r, ac.mainTire().relaxation_length_m) : 0.0;
   return e;
 }
 
@@ -60,22 +60,23 @@ bool allFinite(const StateArray& a) {
 
 }  // namespace
 
-RunRecord ReducedModel::run(const Scenario& sc, AntiSkidBrakeSystem& brakes) const {
+RunRecord ReducedModel::run(const LandingSetup& sc, BrakePort& brakes) const {
   namespace odeint = boost::numeric::odeint;
   const AircraftParams& ac = sc.aircraft;
   const bool relax = sc.reduced.tire_relaxation;
   if (sc.initial.touchdown)
-    throw SimulationError("the reduced model starts on the ground; touchdown starts need model: multibody");
+    throw InputError("the reduced model starts on the ground; touchdown starts need model: multibody");
 
   RunRecord rec;
+  RunRecorder recorder(rec);
   rec.integrator = "boost-odeint-dopri5";
 
   // On the ground, wheels rolling free, brakes off; the pilot's pressure is commanded at t = 0.
   ReducedState s;
   s.v_mps = sc.initial.speed_mps;
-  s.omega_radps = s.v_mps / ac.wheel_radius_m;
+  s.omega_radps = s.v_mps / ac.mainWheel().rolling_radius_m;
 
-  const double h = brakes.sampleTime();
+  const double h = brakes.samplePeriod();
   const double dt_out = sc.output_sample_time_s;
   const double pilot = sc.pilot_pressure_Pa;
   CommandDelayLine valve(ac.brake.delay_s, 0.0);
@@ -87,13 +88,13 @@ RunRecord ReducedModel::run(const Scenario& sc, AntiSkidBrakeSystem& brakes) con
     truth.wheel_x_m = st.x_m;
     truth.speed_mps = st.v_mps;
     truth.wheel_omega_radps = st.omega_radps;
-    truth.rolling_radius_m = ac.wheel_radius_m;
+    truth.rolling_radius_m = ac.mainWheel().rolling_radius_m;
     truth.main_load_per_wheel_N = e.Fz_main_N;
     truth.slip = e.slip;
     truth.brake_pressure_Pa = st.pressure_Pa;
     truth.runway = &sc.runway;
     // The nose wheel rolls free: the reduced model has no nose-wheel dynamics, so omega = v / r_nose.
-    truth.nose_wheel_radius_m = ac.nose_leg.tire_free_radius_m;
+    truth.nose_wheel_radius_m = ac.gear.nose.wheel.rolling_radius_m;
     truth.nose_wheel_omega_radps = truth.nose_wheel_radius_m > 0.0 ? st.v_mps / truth.nose_wheel_radius_m : 0.0;
     return truth;
   };
@@ -116,7 +117,7 @@ RunRecord ReducedModel::run(const Scenario& sc, AntiSkidBrakeSystem& brakes) con
     row.command_pressure_Pa = held_command;
     row.runway = sc.runway.segmentAt(st.x_m, t).condition;
     if (relax) row.extra = {st.relaxed_slip};
-    rec.rows.push_back(std::move(row));
+    recorder.addRow(std::move(row));
   };
   if (relax) rec.extra_columns = {"relaxed_slip"};
 
@@ -137,12 +138,8 @@ RunRecord ReducedModel::run(const Scenario& sc, AntiSkidBrakeSystem& brakes) con
     const double t_tick = tick * h;
     if (t >= t_tick - eps) {
       const ReducedEvaluation e = evaluate(t, s);
-      held_command = brakes.sample(truthAt(t, s, e), pilot);
+      held_command = recorder.samplePort(brakes, truthAt(t, s, e), pilot, s.x_m, s.v_mps, e.Fz_nose_N);
       valve.issue(t, held_command);
-      ControlSample cs{t, s.x_m, s.v_mps, e.slip, e.Fz_main_N, e.Fz_nose_N,
-                       brakes.armed() && s.v_mps > sc.anti_skid.off_speed_mps};
-      cs.wheel_x_m = s.x_m;
-      rec.control.push_back(cs);
       ++tick;
     }
     if (t >= out_index * dt_out - eps) {
@@ -150,7 +147,7 @@ RunRecord ReducedModel::run(const Scenario& sc, AntiSkidBrakeSystem& brakes) con
       ++out_index;
     }
     if (t >= t_max - eps) {
-      rec.end_reason = EndReason::TimeLimit;
+      recorder.endAtTimeLimit(t, s.x_m, s.v_mps);
       break;
     }
 
@@ -179,27 +176,22 @@ RunRecord ReducedModel::run(const Scenario& sc, AntiSkidBrakeSystem& brakes) con
       throw SimulationError(m.str());
     }
     s = fromArray(y);
-    s.omega_radps = std::max(s.omega_radps, 0.0);  // the brake holds a stopped wheel; it never turns backwards
+    s.omega_radps = withoutBackwardRotation(s.omega_radps);
     const double t_prev = t;
     t = t_next;
 
     const double v_end = sc.end.speed_mps;
     if (s.v_mps <= v_end) {
-      // End speed crossed inside this interval: interpolate the crossing (intervals are <= h long).
-      const double frac = (before.v_mps - v_end) / (before.v_mps - s.v_mps);
-      rec.end_reason = EndReason::EndSpeed;
-      t = t_prev + frac * (t - t_prev);
-      s.x_m = before.x_m + frac * (s.x_m - before.x_m);
+      // End speed crossed inside this interval (intervals are <= h long).
+      const EndCrossing at = interpolateEndCrossing(t_prev, before.x_m, before.v_mps, t, s.x_m, s.v_mps, v_end);
+      t = at.t_s;
+      s.x_m = at.x_m;
       s.v_mps = v_end;
       recordRow(t, s);
+      recorder.endAtSpeed(at, v_end);
       break;
     }
   }
-  rec.t_end_s = t;
-  rec.x_end_m = s.x_m;
-  rec.v_end_mps = s.v_mps;
-  rec.t_brake_s = 0.0;
-  rec.x_brake_m = 0.0;
   return rec;
 }
 

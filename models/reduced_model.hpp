@@ -9,9 +9,6 @@
 
 namespace lgsim {
 
-struct Scenario;
-struct AircraftParams;
-class Runway;
 
 /// State of the reduced model.
 struct ReducedState {
@@ -42,7 +39,7 @@ struct ReducedEvaluation {
 class ReducedModel final : public LandingModel {
  public:
   [[nodiscard]] std::string name() const override { return "reduced"; }
-  [[nodiscard]] RunRecord run(const Scenario& scenario, AntiSkidBrakeSystem& brakes) const override;
+  [[nodiscard]] RunRecord run(const LandingSetup& setup, BrakePort& brakes) const override;
 };
 
 }  // namespace lgsim

@@ -1,6 +1,6 @@
 #include "render/plots.hpp"
 
-#include "scenarios/strict_yaml.hpp"
+#include "gear_dynamics/errors.hpp"
 
 #include <cstdlib>
 #include <stdexcept>

@@ -1,9 +1,16 @@
-target_sources(lgsim_core PRIVATE
-  strict_yaml.cpp
-  scenario.cpp
-  metrics.cpp
-  physical_limit.cpp
-  run_output.cpp
-  runner.cpp
-  tuning_objective.cpp
+# Layer 4, scenarios: scenario.hpp (a scenario = a landing setup + a brake-system spec), io/ (the strict YAML
+# reader and every file loader: scenario, aircraft, controller sections, ADRC gains files) and run/ (runner,
+# metrics, outputs, tuning objective). run/ never includes io/: it works on loaded scenarios.
+add_library(lgsim_scenarios STATIC
+  io/strict_yaml.cpp
+  io/aircraft_file.cpp
+  io/adrc_gains_file.cpp
+  io/controller_section.cpp
+  io/scenario_file.cpp
+  run/metrics.cpp
+  run/run_output.cpp
+  run/runner.cpp
+  run/tuning_objective.cpp
 )
+lgsim_layer(lgsim_scenarios)
+target_link_libraries(lgsim_scenarios PUBLIC lgsim_control yaml-cpp nlohmann_json::nlohmann_json)

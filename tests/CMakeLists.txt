@@ -4,7 +4,7 @@ include(GoogleTest)
 # One test program per concept; each links the core library.
 function(lgsim_test name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE lgsim_core GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE lgsim_scenarios GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE LGSIM_EXE="$<TARGET_FILE:lgsim>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endfunction()

@@ -25,7 +25,7 @@ constexpr double kDuration_s = 0.4;     // the first compression and the rebound
 
 struct DropSetup {
   OleoStrutParams oleo;
-  TireRadialParams tire;
+  TireParams tire;
   double sprung_kg = 0.0, unsprung_kg = 0.0, g = 9.81;
   double sigma_m = 0.25;
   // Initial state: the strut hangs on its extension stop (preload held by the stop spring), the tire
@@ -36,14 +36,14 @@ struct DropSetup {
 
 DropSetup mainLegDrop() {
   const AircraftParams ac = referenceAircraft();
-  const GearLegParams& p = ac.main_leg;
+  const GearLegParams& p = ac.gear.main;
   DropSetup d;
   d.oleo.gas_preload_Pa = p.gas_preload_Pa;
   d.oleo.piston_area_m2 = p.piston_area_m2;
   d.oleo.gas_volume_m3 = p.gas_volume_m3;
   d.oleo.polytropic_exponent = p.polytropic_exponent;
-  d.oleo.orifice_compression_Ns2pm2 = p.orifice_compression_Ns2pm2;
-  d.oleo.orifice_rebound_Ns2pm2 = p.orifice_rebound_Ns2pm2;
+  d.oleo.orifice_compression_N_per_mps2 = p.orifice_compression_N_per_mps2;
+  d.oleo.orifice_rebound_N_per_mps2 = p.orifice_rebound_N_per_mps2;
   d.oleo.linear_damping_Nspm = p.linear_damping_Nspm;
   d.oleo.stroke_max_m = p.stroke_max_m;
   d.oleo.end_stop_stiffness_Npm = p.end_stop_stiffness_Npm;
@@ -52,7 +52,7 @@ DropSetup mainLegDrop() {
   d.unsprung_kg = p.strut_mass_kg + p.wheel_mass_kg;
   // One main leg's static share of the aircraft, W b / ((a + b) n), less its unsprung mass.
   const double leg_share_kg =
-      ac.mass_kg * ac.nose_gear_ahead_m / (ac.main_gear_aft_m + ac.nose_gear_ahead_m) / ac.braked_wheels;
+      ac.mass_kg * ac.geometry.nose_gear_ahead_m / (ac.geometry.main_gear_aft_m + ac.geometry.nose_gear_ahead_m) / ac.braked_wheels;
   d.sprung_kg = leg_share_kg - d.unsprung_kg;
   d.g = ac.gravity_mps2;
   d.sigma_m = p.relaxation_length_m;

@@ -15,11 +15,11 @@ class GroundLoads : public ::testing::Test {
 TEST_F(GroundLoads, ReferenceAircraftFileHasSpecSection1Values) {
   EXPECT_DOUBLE_EQ(ac.mass_kg, 15000.0);
   EXPECT_EQ(ac.braked_wheels, 2);
-  EXPECT_DOUBLE_EQ(ac.main_gear_aft_m, 0.6);
-  EXPECT_DOUBLE_EQ(ac.nose_gear_ahead_m, 3.9);
+  EXPECT_DOUBLE_EQ(ac.geometry.main_gear_aft_m, 0.6);
+  EXPECT_DOUBLE_EQ(ac.geometry.nose_gear_ahead_m, 3.9);
   EXPECT_DOUBLE_EQ(ac.brake.pressure_max_Pa, 10e6);
-  EXPECT_DOUBLE_EQ(ac.main_leg.gas_volume_m3, 3.0e-3);
-  EXPECT_DOUBLE_EQ(ac.nose_leg.wheel_bearing_damping_Nms, 0.2);
+  EXPECT_DOUBLE_EQ(ac.gear.main.gas_volume_m3, 3.0e-3);
+  EXPECT_DOUBLE_EQ(ac.gear.nose.wheel_bearing_damping_Nms, 0.2);
 }
 
 TEST_F(GroundLoads, StaticNoseShareIsAOverAPlusB) {
@@ -63,9 +63,9 @@ TEST_F(GroundLoads, PitchMomentAboutTheCgBalances) {
   // Upward loads: the nose gear ahead pitches the nose up, the mains aft pitch it down. Forces along the
   // runway: friction backwards hc below the CG pitches nose down, the chute's pull hs above pitches nose up,
   // thrust forwards ht above pitches nose down.
-  const double nose_up = l.nose_N * ac.nose_gear_ahead_m + f.chute_N * ac.chute_line_above_cg_m;
-  const double nose_down = ac.braked_wheels * l.main_per_wheel_N * (ac.main_gear_aft_m + mu * ac.cg_height_m) +
-                           f.thrust_N * ac.thrust_line_above_cg_m;
+  const double nose_up = l.nose_N * ac.geometry.nose_gear_ahead_m + f.chute_N * ac.geometry.chute_line_above_cg_m;
+  const double nose_down = ac.braked_wheels * l.main_per_wheel_N * (ac.geometry.main_gear_aft_m + mu * ac.geometry.cg_height_m) +
+                           f.thrust_N * ac.geometry.thrust_line_above_cg_m;
   EXPECT_NEAR(nose_down, nose_up, 1e-6 * nose_up);
 }
 

@@ -12,7 +12,7 @@ namespace {
 using mb::Leg;
 
 void removeDamping(GearLegParams& g) {
-  g.orifice_compression_Ns2pm2 = g.orifice_rebound_Ns2pm2 = g.linear_damping_Nspm = 0.0;
+  g.orifice_compression_N_per_mps2 = g.orifice_rebound_N_per_mps2 = g.linear_damping_Nspm = 0.0;
   g.tire_damping_Nspm = 0.0;
   g.end_stop_damping_Nspm = 0.0;
   g.wheel_bearing_damping_Nms = 0.0;
@@ -50,8 +50,8 @@ DropResult dropAndRoll(const AircraftParams& ac, double accuracy) {
 
 TEST(MultibodyEnergy, WithoutDampersEnergyIsConservedUpToTireSlipWork) {
   AircraftParams ac = referenceAircraft();
-  removeDamping(ac.main_leg);
-  removeDamping(ac.nose_leg);
+  removeDamping(ac.gear.main);
+  removeDamping(ac.gear.nose);
   const DropResult r = dropAndRoll(ac, 1e-7);
   EXPECT_NEAR(r.e1 + r.dissipated, r.e0, 1e-4 * r.energy_scale);
   EXPECT_GE(r.dissipated, 0.0);

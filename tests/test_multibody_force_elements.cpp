@@ -73,7 +73,7 @@ struct Fixture {
     const auto& fus = sys.fuselage();
     fus.setOneQ(s, 0, uniform(-0.08, 0.15));            // pitch [rad]
     fus.setOneQ(s, 1, uniform(0.0, 700.0));             // x: every runway segment
-    fus.setOneQ(s, 2, ac.cg_height_m + uniform(-0.1, 0.15));
+    fus.setOneQ(s, 2, ac.geometry.cg_height_m + uniform(-0.1, 0.15));
     fus.setOneU(s, 0, uniform(-0.5, 0.5));
     fus.setOneU(s, 1, uniform(0.2, 80.0));              // braking domain: rolling forwards
     fus.setOneU(s, 2, uniform(-3.0, 3.0));
@@ -105,7 +105,7 @@ struct HandTire {
   double h = 0, R = 0, omega = 0, v = 0, Fz = 0, mu = 0, Fx = 0;
 };
 HandTire handTire(Fixture& f, const SimTK::State& s, Leg leg) {
-  const TireRadialParams& p = f.sys.lumpedTire(leg);
+  const TireParams& p = f.sys.lumpedTire(leg);
   const Vec3 p_GH = f.sys.wheel(leg).getBodyOriginLocation(s);
   const Vec3 v_GH = f.sys.wheel(leg).getBodyOriginVelocity(s);
   HandTire t;
@@ -147,12 +147,12 @@ TEST(MultibodyForceElements, TireAppliesRadialLoadAndPacejkaForceAtTheContactPoi
         if (b != wheel) EXPECT_EQ(c.body[b].norm(), 0.0) << "body " << int(b);
       EXPECT_EQ(c.mobility.norm(), 0.0);
       // Relaxation-length slip (spec 2): sigma kappa_dot = v - omega R - max(|v|, 1) kappa.
-      const double sigma = leg == Leg::Main ? f.ac.main_leg.relaxation_length_m : f.ac.nose_leg.relaxation_length_m;
+      const double sigma = leg == Leg::Main ? f.ac.gear.main.relaxation_length_m : f.ac.gear.nose.relaxation_length_m;
       const double kappa = f.sys.tire(leg).getRelaxedSlip(s);
       const double kappa_dot = (t.v - t.omega * t.R - std::max(std::abs(t.v), 1.0) * kappa) / sigma;
       EXPECT_NEAR(f.sys.tire(leg).getRelaxedSlipRate(s), kappa_dot, 1e-9 * std::max(std::abs(kappa_dot), 1.0));
 
-      const TireRadialParams& p = f.sys.lumpedTire(leg);
+      const TireParams& p = f.sys.lumpedTire(leg);
       if (t.h >= p.free_radius_m) ++airborne;
       else if (t.Fz == 0.0) ++lifting_off;
       else ++in_contact;
@@ -171,7 +171,7 @@ TEST(MultibodyForceElements, BrakeTorquesAreEqualAndOppositeAndHoldAStoppedWheel
     const SimTK::State s = f.randomState();
     for (Leg leg : {Leg::Main, Leg::Nose}) {
       const bool braked = leg == Leg::Main;
-      const GearLegParams& g = braked ? f.ac.main_leg : f.ac.nose_leg;
+      const GearLegParams& g = braked ? f.ac.gear.main : f.ac.gear.nose;
       const double legs = braked ? f.ac.braked_wheels : 1.0;
       const double Bw = legs * g.wheel_bearing_damping_Nms;
       const double P = braked ? f.sys.brake(leg).getPressure(s) : 0.0;
@@ -229,16 +229,16 @@ TEST(MultibodyForceElements, AirframeLoadsActAtTheCgChuteLineAndThrustLine) {
     const SimTK::State s = f.randomState();
     const double theta = f.sys.getPitch(s), v = f.sys.getSpeed(s);
     const double q = 0.5 * ac.air_density_kgpm3 * v * v;
-    const double drag = q * ac.drag_coefficient * ac.reference_area_m2;
-    const double lift = q * ac.reference_area_m2 * (ac.lift_coefficient + f.lift_slope * std::max(theta, 0.0));
+    const double drag = q * ac.aero.drag_coefficient * ac.aero.reference_area_m2;
+    const double lift = q * ac.aero.reference_area_m2 * (ac.aero.lift_coefficient + f.lift_slope * std::max(theta, 0.0));
     const bool out = s.getTime() >= kChuteOut_s;
-    const double chute = out ? q * ac.chute_drag_coefficient * ac.chute_area_m2 : 0.0;
-    const double thrust = ac.thrust_at_rest_N + ac.thrust_slope_N_per_mps * v;
+    const double chute = out ? q * ac.chute.drag_coefficient * ac.chute.area_m2 : 0.0;
+    const double thrust = ac.thrust.at_rest_N + ac.thrust.slope_N_per_mps * v;
     // Drag back along the runway and lift up through the CG; chute back along the runway at the body
     // point hs above the CG, r = hs (-sin theta, cos theta); thrust along body x, (cos, sin) theta, at ht.
     const Vec3 force(-drag - chute + thrust * std::cos(theta), lift + thrust * std::sin(theta), 0.0);
     // Moments about the CG: hs cos(theta) Fs (the chute lifts the nose) and -ht T (thrust pushes it down).
-    const double moment = ac.chute_line_above_cg_m * std::cos(theta) * chute - ac.thrust_line_above_cg_m * thrust;
+    const double moment = ac.geometry.chute_line_above_cg_m * std::cos(theta) * chute - ac.geometry.thrust_line_above_cg_m * thrust;
 
     const auto c = f.contributionOf(f.sys.airframeForce(), s);
     const SimTK::MobilizedBodyIndex fus = f.sys.fuselage().getMobilizedBodyIndex();
@@ -261,10 +261,10 @@ TEST(MultibodyForceElements, TouchdownLiftSlopePutsTheWeightOnTheWingAtTheTouchd
   const AircraftParams ac = referenceAircraft();
   const double v = 72.0, theta = 6.0 * std::numbers::pi / 180.0;
   const double slope = touchdownLiftSlope(ac, v, theta, 1.0);
-  const double q_S = 0.5 * ac.air_density_kgpm3 * v * v * ac.reference_area_m2;
-  EXPECT_NEAR(q_S * (ac.lift_coefficient + slope * theta), ac.weight_N(), 1e-9 * ac.weight_N());
+  const double q_S = 0.5 * ac.air_density_kgpm3 * v * v * ac.aero.reference_area_m2;
+  EXPECT_NEAR(q_S * (ac.aero.lift_coefficient + slope * theta), ac.weight_N(), 1e-9 * ac.weight_N());
   // The ground-roll lift fraction gives no slope; a lift below it cannot be reached nose-up.
-  EXPECT_NEAR(touchdownLiftSlope(ac, v, theta, q_S * ac.lift_coefficient / ac.weight_N()), 0.0, 1e-9);
+  EXPECT_NEAR(touchdownLiftSlope(ac, v, theta, q_S * ac.aero.lift_coefficient / ac.weight_N()), 0.0, 1e-9);
   EXPECT_THROW((void)touchdownLiftSlope(ac, v, theta, 0.1), std::invalid_argument);
 }
 

@@ -105,9 +105,9 @@ TEST(VsReducedMixedRunway, GapIsExplainedByThePitchAttitudeUnderBraking) {
   const std::vector<std::string> reduced = {"model=reduced", "controller.type=oracle", "reduced_model.tire_relaxation=true"};
   Scenario nominal = loadScenarioFile(file, reduced);
   Scenario attitude = nominal;
-  attitude.aircraft.main_gear_aft_m += hc * theta;
-  attitude.aircraft.nose_gear_ahead_m -= hc * theta;
-  attitude.aircraft.cg_height_m = hc;
+  attitude.aircraft.geometry.main_gear_aft_m += hc * theta;
+  attitude.aircraft.geometry.nose_gear_ahead_m -= hc * theta;
+  attitude.aircraft.geometry.cg_height_m = hc;
   const RunResult r_nominal = runScenario(nominal);
   const RunResult r_attitude = runScenario(attitude);
   EXPECT_GE(m.metrics.stop_distance_m, r_nominal.metrics.stop_distance_m);

@@ -15,8 +15,8 @@ OleoStrutParams mainLeg() {
   p.piston_area_m2 = 0.010;
   p.gas_volume_m3 = 3.0e-3;
   p.polytropic_exponent = 1.1;
-  p.orifice_compression_Ns2pm2 = 8000;
-  p.orifice_rebound_Ns2pm2 = 16000;
+  p.orifice_compression_N_per_mps2 = 8000;
+  p.orifice_rebound_N_per_mps2 = 16000;
   p.linear_damping_Nspm = 30000;
   p.stroke_max_m = 0.25;
   return p;

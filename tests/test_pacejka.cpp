@@ -6,7 +6,7 @@
 
 #include "gear_dynamics/pacejka.hpp"
 #include "gear_dynamics/tire_slip.hpp"
-#include "models/param_check.hpp"
+#include "gear_dynamics/param_check.hpp"
 
 namespace lgsim {
 namespace {

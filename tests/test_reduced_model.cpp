@@ -130,12 +130,12 @@ TEST(ReducedModel, FreeRollingSlipCarriesOnlyTheBearingDrag) {
   const double torque = ac.wheel_bearing_damping_Nms * last.wheel_omega_radps + ac.wheel_inertia_kgm2 * v_dot / rw;
   EXPECT_NEAR(last.slip, torque / (dry.B * dry.C * dry.D * last.Fz_main_N * rw), 0.02 * last.slip);
   double v = 72.0;
-  const double k = 0.5 * ac.air_density_kgpm3 * (ac.drag_coefficient * ac.reference_area_m2 +
-                                                   ac.chute_drag_coefficient * ac.chute_area_m2);
+  const double k = 0.5 * ac.air_density_kgpm3 * (ac.aero.drag_coefficient * ac.aero.reference_area_m2 +
+                                                   ac.chute.drag_coefficient * ac.chute.area_m2);
   const double n = ac.braked_wheels;
   const double m_eff = ac.mass_kg + n * ac.wheel_inertia_kgm2 / (rw * rw);
   for (int i = 0; i < 200000; ++i)
-    v += 1e-5 * (ac.thrust_at_rest_N + ac.thrust_slope_N_per_mps * v - k * v * v -
+    v += 1e-5 * (ac.thrust.at_rest_N + ac.thrust.slope_N_per_mps * v - k * v * v -
                  n * ac.wheel_bearing_damping_Nms * v / (rw * rw)) / m_eff;
   EXPECT_NEAR(last.v_mps, v, 2e-3);
 }

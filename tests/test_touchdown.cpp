@@ -68,7 +68,7 @@ TEST(Touchdown, MainWheelsSpinUpInTheTimeTheirFrictionTorqueAllows) {
   // J omega_dot = mu Fz R - Bw omega with mu <= D and R <= R0: omega R reaches 0.9 v no sooner than
   // 0.9 J v / (D R0^2 Fz). The tire needs a relaxation length to build its force and mu falls beyond
   // the peak slip (0.596 locked on dry), so the spin-up takes longer, but of the same order: within 3x.
-  const double J = ac.main_leg.wheel_spin_inertia_kgm2, R0 = ac.main_leg.tire_free_radius_m, D = 0.8;
+  const double J = ac.gear.main.wheel_spin_inertia_kgm2, R0 = ac.gear.main.tire_free_radius_m, D = 0.8;
   const double bound_s = 0.9 * J * v_spun / (D * R0 * R0 * mean_load_N);
   EXPECT_GE(spin_up_s, bound_s);
   EXPECT_LE(spin_up_s, 3.0 * bound_s);
@@ -100,8 +100,8 @@ TEST(Touchdown, NoStrutBottomsOutAtTheLimitSinkRate) {
   const Touchdown& td = touchdown();
   const AircraftParams& ac = td.sc.aircraft;
   const auto& peaks = td.r.record.extra_summary.at("strut_stroke_peak_m");
-  EXPECT_LT(peaks.at("main").get<double>(), ac.main_leg.stroke_max_m);
-  EXPECT_LT(peaks.at("nose").get<double>(), ac.nose_leg.stroke_max_m);
+  EXPECT_LT(peaks.at("main").get<double>(), ac.gear.main.stroke_max_m);
+  EXPECT_LT(peaks.at("nose").get<double>(), ac.gear.nose.stroke_max_m);
   std::cout << "peak strokes: main " << peaks.at("main").get<double>() << " m, nose " << peaks.at("nose").get<double>()
             << " m; peak main load " << td.r.metrics.main_load_peak_N << " N per wheel\n";
 }

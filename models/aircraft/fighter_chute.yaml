@@ -24,11 +24,6 @@ geometry:
   chute_line_above_cg_m: 0.4   # hs
   thrust_line_above_cg_m: 0.1  # ht
 pitch_inertia_kgm2: 1.2e5      # Iyy (multibody only)
-main_wheel:                    # reduced model's wheel (per braked wheel)
-  rolling_radius_m: 0.35       # r
-  spin_inertia_kgm2: 3.6       # Jw: wheel, tire, rotors
-  bearing_damping_Nms: 1.0     # Bw
-  relaxation_length_m: 0.25    # sigma (spec 2)
 brake:                         # hydraulic actuator, per braked wheel (spec 4)
   delay_s: 0.005
   lag_s: 0.015
@@ -36,38 +31,46 @@ brake:                         # hydraulic actuator, per braked wheel (spec 4)
   pressure_max_MPa: 10
   return_pressure_MPa: 0.3     # P0
   torque_gain_Nm_per_MPa: 2000 # Kb
-gear:                          # per leg (multibody only; spec section 1 gear table)
-  main:
-    gas_preload_MPa: 2.5
-    piston_area_m2: 0.010
-    gas_volume_L: 3.0
-    polytropic_exponent: 1.1
-    orifice_compression_N_per_mps2: 8000   # N/(m/s)^2
-    orifice_rebound_N_per_mps2: 16000
-    linear_damping_Nspm: 30000
-    stroke_max_m: 0.25
-    strut_mass_kg: 40
+gear:                          # per leg: strut, tire and wheel (spec section 1 gear table)
+  main:                        # one main leg; its wheel and tire are the braked wheel of both models
+    strut:
+      gas_preload_MPa: 2.5
+      piston_area_m2: 0.010
+      gas_volume_L: 3.0
+      polytropic_exponent: 1.1
+      orifice_compression_N_per_mps2: 8000   # N/(m/s)^2
+      orifice_rebound_N_per_mps2: 16000
+      linear_damping_Nspm: 30000
+      stroke_max_m: 0.25
+    tire:
+      free_radius_m: 0.38
+      stiffness_Npm: 2.0e6
+      damping_Nspm: 3000
+      relaxation_length_m: 0.25  # sigma (spec 2)
+    wheel:
+      rolling_radius_m: 0.35     # r: the reduced model's radius and the anti-skid's nominal radius
+      spin_inertia_kgm2: 3.6     # Jw: wheel, tire, rotors
+      bearing_damping_Nms: 1.0   # Bw
+    strut_mass_kg: 40            # unsprung masses (multibody only)
     wheel_mass_kg: 120
-    tire_free_radius_m: 0.38
-    tire_stiffness_Npm: 2.0e6
-    tire_damping_Nspm: 3000
-    wheel_spin_inertia_kgm2: 3.6
-    wheel_bearing_damping_Nms: 1.0
-    relaxation_length_m: 0.25
   nose:
-    gas_preload_MPa: 1.5
-    piston_area_m2: 0.006
-    gas_volume_L: 2.0
-    polytropic_exponent: 1.1
-    orifice_compression_N_per_mps2: 3000
-    orifice_rebound_N_per_mps2: 6000
-    linear_damping_Nspm: 15000
-    stroke_max_m: 0.30
+    strut:
+      gas_preload_MPa: 1.5
+      piston_area_m2: 0.006
+      gas_volume_L: 2.0
+      polytropic_exponent: 1.1
+      orifice_compression_N_per_mps2: 3000
+      orifice_rebound_N_per_mps2: 6000
+      linear_damping_Nspm: 15000
+      stroke_max_m: 0.30
+    tire:
+      free_radius_m: 0.30
+      stiffness_Npm: 1.0e6
+      damping_Nspm: 1500
+      relaxation_length_m: 0.20
+    wheel:
+      rolling_radius_m: 0.30     # the nose-wheel ground-speed reference of the reduced model (free radius)
+      spin_inertia_kgm2: 0.5
+      bearing_damping_Nms: 0.2   # spec 10
     strut_mass_kg: 20
     wheel_mass_kg: 40
-    tire_free_radius_m: 0.30
-    tire_stiffness_Npm: 1.0e6
-    tire_damping_Nspm: 1500
-    wheel_spin_inertia_kgm2: 0.5
-    wheel_bearing_damping_Nms: 0.2         # spec 10
-    relaxation_length_m: 0.20

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "gear_dynamics/tire_slip.hpp"
-#include "gear_dynamics/wheel_brake_torque.hpp"
+#include "gear_dynamics/wheel_brake.hpp"
 #include "models/ground_loads.hpp"
 
 namespace lgsim::mb {
@@ -124,13 +124,13 @@ AirframeLoadsElement::Loads AirframeLoadsElement::calcLoads(const State& s) cons
   const SimTK::Rotation& R_GB = fuselage_.getBodyRotation(s);
   // airframeForces gives the ground-roll lift Cy q S; the pitch adds (Cy(theta) - Cy) q S (class comment).
   const double pitch = std::atan2(R_GB.x()[1], R_GB.x()[0]);
-  const double q_S = 0.5 * ac_.air_density_kgpm3 * v * v * ac_.reference_area_m2;
-  const double lift = f.lift_N + q_S * (calcLiftCoefficient(pitch) - ac_.lift_coefficient);
+  const double q_S = 0.5 * ac_.air_density_kgpm3 * v * v * ac_.aero.reference_area_m2;
+  const double lift = f.lift_N + q_S * (calcLiftCoefficient(pitch) - ac_.aero.lift_coefficient);
   l.drag_lift = Vec3(-f.drag_N, lift, 0.0);
   l.chute = Vec3(-f.chute_N, 0.0, 0.0);
   l.thrust = f.thrust_N * R_GB.x();
-  const Vec3 v_chute = fuselage_.findStationVelocityInGround(s, Vec3(0, ac_.chute_line_above_cg_m, 0));
-  const Vec3 v_thrust = fuselage_.findStationVelocityInGround(s, Vec3(0, ac_.thrust_line_above_cg_m, 0));
+  const Vec3 v_chute = fuselage_.findStationVelocityInGround(s, Vec3(0, ac_.geometry.chute_line_above_cg_m, 0));
+  const Vec3 v_thrust = fuselage_.findStationVelocityInGround(s, Vec3(0, ac_.geometry.thrust_line_above_cg_m, 0));
   l.power_W = ~l.drag_lift * fuselage_.getBodyOriginVelocity(s) + ~l.chute * v_chute + ~l.thrust * v_thrust;
   return l;
 }
@@ -140,8 +140,8 @@ void AirframeLoadsElement::calcForce(const State& s, SimTK::Vector_<SimTK::Spati
   if (!enabled_) return;
   const Loads l = calcLoads(s);
   fuselage_.applyForceToBodyPoint(s, Vec3(0), l.drag_lift, body_forces);
-  fuselage_.applyForceToBodyPoint(s, Vec3(0, ac_.chute_line_above_cg_m, 0), l.chute, body_forces);
-  fuselage_.applyForceToBodyPoint(s, Vec3(0, ac_.thrust_line_above_cg_m, 0), l.thrust, body_forces);
+  fuselage_.applyForceToBodyPoint(s, Vec3(0, ac_.geometry.chute_line_above_cg_m, 0), l.chute, body_forces);
+  fuselage_.applyForceToBodyPoint(s, Vec3(0, ac_.geometry.thrust_line_above_cg_m, 0), l.thrust, body_forces);
 }
 
 void AirframeLoadsElement::realizeTopology(State& s) const { work_ix_ = matter_.allocateZ(s, SimTK::Vector(1, 0.0)); }

@@ -17,8 +17,8 @@
 #include "gear_dynamics/oleo_strut.hpp"
 #include "gear_dynamics/tire_radial.hpp"
 #include "models/aircraft.hpp"
+#include "models/landing_setup.hpp"
 #include "models/runway.hpp"
-#include "scenarios/scenario.hpp"
 
 namespace lgsim::mb {
 
@@ -72,7 +72,7 @@ struct TireContact {
 /// relaxation-length slip state kappa (spec 2, default on in the multibody model).
 class TireElement final : public SimTK::Force::Custom::Implementation {
  public:
-  TireElement(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::MobilizedBody& wheel, TireRadialParams radial,
+  TireElement(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::MobilizedBody& wheel, TireParams radial,
               double relaxation_length_m, bool relaxation, const Runway& runway)
       : matter_(matter), wheel_(wheel), radial_(radial), sigma_(relaxation_length_m), relaxation_(relaxation),
         runway_(runway) {}
@@ -83,7 +83,7 @@ class TireElement final : public SimTK::Force::Custom::Implementation {
   [[nodiscard]] double getRelaxedSlipRate(const SimTK::State& s) const { return matter_.getZDot(s)[kappa_ix_]; }
   void setRelaxedSlip(SimTK::State& s, double kappa) const { matter_.updZ(s)[kappa_ix_] = kappa; }
   [[nodiscard]] double getDissipatedWork(const SimTK::State& s) const { return matter_.getZ(s)[work_ix_]; }
-  [[nodiscard]] const TireRadialParams& radialParams() const { return radial_; }
+  [[nodiscard]] const TireParams& radialParams() const { return radial_; }
 
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector_<SimTK::Vec3>& particle_forces, SimTK::Vector& mobility_forces) const override;
@@ -94,7 +94,7 @@ class TireElement final : public SimTK::Force::Custom::Implementation {
  private:
   const SimTK::SimbodyMatterSubsystem& matter_;
   SimTK::MobilizedBody wheel_;
-  TireRadialParams radial_;
+  TireParams radial_;
   double sigma_;
   bool relaxation_;
   const Runway& runway_;
@@ -164,7 +164,7 @@ class AirframeLoadsElement final : public SimTK::Force::Custom::Implementation {
   [[nodiscard]] double getExternalWork(const SimTK::State& s) const { return matter_.getZ(s)[work_ix_]; }
   /// Cy(theta) as above [-].
   [[nodiscard]] double calcLiftCoefficient(double pitch_rad) const {
-    return ac_.lift_coefficient + lift_slope_per_rad_ * std::max(pitch_rad, 0.0);
+    return ac_.aero.lift_coefficient + lift_slope_per_rad_ * std::max(pitch_rad, 0.0);
   }
   [[nodiscard]] double getLiftSlope() const { return lift_slope_per_rad_; }
 

@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "gear_dynamics/tire_slip.hpp"
-#include "models/landing_model.hpp"
+#include "gear_dynamics/errors.hpp"
 
 namespace lgsim::mb {
 
@@ -15,31 +15,6 @@ using SimTK::State;
 using SimTK::Transform;
 using SimTK::Vec3;
 
-namespace {
-
-/// One leg's oleo parameters scaled for `legs` identical legs in parallel: the force doubles at the
-/// same stroke, so area, gas volume (the gas law's ratio V0 / (V0 - A s) is unchanged), damping
-/// and end-stop stiffness scale, preload pressure and stroke do not.
-OleoStrutParams lumpOleoLeg(const GearLegParams& p, double legs) {
-  OleoStrutParams o;
-  o.gas_preload_Pa = p.gas_preload_Pa;
-  o.piston_area_m2 = legs * p.piston_area_m2;
-  o.gas_volume_m3 = legs * p.gas_volume_m3;
-  o.polytropic_exponent = p.polytropic_exponent;
-  o.orifice_compression_Ns2pm2 = legs * p.orifice_compression_Ns2pm2;
-  o.orifice_rebound_Ns2pm2 = legs * p.orifice_rebound_Ns2pm2;
-  o.linear_damping_Nspm = legs * p.linear_damping_Nspm;
-  o.stroke_max_m = p.stroke_max_m;
-  o.end_stop_stiffness_Npm = legs * p.end_stop_stiffness_Npm;
-  o.end_stop_damping_Nspm = legs * p.end_stop_damping_Nspm;
-  return o;
-}
-
-TireRadialParams lumpTireLeg(const GearLegParams& p, double legs) {
-  return {p.tire_free_radius_m, legs * p.tire_stiffness_Npm, legs * p.tire_damping_Nspm};
-}
-
-}  // namespace
 
 LandingSystem::LandingSystem(const AircraftParams& ac, const Runway& runway, const ChuteSettings& chute,
                              LandingSystemOptions options)
@@ -47,10 +22,10 @@ LandingSystem::LandingSystem(const AircraftParams& ac, const Runway& runway, con
   const double n = ac.braked_wheels;  // the lumped main leg stands for n legs (one braked wheel each)
   const double g = ac.gravity_mps2;
   const double W = ac.weight_N();
-  const double a = ac.main_gear_aft_m, b = ac.nose_gear_ahead_m, hc = ac.cg_height_m;
+  const double a = ac.geometry.main_gear_aft_m, b = ac.geometry.nose_gear_ahead_m, hc = ac.geometry.cg_height_m;
   SimTK::Force::Gravity(forces_, matter_, -SimTK::YAxis, g);
 
-  const GearLegParams* leg_params[2] = {&ac.main_leg, &ac.nose_leg};
+  const GearLegParams* leg_params[2] = {&ac.gear.main, &ac.gear.nose};
   const double leg_count[2] = {n, 1.0};
   const double leg_x[2] = {-a, b};
   // Gravity-only static loads at zero pitch put the whole aircraft's CG a ahead of the main contact
@@ -63,15 +38,16 @@ LandingSystem::LandingSystem(const AircraftParams& ac, const Runway& runway, con
   for (int i = 0; i < 2; ++i) {
     LegModel& L = legs_[i];
     const GearLegParams& p = *leg_params[i];
-    L.oleo_params = lumpOleoLeg(p, leg_count[i]);
-    L.tire_params = lumpTireLeg(p, leg_count[i]);
+    // The planar model's lumped main leg stands for n legs in parallel: each law's parameters scale.
+    L.oleo_params = p.strut.lumped(leg_count[i]);
+    L.tire_params = p.tire.lumped(leg_count[i]);
     L.unsprung_kg = leg_count[i] * (p.strut_mass_kg + p.wheel_mass_kg);
-    const double hub_height = p.tire_free_radius_m - static_load[i] / L.tire_params.stiffness_Npm;
+    const double hub_height = p.tire.free_radius_m - static_load[i] / L.tire_params.stiffness_Npm;
     p_O_hub[i] = Vec3(leg_x[i], hub_height - hc, 0);
     fuselage_mass -= L.unsprung_kg;
     unsprung_moment += L.unsprung_kg * p_O_hub[i];
   }
-  if (fuselage_mass <= 0.0) throw SimulationError("the gear's unsprung masses exceed the aircraft mass");
+  if (fuselage_mass <= 0.0) throw InputError("the gear's unsprung masses exceed the aircraft mass (mass_kg)");
   // The fuselage's own mass centre sits where the whole aircraft's CG ends up at O.
   const Vec3 p_O_Fcm = -unsprung_moment / fuselage_mass;
   const SimTK::Inertia I_Fcm(ac.pitch_inertia_kgm2);  // only the Z (pitch) component matters in the plane
@@ -91,7 +67,8 @@ LandingSystem::LandingSystem(const AircraftParams& ac, const Runway& runway, con
     const double s_static = oleoStaticStroke(L.oleo_params, strut_load);
     const Vec3 p_O_extended = p_O_hub[i] - Vec3(0, s_static, 0);
 
-    const double m_strut = k * p.strut_mass_kg, m_wheel = k * p.wheel_mass_kg, J = k * p.wheel_spin_inertia_kgm2;
+    const WheelParams wheel = p.wheel.lumped(k);
+    const double m_strut = k * p.strut_mass_kg, m_wheel = k * p.wheel_mass_kg, J = wheel.spin_inertia_kgm2;
     const SimTK::Body::Rigid strut_body(SimTK::MassProperties(m_strut, Vec3(0), SimTK::Inertia(m_strut * 0.01)));
     const SimTK::Body::Rigid wheel_body(SimTK::MassProperties(m_wheel, Vec3(0), SimTK::Inertia(J / 2, J / 2, J)));
     L.strut = MobilizedBody::Slider(fuselage_, Transform(x_along_body_y, p_O_extended), strut_body,
@@ -102,13 +79,13 @@ LandingSystem::LandingSystem(const AircraftParams& ac, const Runway& runway, con
     auto* oleo = new OleoStrutElement(matter_, L.strut, L.oleo_params);
     L.oleo_ix = SimTK::Force::Custom(forces_, oleo).getForceIndex();  // the force subsystem owns the element
     L.oleo = oleo;
-    auto* tire = new TireElement(matter_, L.wheel, L.tire_params, p.relaxation_length_m, options.tire_relaxation, runway);
+    auto* tire = new TireElement(matter_, L.wheel, L.tire_params, L.tire_params.relaxation_length_m, options.tire_relaxation, runway);
     L.tire_ix = SimTK::Force::Custom(forces_, tire).getForceIndex();
     L.tire = tire;
     BrakeActuatorParams brake = ac.brake;
     brake.torque_gain_Nm_per_Pa *= k;  // n brakes on the lumped wheel, one command channel
     auto* wb = new WheelBrakeElement(matter_, L.wheel, *tire, brake, /*braked=*/i == int(Leg::Main),
-                                     k * p.wheel_bearing_damping_Nms);
+                                     wheel.bearing_damping_Nms);
     L.brake_ix = SimTK::Force::Custom(forces_, wb).getForceIndex();
     L.brake = wb;
   }

@@ -18,7 +18,7 @@
 #include <memory>
 
 #include "models/multibody/force_elements.hpp"
-#include "scenarios/scenario.hpp"
+#include "models/landing_setup.hpp"
 
 namespace lgsim::mb {
 
@@ -90,7 +90,7 @@ class LandingSystem {
   [[nodiscard]] double totalMass() const { return ac_.mass_kg; }
   [[nodiscard]] int legCount() const { return ac_.braked_wheels; }
   [[nodiscard]] const OleoStrutParams& lumpedOleo(Leg leg) const { return legs_[int(leg)].oleo_params; }
-  [[nodiscard]] const TireRadialParams& lumpedTire(Leg leg) const { return legs_[int(leg)].tire_params; }
+  [[nodiscard]] const TireParams& lumpedTire(Leg leg) const { return legs_[int(leg)].tire_params; }
   /// Unsprung mass of a (lumped) leg: strut and wheel [kg].
   [[nodiscard]] double unsprungMass(Leg leg) const { return legs_[int(leg)].unsprung_kg; }
 
@@ -109,7 +109,7 @@ class LandingSystem {
     SimTK::MobilizedBody::Slider strut;
     SimTK::MobilizedBody::Pin wheel;
     OleoStrutParams oleo_params;
-    TireRadialParams tire_params;
+    TireParams tire_params;
     double unsprung_kg = 0.0;
     const OleoStrutElement* oleo = nullptr;    // owned by the force subsystem
     const TireElement* tire = nullptr;         // owned by the force subsystem

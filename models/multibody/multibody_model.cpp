@@ -6,8 +6,9 @@
 #include <sstream>
 
 #include "models/ground_loads.hpp"
+#include "gear_dynamics/wheel_brake.hpp"
 #include "models/multibody/landing_system.hpp"
-#include "scenarios/scenario.hpp"
+#include "models/run_scaffold.hpp"
 
 namespace lgsim {
 
@@ -34,22 +35,22 @@ std::unique_ptr<SimTK::Integrator> makeIntegrator(const std::string& name, const
   }
   if (name == "verlet") return std::make_unique<SimTK::VerletIntegrator>(system);
   if (name == "cpodes") return std::make_unique<SimTK::CPodesIntegrator>(system);
-  throw SimulationError("unknown multibody integrator '" + name + "'");
+  throw InputError("unknown multibody integrator '" + name + "' (one of multibodyIntegratorNames())");
 }
 
 /// Everything a run's event handlers share: the system, the controller, the valve and the record.
 /// The handlers hold a non-owning pointer to it; it lives on MultibodyModel::run's stack.
 struct RunContext {
-  const Scenario& sc;
+  const LandingSetup& sc;
   LandingSystem& sys;
-  AntiSkidBrakeSystem& brakes;
+  BrakePort& brakes;
   RunRecord& rec;
+  RunRecorder recorder;
   CommandDelayLine valve;
   double held_command_Pa = 0.0;
   double x0_m = 0.0;
   double last_tick_t = -1.0, last_row_t = -1.0;
   double prev_t = 0.0, prev_x = 0.0, prev_v = 0.0;
-  bool was_armed = false;
   bool ended = false;
   double end_t = 0.0, end_x = 0.0;
   // Peaks for the summary.
@@ -57,7 +58,7 @@ struct RunContext {
   double stroke_peak_m[2] = {0.0, 0.0};
   double spin_up_drag_peak_N = 0.0;
 
-  [[nodiscard]] double tolerance() const { return 1e-9 * brakes.sampleTime(); }
+  [[nodiscard]] double tolerance() const { return 1e-9 * brakes.samplePeriod(); }
   [[nodiscard]] double cgX(const State& s) const {
     return sys.matter().calcSystemMassCenterLocationInGround(s)[0] - x0_m;
   }
@@ -99,21 +100,21 @@ struct RunContext {
     if (t <= last_tick_t + tolerance()) return;  // already sampled at this instant
     checkFinite(s);
     sys.system().realize(s, SimTK::Stage::Velocity);
-    // The brake holds a stopped wheel and never turns it backwards: a wheel that crossed zero inside
-    // the last step is put back at rest (its net torque is zero there, spec 4).
+    // The brake holds a stopped wheel and never turns it backwards (gear_dynamics/wheel_brake.hpp).
     for (Leg leg : {Leg::Main, Leg::Nose}) {
-      if (sys.wheel(leg).getOneU(s, 0) < 0.0) {
-        sys.wheel(leg).setOneU(s, 0, 0.0);
+      const double u = sys.wheel(leg).getOneU(s, 0);
+      if (withoutBackwardRotation(u) != u) {
+        sys.wheel(leg).setOneU(s, 0, withoutBackwardRotation(u));
         sys.system().realize(s, SimTK::Stage::Velocity);
       }
     }
     const double x = cgX(s), v = cgSpeed(s);
     const double v_end = sc.end.speed_mps;
     if (last_tick_t >= 0.0 && v <= v_end) {
-      // End speed crossed since the last sample: interpolate the crossing (samples are h apart).
-      const double frac = (prev_v - v_end) / (prev_v - v);
-      end_t = prev_t + frac * (t - prev_t);
-      end_x = prev_x + frac * (x - prev_x);
+      // End speed crossed since the last sample (samples are h apart).
+      const EndCrossing at = interpolateEndCrossing(prev_t, prev_x, prev_v, t, x, v, v_end);
+      end_t = at.t_s;
+      end_x = at.x_m;
       ended = true;
       terminate = true;
       recordRow(s, end_t, end_x, v_end);
@@ -122,19 +123,12 @@ struct RunContext {
     const mb::LegReadout main = sys.readLeg(s, Leg::Main);
     const PlantTruth truth = truthAt(s, main);
     if (last_tick_t < 0.0) brakes.reset(truth, sc.pilot_pressure_Pa, /*wheels_rolling=*/!sc.initial.touchdown);
-    held_command_Pa = brakes.sample(truth, sc.pilot_pressure_Pa);
+    held_command_Pa =
+        recorder.samplePort(brakes, truth, sc.pilot_pressure_Pa, x, v, sys.tire(Leg::Nose).calcContact(s).radial.load_N);
     valve.issue(t, held_command_Pa);
     sys.brake(Leg::Main).setValveCommand(s, valve.delayedAt(t + tolerance()));
 
-    rec.control.push_back(ControlSample{t, x, v, main.tire.slip, truth.main_load_per_wheel_N,
-                                        sys.tire(Leg::Nose).calcContact(s).radial.load_N,
-                                        brakes.armed() && v > sc.anti_skid.off_speed_mps, truth.wheel_x_m});
-    if (!was_armed && brakes.armed()) {
-      rec.t_brake_s = t;
-      rec.x_brake_m = x;
-    }
-    was_armed = brakes.armed();
-    if (!was_armed) spin_up_drag_peak_N = std::max(spin_up_drag_peak_N, std::abs(main.tire.longitudinal_N));
+    if (!brakes.isArmed()) spin_up_drag_peak_N = std::max(spin_up_drag_peak_N, std::abs(main.tire.longitudinal_N));
     const double pitch = sys.getPitch(s);
     if (std::abs(pitch) > std::abs(pitch_peak_rad)) pitch_peak_rad = pitch;
     for (Leg leg : {Leg::Main, Leg::Nose})
@@ -175,7 +169,7 @@ struct RunContext {
                  sys.getPitch(s) * kRadToDeg,
                  sys.getPitchRate(s) * kRadToDeg,
                  sys.matter().calcSystemMassCenterLocationInGround(s)[1]};
-    rec.rows.push_back(std::move(row));
+    recorder.addRow(std::move(row));
     last_row_t = t;
   }
   void report(const State& s) {
@@ -217,7 +211,7 @@ class OutputReporter final : public SimTK::PeriodicEventReporter {
 
 }  // namespace
 
-RunRecord MultibodyModel::run(const Scenario& sc, AntiSkidBrakeSystem& brakes) const {
+RunRecord MultibodyModel::run(const LandingSetup& sc, BrakePort& brakes) const {
   const MultibodyOptions& opt = sc.multibody;
   // Touchdown starts: the lift at the touchdown attitude is the scenario's fraction of the weight (spec 10,
   // 14 CFR 25.473); ground starts keep the ground-roll lift of spec 3.
@@ -230,9 +224,9 @@ RunRecord MultibodyModel::run(const Scenario& sc, AntiSkidBrakeSystem& brakes) c
   rec.extra_columns = {"strut_stroke_main_m", "strut_stroke_nose_m", "strut_force_main_gear_N",
                        "strut_force_nose_gear_N", "tire_load_main_gear_N", "tire_load_nose_gear_N",
                        "pitch_deg", "pitch_rate_degps", "cg_height_m"};
-  RunContext ctx{sc, sys, brakes, rec, CommandDelayLine(sc.aircraft.brake.delay_s, 0.0)};
+  RunContext ctx{sc, sys, brakes, rec, RunRecorder(rec), CommandDelayLine(sc.aircraft.brake.delay_s, 0.0)};
 
-  const double h = brakes.sampleTime();
+  const double h = brakes.samplePeriod();
   // Handlers are owned by the system (addEventHandler takes ownership).
   sys.system().addEventHandler(new ControllerTick(&ctx, h));
   const double delay_in_ticks = sc.aircraft.brake.delay_s / h;
@@ -272,17 +266,11 @@ RunRecord MultibodyModel::run(const Scenario& sc, AntiSkidBrakeSystem& brakes) c
   rec.extra_summary["eom_evaluations"] = sys.system().getNumRealizationsOfThisStage(SimTK::Stage::Acceleration);
   const State& sf = integ->getState();
   if (ctx.ended) {
-    rec.end_reason = EndReason::EndSpeed;
-    rec.t_end_s = ctx.end_t;
-    rec.x_end_m = ctx.end_x;
-    rec.v_end_mps = sc.end.speed_mps;
+    ctx.recorder.endAtSpeed({ctx.end_t, ctx.end_x}, sc.end.speed_mps);
   } else {
     ctx.checkFinite(sf);
     sys.system().realize(sf, SimTK::Stage::Velocity);
-    rec.end_reason = EndReason::TimeLimit;
-    rec.t_end_s = sf.getTime();
-    rec.x_end_m = ctx.cgX(sf);
-    rec.v_end_mps = ctx.cgSpeed(sf);
+    ctx.recorder.endAtTimeLimit(sf.getTime(), ctx.cgX(sf), ctx.cgSpeed(sf));
     ctx.report(sf);
   }
   rec.extra_summary["pitch_peak_deg"] = ctx.pitch_peak_rad * kRadToDeg;

@@ -10,7 +10,7 @@ namespace lgsim {
 class MultibodyModel final : public LandingModel {
  public:
   [[nodiscard]] std::string name() const override { return "multibody"; }
-  [[nodiscard]] RunRecord run(const Scenario& scenario, AntiSkidBrakeSystem& brakes) const override;
+  [[nodiscard]] RunRecord run(const LandingSetup& setup, BrakePort& brakes) const override;
 };
 
 }  // namespace lgsim

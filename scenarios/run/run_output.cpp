@@ -1,4 +1,4 @@
-#include "scenarios/run_output.hpp"
+#include "scenarios/run/run_output.hpp"
 
 #include <cstdio>
 #include <fstream>
@@ -14,7 +14,7 @@ nlohmann::json makeSummary(const Scenario& sc, const RunRecord& rec, const RunMe
   nlohmann::json j;
   j["scenario"] = sc.name;
   j["model"] = sc.model;
-  j["controller"] = sc.controller.type;
+  j["controller"] = sc.brakes.controller.type();
   j["stopped"] = m.stopped;
   j["end_reason"] = m.stopped ? "end_speed" : "time_limit";
   j["stop_time_s"] = m.stop_time_s;
@@ -43,8 +43,8 @@ nlohmann::json makeSummary(const Scenario& sc, const RunRecord& rec, const RunMe
   j["real_time_factor"] = wall_time_s > 0.0 ? rec.t_end_s / wall_time_s : 0.0;
   j["integrator"] = rec.integrator;
   j["steps"] = rec.steps;
-  j["controller_sample_time_s"] = sc.controller.sample_time_s;
-  j["slip_ref"] = sc.controller.slip_ref;
+  j["controller_sample_time_s"] = sc.brakes.controller.sample_time_s;
+  j["slip_ref"] = sc.brakes.controller.slip_ref;
   for (const auto& [k, v] : rec.extra_summary.items()) j[k] = v;
   return j;
 }

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "controller/adrc.hpp"
-#include "scenarios/strict_yaml.hpp"
+#include "scenarios/io/strict_yaml.hpp"
 
 namespace lgsim {
 

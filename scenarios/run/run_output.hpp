@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "models/run_record.hpp"
-#include "scenarios/metrics.hpp"
+#include "scenarios/run/metrics.hpp"
 
 namespace lgsim {
 

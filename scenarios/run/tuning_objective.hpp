@@ -8,6 +8,7 @@
 
 #include "controller/adrc.hpp"
 #include "controller/tuning/pso_bounds.hpp"
+#include "scenarios/run/metrics.hpp"
 #include "scenarios/scenario.hpp"
 
 namespace lgsim {
@@ -26,6 +27,9 @@ struct TuningObjectiveSettings {
   bool log_scale = false;            ///< positions are log10 of the gains (the "wide" bounds)
 };
 
+/// The fitness of one landing's metrics (without the time-limit penalty's dependence on anything else).
+[[nodiscard]] double tuningFitness(const RunMetrics& m, const TuningObjectiveSettings& settings);
+
 /// What one candidate did on one scenario.
 struct TuningCaseResult {
   double fitness = 0.0;
@@ -36,10 +40,13 @@ struct TuningCaseResult {
   bool stopped = false;
 };
 
+/// Each candidate runs on every scenario exactly as `lgsim run` would run that scenario with those gains: the
+/// scenario's own brake system (sensors, sample time, anti-skid settings, the ADRC's other parameters) built by
+/// the one assembler (controller/brake_system.hpp), with only the five gains replaced.
 class TuningObjective {
  public:
-  /// `base`: the ADRC whose five gains are replaced by each candidate (its other parameters are kept).
-  TuningObjective(std::vector<Scenario> scenarios, AdrcParams base, TuningObjectiveSettings settings);
+  /// Every scenario's controller must be an ADRC (throws std::invalid_argument otherwise).
+  TuningObjective(std::vector<Scenario> scenarios, TuningObjectiveSettings settings);
 
   /// The fitness of a position: the gains (k1, k2, beta01, beta02, beta03), or their log10 with log_scale. Thread-safe: every call builds its
   /// own controller and model state. Throws on invalid gains or numerical trouble (the PSO penalises it).
@@ -47,14 +54,16 @@ class TuningObjective {
   /// Per-scenario details of one candidate.
   [[nodiscard]] std::vector<TuningCaseResult> evaluate(const std::vector<double>& gains) const;
 
-  [[nodiscard]] const AdrcParams& base() const { return base_; }
+  /// The first scenario's ADRC: what a gains file of the result carries besides the five gains.
+  [[nodiscard]] const AdrcParams& base() const;
+  /// base() with the five gains of a position.
   [[nodiscard]] AdrcParams paramsFor(const std::vector<double>& position) const;
+  [[nodiscard]] const std::vector<Scenario>& scenarios() const { return scenarios_; }
   /// The five gains a position stands for.
   [[nodiscard]] std::vector<double> gainsAt(const std::vector<double>& position) const;
 
  private:
   std::vector<Scenario> scenarios_;
-  AdrcParams base_;
   TuningObjectiveSettings settings_;
 };
 

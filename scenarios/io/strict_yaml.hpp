@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 #include <set>
@@ -13,15 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "models/param_check.hpp"
+#include "gear_dynamics/errors.hpp"
 
 namespace lgsim {
-
-/// Bad input: the CLI prints what() on one line and exits with code 2.
-class InputError : public std::runtime_error {
- public:
-  explicit InputError(const std::string& message) : std::runtime_error(message) {}
-};
 
 /// Where a node came from: a file, plus the key paths that `--set` overrode (they have no line).
 struct YamlSource {
@@ -38,6 +33,11 @@ class YamlMap {
   [[nodiscard]] double number(const std::string& key, double lo, double hi);  // required
   [[nodiscard]] double number(const std::string& key, double fallback, double lo, double hi);
   [[nodiscard]] std::optional<double> optionalNumber(const std::string& key, double lo, double hi);
+  /// A physical quantity whose key is in another unit than its SI field (`pressure_max_MPa` for
+  /// pressure_max_Pa): the number times `to_si`. Only finiteness is checked here: the parameter struct's
+  /// validate() checks the range, and errorFromField() restates it in the key's unit.
+  [[nodiscard]] double quantity(const std::string& key, double to_si);  // required
+  [[nodiscard]] double quantity(const std::string& key, double fallback_si, double to_si);
   [[nodiscard]] int integer(const std::string& key, int fallback, int lo, int hi);
   [[nodiscard]] bool boolean(const std::string& key, bool fallback);
   [[nodiscard]] std::string string(const std::string& key);  // required
@@ -59,8 +59,18 @@ class YamlMap {
 
   /// An InputError located at `key` of this map (or at the map itself if key is empty).
   [[nodiscard]] InputError error(const std::string& key, const std::string& message) const;
-  /// Re-throws a FieldRangeError from a struct's validate() located at the key it came from.
+  /// A FieldRangeError from a struct's validate() located at the key with the field's stem (the key is the stem,
+  /// or the stem and a unit), its range stated in that key's unit.
   [[nodiscard]] InputError errorFromField(const FieldRangeError& e) const;
+  /// Runs p.validate() and turns a FieldRangeError into errorFromField().
+  template <class Params>
+  void validate(const Params& p) const {
+    try {
+      p.validate();
+    } catch (const FieldRangeError& e) {
+      throw errorFromField(e);
+    }
+  }
 
   [[nodiscard]] const std::string& path() const { return path_; }
   [[nodiscard]] const std::string& file() const { return source_->file; }
@@ -76,6 +86,7 @@ class YamlMap {
   std::shared_ptr<const YamlSource> source_;
   std::string path_;
   mutable std::set<std::string> read_;
+  std::map<std::string, double> to_si_;  // key -> factor to the field's SI unit, for quantity() keys
 };
 
 /// Loads a YAML file. Throws InputError naming the file (and line) when it is missing or malformed,

@@ -1,33 +1,16 @@
-#include "scenarios/scenario.hpp"
+#include "scenarios/io/scenario_file.hpp"
 
 #include <filesystem>
 #include <numbers>
 #include <stdexcept>
 
 #include "models/ground_loads.hpp"
+#include "models/landing_model.hpp"
+#include "scenarios/io/aircraft_file.hpp"
+#include "scenarios/io/controller_section.hpp"
+#include "scenarios/io/strict_yaml.hpp"
 
 namespace lgsim {
-
-const std::vector<std::string>& modelNames() {
-  static const std::vector<std::string> names = {"reduced", "multibody"};
-  return names;
-}
-
-ControllerContext Scenario::controllerContext() const {
-  ControllerContext ctx;
-  ctx.sample_time_s = controller.sample_time_s;
-  ctx.slip_ref = controller.slip_ref;
-  ctx.wheel_radius_m = aircraft.wheel_radius_m;
-  ctx.wheel_inertia_kgm2 = aircraft.wheel_inertia_kgm2;
-  ctx.wheel_bearing_damping_Nms = aircraft.wheel_bearing_damping_Nms;
-  ctx.brake = nominal_valve;  // controllers are designed for the nominal valve, not the plant's variation
-  return ctx;
-}
-
-AntiSkidBrakeSystem Scenario::makeBrakeSystem() const {
-  const ControllerContext ctx = controllerContext();
-  return AntiSkidBrakeSystem(makeController(controller, ctx), anti_skid, ctx, sensors);
-}
 
 namespace {
 
@@ -54,11 +37,7 @@ RunwaySegment readSegment(YamlMap& m, bool& by_time, bool first) {
     seg.tire.B = m.number("B", -1e9, 1e9);
     seg.tire.C = m.number("C", -1e9, 1e9);
     seg.tire.D = m.number("D", -1e9, 1e9);
-    try {
-      seg.tire.validate();
-    } catch (const FieldRangeError& e) {
-      throw m.errorFromField(e);
-    }
+    m.validate(seg.tire);
   }
   m.finish();
   return seg;
@@ -81,6 +60,7 @@ SensorSettings readSensorSettings(YamlMap m) {
   s.latency_s = m.number("latency_s", 0.0, 0.0, 1.0);
   s.seed = static_cast<std::uint64_t>(m.integer("seed", 1, 0, 2147483647));
   m.finish();
+  m.validate(s);
   return s;
 }
 
@@ -119,22 +99,25 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   sc.aircraft_file = ap.lexically_normal().string();
   if (!std::filesystem::is_regular_file(sc.aircraft_file))
     throw top.error("aircraft", "file '" + sc.aircraft_file + "' does not exist or is not a file");
-  sc.aircraft = loadAircraftFile(sc.aircraft_file);
+  LandingSetup& setup = sc.setup;
+  BrakeSystemSpec& brake_system = sc.brakes;
+  setup.aircraft = loadAircraftFile(sc.aircraft_file);
+  AircraftParams& aircraft = setup.aircraft;
 
   sc.model = top.choice("model", "reduced", modelNames());
 
   YamlMap init = top.map("initial");
-  sc.initial.speed_mps = init.number("speed_mps", 1.0, 200.0);
+  setup.initial.speed_mps = init.number("speed_mps", 1.0, 200.0);
   const std::string start = init.choice("start", "ground", {"ground", "touchdown"});
-  sc.initial.touchdown = (start == "touchdown");
-  sc.initial.sink_rate_mps = init.number("sink_rate_mps", sc.initial.sink_rate_mps, 0.0, 6.0);
-  sc.initial.pitch_deg = init.number("pitch_deg", sc.initial.pitch_deg, -5.0, 20.0);
-  sc.initial.height_m = init.number("height_m", sc.initial.height_m, 0.0, 5.0);
-  sc.initial.lift_fraction = init.number("lift_fraction", sc.initial.lift_fraction, 0.0, 1.5);
-  if (sc.initial.touchdown) {
+  setup.initial.touchdown = (start == "touchdown");
+  setup.initial.sink_rate_mps = init.number("sink_rate_mps", setup.initial.sink_rate_mps, 0.0, 6.0);
+  setup.initial.pitch_deg = init.number("pitch_deg", setup.initial.pitch_deg, -5.0, 20.0);
+  setup.initial.height_m = init.number("height_m", setup.initial.height_m, 0.0, 5.0);
+  setup.initial.lift_fraction = init.number("lift_fraction", setup.initial.lift_fraction, 0.0, 1.5);
+  if (setup.initial.touchdown) {
     try {
-      (void)touchdownLiftSlope(sc.aircraft, sc.initial.speed_mps, sc.initial.pitch_deg * std::numbers::pi / 180.0,
-                               sc.initial.lift_fraction);
+      (void)touchdownLiftSlope(aircraft, setup.initial.speed_mps, setup.initial.pitch_deg * std::numbers::pi / 180.0,
+                               setup.initial.lift_fraction);
     } catch (const std::invalid_argument& e) {
       throw init.error("lift_fraction", e.what());
     }
@@ -144,70 +127,63 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   }
   init.finish();
 
-  sc.runway = readRunway(top.map("runway"));
+  setup.runway = readRunway(top.map("runway"));
 
   YamlMap brakes = top.map("brakes", true);
-  const double pmax_MPa = sc.aircraft.brake.pressure_max_Pa * 1e-6;
-  sc.pilot_pressure_Pa = brakes.number("pilot_pressure_MPa", pmax_MPa, 0.0, pmax_MPa) * 1e6;
+  const double pmax_MPa = aircraft.brake.pressure_max_Pa * 1e-6;
+  setup.pilot_pressure_Pa = brakes.number("pilot_pressure_MPa", pmax_MPa, 0.0, pmax_MPa) * 1e6;
   // A valve that differs from the aircraft file's (the plant only; the controllers keep the nominal one).
-  sc.nominal_valve = sc.aircraft.brake;
-  sc.aircraft.brake.delay_s = brakes.number("valve_delay_s", sc.aircraft.brake.delay_s, 0.0, 0.1);
-  sc.aircraft.brake.lag_s = brakes.number("valve_lag_s", sc.aircraft.brake.lag_s, 1e-4, 0.5);
-  sc.aircraft.brake.rate_limit_Pa_s =
-      brakes.number("valve_rate_limit_MPa_per_s", sc.aircraft.brake.rate_limit_Pa_s * 1e-6, 1.0, 1e5) * 1e6;
+  brake_system.nominal_valve = aircraft.brake;
+  aircraft.brake.delay_s = brakes.number("valve_delay_s", aircraft.brake.delay_s, 0.0, 0.1);
+  aircraft.brake.lag_s = brakes.number("valve_lag_s", aircraft.brake.lag_s, 1e-4, 0.5);
+  aircraft.brake.rate_limit_Pa_per_s =
+      brakes.number("valve_rate_limit_MPa_per_s", aircraft.brake.rate_limit_Pa_per_s * 1e-6, 1.0, 1e5) * 1e6;
   brakes.finish();
 
   YamlMap as = top.map("anti_skid", true);
-  sc.anti_skid.off_speed_mps = as.number("off_speed_mps", 7.0, 0.0, 100.0);
-  sc.anti_skid.spin_up_fraction = as.number("spin_up_fraction", sc.anti_skid.spin_up_fraction, 0.01, 1.0);
-  sc.anti_skid.locked_wheel_protection = as.boolean("locked_wheel_protection", true);
-  sc.anti_skid.locked_wheel_slip = as.number("locked_wheel_slip", sc.anti_skid.locked_wheel_slip, 0.0, 1.0);
-  sc.anti_skid.locked_wheel_reapply_slip =
-      as.number("locked_wheel_reapply_slip", sc.anti_skid.locked_wheel_reapply_slip, 0.0, 1.0);
-  try {
-    sc.anti_skid.validate();
-  } catch (const FieldRangeError& e) {
-    throw as.errorFromField(e);
-  }
+  brake_system.anti_skid.off_speed_mps = as.number("off_speed_mps", 7.0, 0.0, 100.0);
+  brake_system.anti_skid.spin_up_fraction = as.number("spin_up_fraction", brake_system.anti_skid.spin_up_fraction, 0.01, 1.0);
+  brake_system.anti_skid.locked_wheel_protection = as.boolean("locked_wheel_protection", true);
+  brake_system.anti_skid.locked_wheel_slip = as.number("locked_wheel_slip", brake_system.anti_skid.locked_wheel_slip, 0.0, 1.0);
+  brake_system.anti_skid.locked_wheel_reapply_slip =
+      as.number("locked_wheel_reapply_slip", brake_system.anti_skid.locked_wheel_reapply_slip, 0.0, 1.0);
+  as.validate(brake_system.anti_skid);
   as.finish();
 
-  sc.sensors = readSensorSettings(top.map("sensors", true));
+  brake_system.sensors = readSensorSettings(top.map("sensors", true));
 
-  sc.controller = readControllerSpec(top.map("controller", true));
+  brake_system.controller = readControllerSection(top.map("controller", true), brake_system.nominal_valve);
+  brake_system.nominal_wheel = aircraft.mainWheel();
 
   YamlMap chute = top.map("chute", true);
-  sc.chute.enabled = chute.boolean("enabled", true);
-  sc.chute.deploy_time_s = chute.number("deploy_time_s", 0.0, 0.0, 1000.0);
+  setup.chute.enabled = chute.boolean("enabled", true);
+  setup.chute.deploy_time_s = chute.number("deploy_time_s", 0.0, 0.0, 1000.0);
   chute.finish();
 
   YamlMap end = top.map("end", true);
-  sc.end.speed_mps = end.number("speed_mps", sc.anti_skid.off_speed_mps, 0.0, 200.0);
-  sc.end.time_max_s = end.number("time_max_s", 120.0, 0.01, 3600.0);
-  if (sc.end.speed_mps >= sc.initial.speed_mps)
+  setup.end.speed_mps = end.number("speed_mps", brake_system.anti_skid.off_speed_mps, 0.0, 200.0);
+  setup.end.time_max_s = end.number("time_max_s", 120.0, 0.01, 3600.0);
+  if (setup.end.speed_mps >= setup.initial.speed_mps)
     throw end.error("speed_mps", "the end speed must be below the initial speed (initial.speed_mps)");
   end.finish();
 
   YamlMap out = top.map("output", true);
-  sc.output_sample_time_s = out.number("sample_time_s", 0.01, 1e-4, 10.0);
+  setup.output_sample_time_s = out.number("sample_time_s", 0.01, 1e-4, 10.0);
   out.finish();
 
   YamlMap red = top.map("reduced_model", true);
-  sc.reduced.tire_relaxation = red.boolean("tire_relaxation", false);
-  sc.reduced.rel_tolerance = red.number("rel_tolerance", 1e-8, 1e-12, 1e-3);
+  setup.reduced.tire_relaxation = red.boolean("tire_relaxation", false);
+  setup.reduced.rel_tolerance = red.number("rel_tolerance", 1e-8, 1e-12, 1e-3);
   red.finish();
 
   YamlMap mb = top.map("multibody", true);
-  sc.multibody.integrator = mb.choice("integrator", sc.multibody.integrator,
-                                      {"rk_merson", "rk2", "rk3", "rk_feldberg", "semi_explicit_euler2", "verlet", "cpodes",
-                                       "explicit_euler", "semi_explicit_euler"});
-  sc.multibody.accuracy = mb.number("accuracy", sc.multibody.accuracy, 1e-10, 1e-1);
-  sc.multibody.fixed_step_s = mb.number("fixed_step_s", sc.multibody.fixed_step_s, 0.0, 0.1);
-  sc.multibody.tire_relaxation = mb.boolean("tire_relaxation", sc.multibody.tire_relaxation);
+  setup.multibody.integrator = mb.choice("integrator", setup.multibody.integrator, multibodyIntegratorNames());
+  setup.multibody.accuracy = mb.number("accuracy", setup.multibody.accuracy, 1e-10, 1e-1);
+  setup.multibody.fixed_step_s = mb.number("fixed_step_s", setup.multibody.fixed_step_s, 0.0, 0.1);
+  setup.multibody.tire_relaxation = mb.boolean("tire_relaxation", setup.multibody.tire_relaxation);
   mb.finish();
   top.finish();
 
-  // Build the controller once now, so that its keys are checked before anything runs.
-  (void)makeController(sc.controller, sc.controllerContext());
   return sc;
 }
 

@@ -1,16 +1,17 @@
-#include "scenarios/physical_limit.hpp"
+#include "models/physical_limit.hpp"
 
 #include <algorithm>
 #include <array>
 #include <boost/numeric/odeint.hpp>
 #include <stdexcept>
 
+#include "gear_dynamics/errors.hpp"
 #include "models/ground_loads.hpp"
-#include "scenarios/scenario.hpp"
 
 namespace lgsim {
 
-PhysicalLimit physicalLimit(const Scenario& sc, double v_start_mps, double x_start_m, double t_start_s) {
+PhysicalLimit physicalLimit(const LandingSetup& sc, double stop_speed_mps, double v_start_mps, double x_start_m,
+                            double t_start_s) {
   namespace odeint = boost::numeric::odeint;
   using State = std::array<double, 2>;  // x, v
   const AircraftParams& ac = sc.aircraft;
@@ -24,11 +25,10 @@ PhysicalLimit physicalLimit(const Scenario& sc, double v_start_mps, double x_sta
   auto stepper = odeint::make_dense_output(1e-10, 1e-10, odeint::runge_kutta_dopri5<State>());
   State y{x_start_m, v_start_mps};
   stepper.initialize(y, t_start_s, 1e-3);
-  // Down to the stop speed of spec 8 (v_off), or the end speed if that is higher (as stopSpeed()).
-  const double v_end = std::max(sc.end.speed_mps, sc.anti_skid.off_speed_mps);
+  const double v_end = stop_speed_mps;
   while (stepper.current_state()[1] > v_end) {
     if (stepper.current_time() > t_start_s + 3600.0)
-      throw std::runtime_error("the physical limit does not reach the end speed within an hour");
+      throw InputError("the physical limit does not reach the stop speed within an hour (residual thrust above the braking force)");
     stepper.do_step(rhs);
   }
   // Bisect the crossing inside the last step on the dense output.

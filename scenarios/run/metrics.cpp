@@ -1,9 +1,9 @@
-#include "scenarios/metrics.hpp"
+#include "scenarios/run/metrics.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "scenarios/physical_limit.hpp"
+#include "models/physical_limit.hpp"
 #include "scenarios/scenario.hpp"
 
 namespace lgsim {
@@ -14,8 +14,8 @@ std::vector<double> switchRecoveryTimes(const Scenario& sc, const RunRecord& rec
   auto inBand = [](double slip) { return slip >= kSlipBandLow && slip <= kSlipBandHigh; };
   for (std::size_t i = 1; i < c.size(); ++i) {
     if (!c[i].braking) continue;
-    const PacejkaCoefficients& before = sc.runway.segmentAt(c[i - 1].wheel_x_m, c[i - 1].t_s).tire;
-    const PacejkaCoefficients& after = sc.runway.segmentAt(c[i].wheel_x_m, c[i].t_s).tire;
+    const PacejkaCoefficients& before = sc.setup.runway.segmentAt(c[i - 1].wheel_x_m, c[i - 1].t_s).tire;
+    const PacejkaCoefficients& after = sc.setup.runway.segmentAt(c[i].wheel_x_m, c[i].t_s).tire;
     if (!(after.peakMu() < before.peakMu())) continue;
     const double t_switch = c[i].t_s;
     // The start of the first stretch in band, lasting kSettleTime_s, after the slip has left the band.
@@ -41,7 +41,6 @@ std::vector<double> switchRecoveryTimes(const Scenario& sc, const RunRecord& rec
   return out;
 }
 
-double stopSpeed(const Scenario& sc) { return std::max(sc.end.speed_mps, sc.anti_skid.off_speed_mps); }
 
 RunMetrics computeMetrics(const Scenario& sc, const RunRecord& rec) {
   RunMetrics m;
@@ -51,7 +50,7 @@ RunMetrics computeMetrics(const Scenario& sc, const RunRecord& rec) {
   m.speed_at_end_mps = rec.v_end_mps;
   // Spec 8: the stop is at v <= v_off. A run that goes on below v_off (end.speed_mps < off_speed_mps) is
   // measured at the v_off crossing, interpolated between the two controller samples around it.
-  const double v_stop = stopSpeed(sc);
+  const double v_stop = sc.stopSpeed();
   if (m.stopped && v_stop > rec.v_end_mps) {
     for (std::size_t i = 1; i < rec.control.size(); ++i) {
       const ControlSample& a = rec.control[i - 1];
@@ -64,8 +63,8 @@ RunMetrics computeMetrics(const Scenario& sc, const RunRecord& rec) {
     }
   }
 
-  const double h = sc.controller.sample_time_s;
-  const double slip_ref = sc.controller.slip_ref;
+  const double h = sc.brakes.controller.sample_time_s;
+  const double slip_ref = sc.brakes.controller.slip_ref;
   long braking = 0;
   long in_band = 0;
   long skid_samples = 0;  // length of the current run of samples with slip > 0.3
@@ -111,18 +110,18 @@ RunMetrics computeMetrics(const Scenario& sc, const RunRecord& rec) {
   m.main_load_mean_N = load_sum_main / n;
   m.braking_time_s = braking * h;
   m.slip_in_band_fraction = braking > 0 ? static_cast<double>(in_band) / braking : 0.0;
-  const AircraftParams& ac = sc.aircraft;
+  const AircraftParams& ac = sc.setup.aircraft;
   m.nose_load_transfer = m.nose_load_peak_N / (ac.weight_N() * ac.staticNoseShare());
 
   // S_ideal from the state at brake application.
-  double v_brake = sc.initial.speed_mps;
+  double v_brake = sc.setup.initial.speed_mps;
   for (const ControlSample& c : rec.control) {
     if (c.t_s >= rec.t_brake_s) {
       v_brake = c.v_mps;
       break;
     }
   }
-  const PhysicalLimit limit = physicalLimit(sc, v_brake, rec.x_brake_m, rec.t_brake_s);
+  const PhysicalLimit limit = physicalLimit(sc.setup, sc.stopSpeed(), v_brake, rec.x_brake_m, rec.t_brake_s);
   m.ideal_stop_distance_m = limit.stop_distance_m;
   m.ideal_stop_time_s = limit.stop_time_s;
   if (m.stopped && m.stop_distance_m > 0.0) m.braking_efficiency = limit.stop_distance_m / m.stop_distance_m;

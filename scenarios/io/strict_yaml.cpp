@@ -1,4 +1,6 @@
-#include "scenarios/strict_yaml.hpp"
+#include "scenarios/io/strict_yaml.hpp"
+
+#include "gear_dynamics/param_check.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -73,11 +75,14 @@ InputError YamlMap::error(const std::string& key, const std::string& message) co
 }
 
 InputError YamlMap::errorFromField(const FieldRangeError& e) const {
-  // Find the key the field came from: the field's stem, followed by a unit suffix or nothing.
+  // The key the field came from: the field's stem alone, or followed by '_' and the key's unit.
   if (node_ && node_.IsMap()) {
     for (const auto& kv : node_) {
       const std::string k = kv.first.Scalar();
-      if (k == e.field() || k.rfind(e.field() + "_", 0) == 0) return error(k, e.what());
+      if (k == e.stem() || k.rfind(e.stem() + "_", 0) == 0) {
+        const auto scale = to_si_.find(k);
+        return error(k, e.describe(scale == to_si_.end() ? 1.0 : scale->second, k));
+      }
     }
   }
   return error("", e.what());
@@ -110,7 +115,7 @@ double YamlMap::number(const std::string& key, double lo, double hi) {
   if (!has(key)) throw error(key, "is required");
   const double v = scalarToDouble(*this, key, get(key));
   try {
-    requireInRange(key, v, lo, hi);
+    requireInRange(key, "", v, lo, hi);
   } catch (const FieldRangeError& e) {
     throw error(key, e.what());
   }
@@ -127,6 +132,18 @@ std::optional<double> YamlMap::optionalNumber(const std::string& key, double lo,
   read_.insert(key);
   if (!has(key)) return std::nullopt;
   return number(key, lo, hi);
+}
+
+double YamlMap::quantity(const std::string& key, double to_si) {
+  const double v = number(key, -std::numeric_limits<double>::max(), std::numeric_limits<double>::max());
+  to_si_[key] = to_si;
+  return v * to_si;
+}
+
+double YamlMap::quantity(const std::string& key, double fallback_si, double to_si) {
+  read_.insert(key);
+  if (!has(key)) return fallback_si;
+  return quantity(key, to_si);
 }
 
 int YamlMap::integer(const std::string& key, int fallback, int lo, int hi) {

@@ -1,4 +1,4 @@
-#include "controller/adrc_gains_file.hpp"
+#include "scenarios/io/adrc_gains_file.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -41,11 +41,7 @@ AdrcParams loadAdrcGainsFile(const std::string& file, const AdrcParams& base) {
   YamlMap m(root, source, "");
   AdrcParams p = readAdrcParams(m, base);
   m.finish();
-  try {
-    p.validate();
-  } catch (const FieldRangeError& e) {
-    throw m.errorFromField(e);
-  }
+  m.validate(p);
   return p;
 }
 

@@ -1,19 +1,19 @@
-#include "scenarios/runner.hpp"
+#include "scenarios/run/runner.hpp"
 
 #include <chrono>
 #include <cmath>
 
 #include "models/landing_model.hpp"
-#include "scenarios/run_output.hpp"
+#include "scenarios/run/run_output.hpp"
 
 namespace lgsim {
 
 RunResult runScenario(const Scenario& sc) {
   const auto model = makeLandingModel(sc.model);
-  AntiSkidBrakeSystem brakes = sc.makeBrakeSystem();
+  AntiSkidBrakeSystem brakes = assembleBrakeSystem(sc.brakes);
   const auto start = std::chrono::steady_clock::now();
   RunResult r;
-  r.record = model->run(sc, brakes);
+  r.record = model->run(sc.setup, brakes);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.metrics = computeMetrics(sc, r.record);
   r.summary = makeSummary(sc, r.record, r.metrics, wall);

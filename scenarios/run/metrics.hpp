@@ -52,9 +52,6 @@ inline constexpr double kSettleTime_s = 0.100;
 /// Recovery times after each high-to-low friction switch met while braking (see RunMetrics).
 [[nodiscard]] std::vector<double> switchRecoveryTimes(const Scenario& scenario, const RunRecord& record);
 
-/// The speed at which a landing counts as stopped (spec 8: v_off), or the end speed if that is higher.
-[[nodiscard]] double stopSpeed(const Scenario& scenario);
-
 /// Computes every metric; the physical limit is integrated from the speed at brake application.
 [[nodiscard]] RunMetrics computeMetrics(const Scenario& scenario, const RunRecord& record);
 

@@ -1,4 +1,4 @@
-#include "scenarios/tuning_objective.hpp"
+#include "scenarios/run/tuning_objective.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,13 +6,34 @@
 
 #include "controller/tuning/pso_bounds.hpp"
 #include "models/landing_model.hpp"
-#include "scenarios/metrics.hpp"
+#include "scenarios/run/metrics.hpp"
 
 namespace lgsim {
 
-TuningObjective::TuningObjective(std::vector<Scenario> scenarios, AdrcParams base, TuningObjectiveSettings settings)
-    : scenarios_(std::move(scenarios)), base_(base), settings_(settings) {
+TuningObjective::TuningObjective(std::vector<Scenario> scenarios, TuningObjectiveSettings settings)
+    : scenarios_(std::move(scenarios)), settings_(settings) {
   if (scenarios_.empty()) throw std::invalid_argument("tuning needs at least one scenario");
+  for (const Scenario& sc : scenarios_) {
+    if (!std::holds_alternative<AdrcParams>(sc.brakes.controller.params))
+      throw std::invalid_argument("scenario '" + sc.name + "': tuning needs an adrc controller, not '" +
+                                  sc.brakes.controller.type() + "'");
+  }
+}
+
+const AdrcParams& TuningObjective::base() const { return std::get<AdrcParams>(scenarios_.front().brakes.controller.params); }
+
+double tuningFitness(const RunMetrics& m, const TuningObjectiveSettings& settings) {
+  double f = 0.0;
+  switch (settings.fitness) {
+    case TuningFitness::Itae: f = m.itae; break;
+    case TuningFitness::Iae: f = m.iae; break;
+    case TuningFitness::Inefficiency: f = 1.0 - m.braking_efficiency.value_or(0.0); break;
+  }
+  f += settings.deep_skid_penalty * m.deep_skid_count + (m.wheel_locked ? settings.lock_penalty : 0.0);
+  if (m.switch_recovery_max_s)
+    f += settings.recovery_penalty_per_s * std::max(0.0, *m.switch_recovery_max_s - settings.recovery_target_s);
+  if (!m.stopped) f += settings.time_limit_penalty;  // ITAE up to the limit plus a fixed penalty
+  return f;
 }
 
 std::vector<double> TuningObjective::gainsAt(const std::vector<double>& position) const {
@@ -26,17 +47,19 @@ std::vector<double> TuningObjective::gainsAt(const std::vector<double>& position
 
 AdrcParams TuningObjective::paramsFor(const std::vector<double>& position) const {
   const std::vector<double> g = gainsAt(position);
-  return base_.withGains({g[0], g[1], g[2], g[3], g[4]});
+  return base().withGains({g[0], g[1], g[2], g[3], g[4]});
 }
 
 std::vector<TuningCaseResult> TuningObjective::evaluate(const std::vector<double>& gains) const {
-  const AdrcParams params = paramsFor(gains);
+  const std::vector<double> g = gainsAt(gains);
   std::vector<TuningCaseResult> out;
   for (const Scenario& sc : scenarios_) {
-    const ControllerContext ctx = sc.controllerContext();
-    AntiSkidBrakeSystem brakes(std::make_unique<AdrcController>(params, ctx), sc.anti_skid, ctx);
+    // The scenario's own brake system, with the candidate's gains in its ADRC.
+    BrakeSystemSpec spec = sc.brakes;
+    spec.controller.params = std::get<AdrcParams>(sc.brakes.controller.params).withGains({g[0], g[1], g[2], g[3], g[4]});
+    AntiSkidBrakeSystem brakes = assembleBrakeSystem(spec);
     const auto model = makeLandingModel(sc.model);
-    const RunRecord rec = model->run(sc, brakes);
+    const RunRecord rec = model->run(sc.setup, brakes);
     const RunMetrics m = computeMetrics(sc, rec);
     TuningCaseResult r;
     r.itae = m.itae;
@@ -44,15 +67,7 @@ std::vector<TuningCaseResult> TuningObjective::evaluate(const std::vector<double
     r.braking_efficiency = m.braking_efficiency.value_or(0.0);
     r.deep_skids = m.deep_skid_count;
     r.locked = m.wheel_locked;
-    switch (settings_.fitness) {
-      case TuningFitness::Itae: r.fitness = m.itae; break;
-      case TuningFitness::Iae: r.fitness = m.iae; break;
-      case TuningFitness::Inefficiency: r.fitness = 1.0 - r.braking_efficiency; break;
-    }
-    r.fitness += settings_.deep_skid_penalty * m.deep_skid_count + (m.wheel_locked ? settings_.lock_penalty : 0.0);
-    if (m.switch_recovery_max_s)
-      r.fitness += settings_.recovery_penalty_per_s * std::max(0.0, *m.switch_recovery_max_s - settings_.recovery_target_s);
-    if (!m.stopped) r.fitness += settings_.time_limit_penalty;  // ITAE up to the limit plus a fixed penalty
+    r.fitness = tuningFitness(m, settings_);
     out.push_back(r);
   }
   return out;

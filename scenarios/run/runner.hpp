@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "models/run_record.hpp"
-#include "scenarios/metrics.hpp"
+#include "scenarios/run/metrics.hpp"
 #include "scenarios/scenario.hpp"
 
 namespace lgsim {

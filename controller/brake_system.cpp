@@ -1,0 +1,54 @@
+#include "controller/brake_system.hpp"
+
+#include <type_traits>
+
+#include "gear_dynamics/param_check.hpp"
+
+namespace lgsim {
+
+const std::vector<std::string>& controllerTypes() {
+  static const std::vector<std::string> types = {"none", "constant_pressure", "bang_bang", "oracle",
+                                                 "adrc", "ladrc",             "pbm",       "pid"};
+  return types;
+}
+
+void ControllerConfig::validate() const {
+  requireInRange("sample_time", "s", sample_time_s, 1e-5, 0.1);
+  requireInRange("slip_ref", "", slip_ref, 0.0, 1.0, true, true);
+  std::visit([](const auto& p) { p.validate(); }, params);
+}
+
+ControllerContext BrakeSystemSpec::context() const {
+  ControllerContext ctx;
+  ctx.sample_time_s = controller.sample_time_s;
+  ctx.slip_ref = controller.slip_ref;
+  ctx.wheel_radius_m = nominal_wheel.rolling_radius_m;
+  ctx.wheel_inertia_kgm2 = nominal_wheel.spin_inertia_kgm2;
+  ctx.wheel_bearing_damping_Nms = nominal_wheel.bearing_damping_Nms;
+  ctx.brake = nominal_valve;  // controllers are designed for the nominal valve, not the plant's variation
+  return ctx;
+}
+
+std::unique_ptr<Controller> makeController(const ControllerConfig& config, const ControllerContext& ctx) {
+  config.validate();
+  return std::visit(
+      [&](const auto& p) -> std::unique_ptr<Controller> {
+        using P = std::decay_t<decltype(p)>;
+        if constexpr (std::is_same_v<P, PilotPressureParams>) return std::make_unique<PilotPressureController>();
+        if constexpr (std::is_same_v<P, ConstantPressureParams>) return std::make_unique<ConstantPressureController>(p);
+        if constexpr (std::is_same_v<P, BangBangParams>) return std::make_unique<BangBangController>(p);
+        if constexpr (std::is_same_v<P, OracleParams>) return std::make_unique<OracleController>(p, ctx);
+        if constexpr (std::is_same_v<P, AdrcParams>) return std::make_unique<AdrcController>(p, ctx);
+        if constexpr (std::is_same_v<P, LadrcParams>) return std::make_unique<LinearAdrcController>(p, ctx);
+        if constexpr (std::is_same_v<P, PbmParams>) return std::make_unique<PbmController>(p, ctx);
+        if constexpr (std::is_same_v<P, PidParams>) return std::make_unique<PidController>(p, ctx);
+      },
+      config.params);
+}
+
+AntiSkidBrakeSystem assembleBrakeSystem(const BrakeSystemSpec& spec) {
+  const ControllerContext ctx = spec.context();
+  return AntiSkidBrakeSystem(makeController(spec.controller, ctx), spec.anti_skid, ctx, spec.sensors);
+}
+
+}  // namespace lgsim

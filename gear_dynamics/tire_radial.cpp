@@ -1,0 +1,17 @@
+#include "gear_dynamics/tire_radial.hpp"
+
+#include <limits>
+
+#include "gear_dynamics/param_check.hpp"
+
+namespace lgsim {
+
+void TireParams::validate() const {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  requireInRange("free_radius", "m", free_radius_m, 0.0, 5.0, true);
+  requireInRange("stiffness", "Npm", stiffness_Npm, 0.0, kInf, true);
+  requireInRange("damping", "Nspm", damping_Nspm, 0.0, kInf);
+  requireInRange("relaxation_length", "m", relaxation_length_m, 0.0, 10.0, true);
+}
+
+}  // namespace lgsim

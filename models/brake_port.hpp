@@ -1,0 +1,42 @@
+// The port through which a landing-roll model is braked: the model samples it at its period with the plant's
+// true state and applies the pressure command it returns until the next sample (sample and hold, spec 5, 6).
+// The anti-skid brake system (controller/anti_skid.hpp) implements it; the models know only this interface.
+#pragma once
+
+namespace lgsim {
+
+class Runway;
+
+/// The model's true state at a sample. The anti-skid's sensor models turn it into measurements; only a
+/// controller that declares it reads the plant (the oracle, controller/controller.hpp) sees it whole.
+struct PlantTruth {
+  double t_s = 0.0;                    ///< time [s]
+  double wheel_x_m = 0.0;              ///< runway distance of the braked wheel's contact [m]
+  double speed_mps = 0.0;              ///< hub speed along the runway [m/s]
+  double wheel_omega_radps = 0.0;      ///< braked wheel's spin rate [rad/s]
+  double rolling_radius_m = 0.0;       ///< R: loaded radius [m]
+  double main_load_per_wheel_N = 0.0;  ///< Fz on one braked wheel [N]
+  double slip = 0.0;                   ///< the tire element's kinematic slip [-]
+  double brake_pressure_Pa = 0.0;      ///< actuator pressure [Pa]
+  double nose_wheel_omega_radps = 0.0; ///< the free (unbraked) nose wheel's spin rate [rad/s]
+  double nose_wheel_radius_m = 0.0;    ///< its rolling radius [m]
+  const Runway* runway = nullptr;      ///< the runway (for a controller that knows it)
+};
+
+class BrakePort {
+ public:
+  virtual ~BrakePort() = default;
+  /// h: the period at which the model samples the port [s].
+  [[nodiscard]] virtual double samplePeriod() const = 0;
+  /// Fresh state before the first sample. `wheels_rolling`: false for touchdown starts (brakes held until spin-up).
+  virtual void reset(const PlantTruth& truth, double pilot_pressure_Pa, bool wheels_rolling) = 0;
+  /// One sample at truth.t_s: the command pressure to hold until the next sample [Pa].
+  [[nodiscard]] virtual double sample(const PlantTruth& truth, double pilot_pressure_Pa) = 0;
+  /// True once the brakes are armed (after any touchdown protection) and the anti-skid is active at this
+  /// ground speed: the samples the metrics of spec 8 count as braking.
+  [[nodiscard]] virtual bool isBraking(double ground_speed_mps) const = 0;
+  /// True once the brakes are armed (brake application).
+  [[nodiscard]] virtual bool isArmed() const = 0;
+};
+
+}  // namespace lgsim

@@ -1,0 +1,67 @@
+// What a landing-roll model needs to run, as plain data: the aircraft, the runway, the start, the end
+// condition, the pilot's pressure, the output rate and the model's numerical options. The scenarios layer
+// builds it from a scenario file; tests build it in code. It knows nothing of controllers: a model is driven
+// through a BrakePort (models/brake_port.hpp).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "models/aircraft.hpp"
+#include "models/runway.hpp"
+
+namespace lgsim {
+
+struct InitialConditions {
+  double speed_mps = 72.0;        ///< v(0): ground speed at the start [m/s], > 0
+  bool touchdown = false;         ///< false: on the ground, trimmed; true: airborne with a sink rate (multibody)
+  double sink_rate_mps = 3.05;    ///< touchdown: vertical speed down [m/s] (14 CFR 25.473 limit)
+  double pitch_deg = 6.0;         ///< touchdown: nose-up pitch [deg]
+  double height_m = 0.05;         ///< touchdown: main-tire clearance above the runway at t = 0 [m]
+  /// touchdown: lift at the touchdown speed and pitch as a fraction of the weight [-], in [0, 1.5]
+  /// (14 CFR 25.473: lift not exceeding weight). The multibody airframe element's nose-up lift slope
+  /// is derived from it (touchdownLiftSlope, models/ground_loads.hpp); ground starts have none.
+  double lift_fraction = 1.0;
+};
+
+struct ChuteSettings {
+  bool enabled = true;            ///< false: no chute
+  double deploy_time_s = 0.0;     ///< fully out from this time on (no inflation, spec 10) [s]
+  [[nodiscard]] bool outAt(double t_s) const { return enabled && t_s >= deploy_time_s; }
+};
+
+struct EndConditions {
+  double speed_mps = 7.0;         ///< the run ends at v <= this [m/s]
+  double time_max_s = 120.0;      ///< or at this time [s]
+};
+
+struct ReducedModelOptions {
+  bool tire_relaxation = false;   ///< relaxation-length tire instead of instantaneous slip (spec 2)
+  double rel_tolerance = 1e-8;    ///< adaptive integrator tolerance (relative) [-]
+};
+
+/// The Simbody integrators the multibody model offers (the scenario key `multibody.integrator`).
+/// The fixed-step ones (explicit_euler, semi_explicit_euler) take `fixed_step_s`.
+[[nodiscard]] const std::vector<std::string>& multibodyIntegratorNames();
+
+/// The multibody model's options (scenario section `multibody:`).
+struct MultibodyOptions {
+  std::string integrator = "rk3"; ///< one of multibodyIntegratorNames()
+  double accuracy = 1e-4;         ///< integrator accuracy setting (relative) [-]
+  double fixed_step_s = 0.0;      ///< > 0: fixed integrator step (no step-size control) [s]; 0: adaptive
+  bool tire_relaxation = true;    ///< relaxation-length tire (spec 2: default in the multibody model)
+};
+
+struct LandingSetup {
+  AircraftParams aircraft;          ///< the plant (its brake valve may differ from the controllers' model)
+  Runway runway;
+  InitialConditions initial;
+  ChuteSettings chute;
+  EndConditions end;
+  double pilot_pressure_Pa = 10e6;  ///< the pilot's metered pressure, the ceiling the anti-skid may only reduce [Pa]
+  double output_sample_time_s = 0.01;  ///< time-series rows every this [s]
+  ReducedModelOptions reduced;
+  MultibodyOptions multibody;
+};
+
+}  // namespace lgsim

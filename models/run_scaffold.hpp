@@ -1,0 +1,61 @@
+// What both landing-roll models do the same way around their equations: sample the brake port and record
+// the control sample, note the brake application, add output rows, and end the run where the speed crosses
+// the end speed (interpolated between two samples). One definition, so the two models' records agree.
+#pragma once
+
+#include <utility>
+
+#include "models/brake_port.hpp"
+#include "models/run_record.hpp"
+
+namespace lgsim {
+
+/// Where the end speed was crossed between two samples (t0, x0, v0) and (t1, x1, v1), v0 > v_end >= v1:
+/// linear interpolation in speed (the samples are at most one control period apart).
+struct EndCrossing {
+  double t_s = 0.0;
+  double x_m = 0.0;
+};
+[[nodiscard]] inline EndCrossing interpolateEndCrossing(double t0, double x0, double v0, double t1, double x1, double v1,
+                                                        double v_end) {
+  const double frac = (v0 - v_end) / (v0 - v1);
+  return {t0 + frac * (t1 - t0), x0 + frac * (x1 - x0)};
+}
+
+/// Fills a RunRecord as a model runs.
+class RunRecorder {
+ public:
+  explicit RunRecorder(RunRecord& record) : rec_(record) {}
+
+  /// One sample of the brake port at `truth` (the model's true state) with the aircraft at (x, v), the CG's
+  /// distance and speed: returns the command to hold; records the control sample and the brake application.
+  double samplePort(BrakePort& port, const PlantTruth& truth, double pilot_pressure_Pa, double x_m, double v_mps,
+                    double Fz_nose_N) {
+    const double command = port.sample(truth, pilot_pressure_Pa);
+    ControlSample c{truth.t_s, x_m, v_mps, truth.slip, truth.main_load_per_wheel_N, Fz_nose_N, port.isBraking(v_mps),
+                    truth.wheel_x_m};
+    rec_.control.push_back(c);
+    if (!was_armed_ && port.isArmed()) {
+      rec_.t_brake_s = truth.t_s;
+      rec_.x_brake_m = x_m;
+    }
+    was_armed_ = port.isArmed();
+    return command;
+  }
+  void addRow(OutputRow row) { rec_.rows.push_back(std::move(row)); }
+  /// The run ended at the end speed (time and distance of the crossing).
+  void endAtSpeed(const EndCrossing& at, double v_end_mps) { end(EndReason::EndSpeed, at.t_s, at.x_m, v_end_mps); }
+  void endAtTimeLimit(double t_s, double x_m, double v_mps) { end(EndReason::TimeLimit, t_s, x_m, v_mps); }
+
+ private:
+  void end(EndReason why, double t, double x, double v) {
+    rec_.end_reason = why;
+    rec_.t_end_s = t;
+    rec_.x_end_m = x;
+    rec_.v_end_mps = v;
+  }
+  RunRecord& rec_;
+  bool was_armed_ = false;
+};
+
+}  // namespace lgsim

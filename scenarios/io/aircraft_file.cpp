@@ -1,0 +1,129 @@
+#include "scenarios/io/aircraft_file.hpp"
+
+#include "scenarios/io/strict_yaml.hpp"
+
+namespace lgsim {
+
+namespace {
+
+// Keys in SI are read as they are; a key in another unit says it in its name and is converted here.
+constexpr double kMPa = 1e6;
+constexpr double kLitre = 1e-3;
+
+OleoStrutParams readStrut(YamlMap m) {
+  OleoStrutParams p;
+  p.gas_preload_Pa = m.quantity("gas_preload_MPa", kMPa);
+  p.piston_area_m2 = m.quantity("piston_area_m2", 1.0);
+  p.gas_volume_m3 = m.quantity("gas_volume_L", kLitre);
+  p.polytropic_exponent = m.quantity("polytropic_exponent", 1.0);
+  p.orifice_compression_N_per_mps2 = m.quantity("orifice_compression_N_per_mps2", 1.0);
+  p.orifice_rebound_N_per_mps2 = m.quantity("orifice_rebound_N_per_mps2", 1.0);
+  p.linear_damping_Nspm = m.quantity("linear_damping_Nspm", 1.0);
+  p.stroke_max_m = m.quantity("stroke_max_m", 1.0);
+  p.end_stop_stiffness_Npm = m.quantity("end_stop_stiffness_Npm", p.end_stop_stiffness_Npm, 1.0);
+  p.end_stop_damping_Nspm = m.quantity("end_stop_damping_Nspm", p.end_stop_damping_Nspm, 1.0);
+  m.finish();
+  m.validate(p);
+  return p;
+}
+
+TireParams readTire(YamlMap m) {
+  TireParams p;
+  p.free_radius_m = m.quantity("free_radius_m", 1.0);
+  p.stiffness_Npm = m.quantity("stiffness_Npm", 1.0);
+  p.damping_Nspm = m.quantity("damping_Nspm", 1.0);
+  p.relaxation_length_m = m.quantity("relaxation_length_m", 1.0);
+  m.finish();
+  m.validate(p);
+  return p;
+}
+
+WheelParams readWheel(YamlMap m) {
+  WheelParams p;
+  p.rolling_radius_m = m.quantity("rolling_radius_m", 1.0);
+  p.spin_inertia_kgm2 = m.quantity("spin_inertia_kgm2", 1.0);
+  p.bearing_damping_Nms = m.quantity("bearing_damping_Nms", 1.0);
+  m.finish();
+  m.validate(p);
+  return p;
+}
+
+GearLegParams readLeg(YamlMap m) {
+  GearLegParams g;
+  g.strut = readStrut(m.map("strut"));
+  g.tire = readTire(m.map("tire"));
+  g.wheel = readWheel(m.map("wheel"));
+  g.strut_mass_kg = m.quantity("strut_mass_kg", 1.0);
+  g.wheel_mass_kg = m.quantity("wheel_mass_kg", 1.0);
+  m.finish();
+  m.validate(g);
+  return g;
+}
+
+}  // namespace
+
+AircraftParams loadAircraftFile(const std::string& file) {
+  auto source = std::make_shared<YamlSource>();
+  source->file = file;
+  YamlMap top(loadYamlFile(file), source, "");
+  AircraftParams p;
+  p.name = top.string("name");
+  p.mass_kg = top.quantity("mass_kg", 1.0);
+  p.gravity_mps2 = top.quantity("gravity_mps2", p.gravity_mps2, 1.0);
+  p.air_density_kgpm3 = top.quantity("air_density_kgpm3", p.air_density_kgpm3, 1.0);
+  p.braked_wheels = top.integer("braked_wheels", 2, 1, 64);
+  p.pitch_inertia_kgm2 = top.quantity("pitch_inertia_kgm2", 1.0);
+
+  YamlMap aero = top.map("aero");
+  p.aero.reference_area_m2 = aero.quantity("reference_area_m2", 1.0);
+  p.aero.drag_coefficient = aero.quantity("drag_coefficient", 1.0);
+  p.aero.lift_coefficient = aero.quantity("lift_coefficient", 1.0);
+  aero.finish();
+  aero.validate(p.aero);
+
+  YamlMap chute = top.map("chute");
+  p.chute.drag_coefficient = chute.quantity("drag_coefficient", 1.0);
+  p.chute.area_m2 = chute.quantity("area_m2", 1.0);
+  chute.finish();
+  chute.validate(p.chute);
+
+  YamlMap thrust = top.map("thrust");
+  p.thrust.at_rest_N = thrust.quantity("at_rest_N", 1.0);
+  p.thrust.slope_N_per_mps = thrust.quantity("slope_N_per_mps", 1.0);
+  thrust.finish();
+  thrust.validate(p.thrust);
+
+  YamlMap geo = top.map("geometry");
+  p.geometry.main_gear_aft_m = geo.quantity("main_gear_aft_m", 1.0);
+  p.geometry.nose_gear_ahead_m = geo.quantity("nose_gear_ahead_m", 1.0);
+  p.geometry.cg_height_m = geo.quantity("cg_height_m", 1.0);
+  p.geometry.chute_line_above_cg_m = geo.quantity("chute_line_above_cg_m", 1.0);
+  p.geometry.thrust_line_above_cg_m = geo.quantity("thrust_line_above_cg_m", 1.0);
+  geo.finish();
+  geo.validate(p.geometry);
+
+  YamlMap brake = top.map("brake");
+  p.brake.delay_s = brake.quantity("delay_s", 1.0);
+  p.brake.lag_s = brake.quantity("lag_s", 1.0);
+  p.brake.rate_limit_Pa_per_s = brake.quantity("rate_limit_MPa_per_s", kMPa);
+  p.brake.pressure_max_Pa = brake.quantity("pressure_max_MPa", kMPa);
+  p.brake.return_pressure_Pa = brake.quantity("return_pressure_MPa", kMPa);
+  p.brake.torque_gain_Nm_per_Pa = brake.quantity("torque_gain_Nm_per_MPa", 1.0 / kMPa);
+  brake.finish();
+  brake.validate(p.brake);
+
+  YamlMap gear = top.map("gear");
+  p.gear.main = readLeg(gear.map("main"));
+  p.gear.nose = readLeg(gear.map("nose"));
+  gear.finish();
+  top.finish();
+  // What is left: the top-level fields and the checks across sections (mass against the unsprung masses).
+  top.validate(p);
+  return p;
+}
+
+AircraftParams referenceAircraft() {
+  return loadAircraftFile(std::string(LGSIM_SOURCE_DIR) + "/models/aircraft/fighter_chute.yaml");
+}
+
+}  // namespace lgsim
