@@ -2,5 +2,6 @@
 add_executable(lgsim main.cpp tune.cpp compare.cpp)
 target_link_libraries(lgsim PRIVATE lgsim_scenarios lgsim_render CLI11::CLI11)
 target_compile_options(lgsim PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_definitions(lgsim PRIVATE LGSIM_VERSION="${PROJECT_VERSION}")
 # The executable lives at build/lgsim (README contract).
 set_target_properties(lgsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "controller/controller_config.hpp"
+#include "scenarios/run/output_folder.hpp"
 #include "scenarios/run/run_output.hpp"
 #include "scenarios/run/runner.hpp"
 #include "scenarios/io/scenario_file.hpp"
@@ -79,6 +80,7 @@ int commandCompare(const CompareOptions& o) {
       labels.push_back(c);
     }
   }
+  OutputFolder folder(o.out_dir);  // checked before the runs; replaced whole when they have all succeeded
   std::vector<Row> rows;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const RunResult r = runScenario(runs[i]);
@@ -106,10 +108,10 @@ int commandCompare(const CompareOptions& o) {
     md << "\n";
     table.push_back(std::move(c));
   }
-  const std::filesystem::path out(o.out_dir);
-  std::filesystem::create_directories(out);
-  writeFileAtomically(out / "compare.csv", csv.str());
-  writeFileAtomically(out / "compare.md", md.str());
+  writeFileAtomically(folder.staging() / "compare.csv", csv.str());
+  writeFileAtomically(folder.staging() / "compare.md", md.str());
+  folder.commit();
+  const std::filesystem::path& out = folder.target();
 
   auto printRow = [&](const std::vector<std::string>& c) {
     for (std::size_t j = 0; j < c.size(); ++j)

@@ -15,6 +15,7 @@
 #include "models/landing_model.hpp"
 #include "cli/tune.hpp"
 #include "render/plots.hpp"
+#include "scenarios/run/output_folder.hpp"
 #include "scenarios/run/run_output.hpp"
 #include "scenarios/run/runner.hpp"
 #include "scenarios/io/scenario_file.hpp"
@@ -43,8 +44,10 @@ int commandRun(const RunOptions& o) {
   const lgsim::Scenario sc = lgsim::loadScenarioFile(o.scenario, overrides);
   const std::filesystem::path out =
       o.out_dir.empty() ? std::filesystem::path("results") / sc.name : std::filesystem::path(o.out_dir);
+  lgsim::OutputFolder folder(out);  // checked before the run; replaced whole only when the run succeeds
   const lgsim::RunResult r = lgsim::runScenario(sc);
-  lgsim::writeRunOutputs(r, out);
+  lgsim::writeRunOutputs(r, folder.staging());
+  folder.commit();
   std::cout << lgsim::summaryTable(r.summary);
   std::cout << "  results                     " << (out / "timeseries.csv").string() << ", "
             << (out / "summary.json").string() << "\n";
@@ -55,6 +58,7 @@ int commandRun(const RunOptions& o) {
 
 int main(int argc, char** argv) {
   CLI::App app{"lgsim: multibody landing-gear and anti-skid braking simulator"};
+  app.set_version_flag("--version", std::string("lgsim ") + LGSIM_VERSION);
   app.require_subcommand(1);
 
   RunOptions run;

@@ -12,6 +12,7 @@
 #include "scenarios/io/adrc_gains_file.hpp"
 #include "controller/tuning/pso.hpp"
 #include "controller/tuning/pso_comparison.hpp"
+#include "scenarios/run/output_folder.hpp"
 #include "scenarios/run/run_output.hpp"
 #include "scenarios/io/scenario_file.hpp"
 #include "gear_dynamics/errors.hpp"
@@ -146,6 +147,10 @@ int runTuneCommand(const TuneOptions& o) {
   const std::string compensation = !o.compensation.empty() ? o.compensation : (o.bounds == "table3" ? "printed" : "canonical");
   const std::vector<Scenario> scenarios = loadScenarios(o, compensation);
 
+  for (const auto& [name, value] : {std::pair<const char*, double>{"--skid-penalty", o.skid_penalty},
+                                    {"--lock-penalty", o.lock_penalty}, {"--recovery-penalty", o.recovery_penalty}}) {
+    if (!std::isfinite(value) || value < 0.0) throw InputError(std::string(name) + ": must be a finite number >= 0");
+  }
   TuningObjectiveSettings ts;
   ts.fitness = o.fitness == "itae" ? TuningFitness::Itae : o.fitness == "iae" ? TuningFitness::Iae : TuningFitness::Inefficiency;
   ts.combine = o.combine == "sum" ? TuningCombine::Sum : TuningCombine::Worst;
@@ -164,9 +169,9 @@ int runTuneCommand(const TuneOptions& o) {
   ps.threads = o.threads;
   const PsoObjective fn = [&objective](const std::vector<double>& g) { return objective(g); };
 
-  const std::filesystem::path out(o.out_dir);
-  std::filesystem::create_directories(out);
-  std::filesystem::remove(out / "summary.json");
+  OutputFolder folder(o.out_dir);  // checked now; replaced whole when the tuning has finished
+  const std::filesystem::path& staging = folder.staging();
+  const std::filesystem::path& out = folder.target();
 
   if (o.compare_algorithms) {
     std::vector<std::uint64_t> seeds;
@@ -183,7 +188,7 @@ int runTuneCommand(const TuneOptions& o) {
     for (std::size_t k = 0; k < s.mean.size(); ++k)
       csv << k << "," << s.mean[k] << "," << s.std_dev[k] << "," << s.min[k] << "," << s.max[k] << "," << i.mean[k]
           << "," << i.std_dev[k] << "," << i.min[k] << "," << i.max[k] << "\n";
-    writeFileAtomically(out / "algorithm_comparison.csv", csv.str());
+    writeFileAtomically(staging / "algorithm_comparison.csv", csv.str());
     nlohmann::json j;
     j["seeds"] = o.seeds;
     j["particles"] = o.particles;
@@ -194,7 +199,8 @@ int runTuneCommand(const TuneOptions& o) {
     j["standard_final_std"] = s.std_dev.back();
     j["improved_final_mean"] = i.mean.back();
     j["improved_final_std"] = i.std_dev.back();
-    writeFileAtomically(out / "summary.json", j.dump(2) + "\n");
+    writeFileAtomically(staging / "summary.json", j.dump(2) + "\n");
+    folder.commit();
     std::cout << "final best fitness, mean +- std over " << o.seeds << " seeds: standard " << s.mean.back() << " +- "
               << s.std_dev.back() << ", improved " << i.mean.back() << " +- " << i.std_dev.back() << "\n"
               << "  results: " << (out / "algorithm_comparison.csv").string() << ", " << (out / "summary.json").string()
@@ -224,8 +230,8 @@ int runTuneCommand(const TuneOptions& o) {
   for (const auto& v : o.valve_variants) how << " --valve-variant " << v;
   if (!o.base_gains.empty()) how << " --base-gains " << o.base_gains;
   how << " (best fitness " << r.best_fitness << ")";
-  writeFileAtomically(out / "convergence.csv", csvOfHistory(r));
-  writeAdrcGainsFile((out / "best_gains.yaml").string(), best, how.str());
+  writeFileAtomically(staging / "convergence.csv", csvOfHistory(r));
+  writeAdrcGainsFile((staging / "best_gains.yaml").string(), best, how.str());
 
   nlohmann::json j;
   j["best_fitness"] = r.best_fitness;
@@ -257,7 +263,8 @@ int runTuneCommand(const TuneOptions& o) {
                      {"braking_efficiency", details[k].braking_efficiency}, {"deep_skids", details[k].deep_skids},
                      {"wheel_locked", details[k].locked}, {"stopped", details[k].stopped}});
   j["best_per_scenario"] = cases;
-  writeFileAtomically(out / "summary.json", j.dump(2) + "\n");
+  writeFileAtomically(staging / "summary.json", j.dump(2) + "\n");
+  folder.commit();
 
   std::cout << "best fitness " << r.best_fitness << " after " << r.evaluations << " evaluations ("
             << r.failed_evaluations << " failed) in " << std::fixed << std::setprecision(1) << r.wall_time_s << " s\n"

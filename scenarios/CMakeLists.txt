@@ -8,6 +8,7 @@ add_library(lgsim_scenarios STATIC
   io/controller_section.cpp
   io/scenario_file.cpp
   run/metrics.cpp
+  run/output_folder.cpp
   run/run_output.cpp
   run/runner.cpp
   run/tuning_objective.cpp

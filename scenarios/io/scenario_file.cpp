@@ -92,6 +92,11 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   Scenario sc;
   sc.file = file;
   sc.name = top.string("name");
+  // The name is the default output folder results/<name>: a plain file name, nothing that leaves results/.
+  const bool plain = !sc.name.empty() && sc.name.size() <= 100 && sc.name != "." && sc.name != ".." &&
+                     sc.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.-") ==
+                         std::string::npos;
+  if (!plain) throw top.error("name", "must be a plain file name of letters, digits, '_', '.' and '-' (it names results/<name>)");
 
   const std::string aircraft_rel = top.string("aircraft");
   std::filesystem::path ap(aircraft_rel);
@@ -150,6 +155,8 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   brake_system.anti_skid.locked_wheel_reapply_slip =
       as.number("locked_wheel_reapply_slip", brake_system.anti_skid.locked_wheel_reapply_slip, 0.0, 1.0);
   as.validate(brake_system.anti_skid);
+  if (brake_system.anti_skid.off_speed_mps >= setup.initial.speed_mps)
+    throw as.error("off_speed_mps", "the anti-skid's off speed must be below the initial speed (initial.speed_mps)");
   as.finish();
 
   brake_system.sensors = readSensorSettings(top.map("sensors", true));

@@ -42,7 +42,10 @@ YAML::Node YamlMap::get(const std::string& key) const {
 
 bool YamlMap::has(const std::string& key) const {
   const YAML::Node n = get(key);
-  return n.IsDefined() && !n.IsNull();
+  // A key written with no value (`key:` or `key: ~`, or `--set key=`) is a mistake, not a request for the
+  // default: the default is what an absent key gets.
+  if (n.IsDefined() && n.IsNull()) throw error(key, "has an empty value (remove the key to take its default)");
+  return n.IsDefined();
 }
 
 std::string YamlMap::location(const std::string& key) const {
@@ -228,7 +231,13 @@ YAML::Node loadYamlFile(const std::string& file) {
   if (!in) throw InputError(file + ": cannot open file");
   YAML::Node root;
   try {
-    root = YAML::Load(in);
+    std::vector<YAML::Node> documents = YAML::LoadAll(in);
+    if (documents.size() > 1) {
+      std::ostringstream s;
+      s << file << ":" << (documents[1].Mark().line + 1) << ": a second YAML document ('---'): a file holds one";
+      throw InputError(s.str());
+    }
+    if (!documents.empty()) root = documents.front();
   } catch (const YAML::Exception& e) {
     std::ostringstream s;
     s << file << ":" << (e.mark.line + 1) << ": malformed YAML: " << e.msg;
@@ -258,6 +267,7 @@ std::vector<PathPart> parsePath(const std::string& path, const std::string& assi
       if (close == std::string::npos) throw bad();
       const std::string idx = path.substr(i + 1, close - i - 1);
       if (idx.empty() || idx.find_first_not_of("0123456789") != std::string::npos) throw bad();
+      if (idx.size() > 6) throw InputError("--set " + assignment + ": index [" + idx + "] is past the end of the list");
       parts.push_back(PathPart{"", std::stoi(idx)});
       i = close + 1;
     }

@@ -26,7 +26,8 @@ RunResult runScenario(const Scenario& sc) {
 
 void writeRunOutputs(const RunResult& r, const std::filesystem::path& out_dir) {
   std::filesystem::create_directories(out_dir);
-  // A stale summary from an earlier run must not sit beside a new time series.
+  // A stale summary from an earlier run must not sit beside a new time series (commands write into a fresh
+  // staging folder, scenarios/run/output_folder.hpp; this guards direct callers).
   std::filesystem::remove(out_dir / "summary.json");
   writeFileAtomically(out_dir / "timeseries.csv", timeseriesCsv(r.record));
   writeFileAtomically(out_dir / "summary.json", r.summary.dump(2) + "\n");
