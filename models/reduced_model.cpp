@@ -63,6 +63,7 @@ bool allFinite(const StateArray& a) {
 RunRecord ReducedModel::run(const LandingSetup& sc, BrakePort& brakes) const {
   namespace odeint = boost::numeric::odeint;
   const AircraftParams& ac = sc.aircraft;
+  ac.validate();  // a set-up built in code is checked as strictly as one read from a file
   const bool relax = sc.reduced.tire_relaxation;
   if (sc.initial.touchdown)
     throw InputError("the reduced model starts on the ground; touchdown starts need model: multibody");

@@ -28,7 +28,9 @@ class OleoStrutElement final : public SimTK::Force::Custom::Implementation {
  public:
   OleoStrutElement(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::MobilizedBody::Slider& strut,
                    OleoStrutParams params)
-      : matter_(matter), strut_(strut), params_(params) {}
+      : matter_(matter), strut_(strut), params_(params) {
+    params_.validate();
+  }
 
   [[nodiscard]] double getStroke(const SimTK::State& s) const { return strut_.getOneQ(s, 0); }
   [[nodiscard]] double getStrokeRate(const SimTK::State& s) const { return strut_.getOneU(s, 0); }
@@ -75,7 +77,9 @@ class TireElement final : public SimTK::Force::Custom::Implementation {
   TireElement(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::MobilizedBody& wheel, TireParams radial,
               double relaxation_length_m, bool relaxation, const Runway& runway)
       : matter_(matter), wheel_(wheel), radial_(radial), sigma_(relaxation_length_m), relaxation_(relaxation),
-        runway_(runway) {}
+        runway_(runway) {
+    radial_.validate();
+  }
 
   [[nodiscard]] TireContact calcContact(const SimTK::State& s) const;  // needs Stage::Velocity
   [[nodiscard]] double getRelaxedSlip(const SimTK::State& s) const { return matter_.getZ(s)[kappa_ix_]; }
@@ -110,7 +114,9 @@ class WheelBrakeElement final : public SimTK::Force::Custom::Implementation {
   /// `brake` carries the lumped torque gain (Kb times the legs); an unbraked wheel has braked = false.
   WheelBrakeElement(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::MobilizedBody::Pin& wheel,
                     const TireElement& tire, BrakeActuatorParams brake, bool braked, double bearing_damping_Nms)
-      : matter_(matter), wheel_(wheel), tire_(tire), brake_(brake), braked_(braked), bearing_(bearing_damping_Nms) {}
+      : matter_(matter), wheel_(wheel), tire_(tire), brake_(brake), braked_(braked), bearing_(bearing_damping_Nms) {
+    brake_.validate();
+  }
 
   /// Brake torque acting on the wheel, stiction-limited (positive retarding) [N m]; needs Stage::Velocity.
   [[nodiscard]] double calcBrakeTorque(const SimTK::State& s) const;

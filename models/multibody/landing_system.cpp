@@ -19,6 +19,7 @@ using SimTK::Vec3;
 LandingSystem::LandingSystem(const AircraftParams& ac, const Runway& runway, const ChuteSettings& chute,
                              LandingSystemOptions options)
     : ac_(ac), matter_(system_), forces_(system_) {
+  ac.validate();  // a set-up built in code is checked as strictly as one read from a file
   const double n = ac.braked_wheels;  // the lumped main leg stands for n legs (one braked wheel each)
   const double g = ac.gravity_mps2;
   const double W = ac.weight_N();

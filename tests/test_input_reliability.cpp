@@ -1,0 +1,198 @@
+// Regression tests for bad input that used to be found late or with the wrong exit code, and for output
+// folders (issue "Reliability"): each case failed before its fix. Bad input is exit 2 before any simulation,
+// with one line naming the file, the line and the key; a run owns its output folder.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+Outcome runLgsim(const std::string& args) {
+  const std::string cmd = std::string(LGSIM_EXE) + " " + args + " 2>&1";
+  Outcome o;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), pipe) != nullptr) o.output += buf.data();
+  const int status = pclose(pipe);
+  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return o;
+}
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class InputReliability : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("lgsim_reliability_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  /// A short valid scenario (dry, reduced model, 2 s limit) with `extra` lines appended.
+  std::string scenario(const std::string& extra = "", const std::string& name = "short") {
+    const fs::path p = dir_ / (name + ".yaml");
+    std::ofstream(p) << "name: " << name << "\n"
+                     << "aircraft: " << LGSIM_SOURCE_DIR << "/models/aircraft/fighter_chute.yaml\n"
+                     << "initial: {speed_mps: 72}\n"
+                     << "runway:\n  segments:\n    - {from_m: 0, condition: dry}\n"
+                     << "end: {speed_mps: 7, time_max_s: 2}\n"
+                     << extra;
+    return p.string();
+  }
+  /// Exit 2, one line, naming the file and the key.
+  static void expectBadInput(const Outcome& o, const std::string& file_part, const std::string& key) {
+    EXPECT_EQ(o.exit_code, 2) << o.output;
+    EXPECT_EQ(std::count(o.output.begin(), o.output.end(), '\n'), 1) << o.output;
+    EXPECT_NE(o.output.find(file_part), std::string::npos) << o.output;
+    EXPECT_NE(o.output.find(key), std::string::npos) << o.output;
+  }
+  fs::path dir_;
+};
+
+TEST_F(InputReliability, AntiSkidOffSpeedAboveTheInitialSpeedIsBadInputBeforeAnyRun) {
+  const std::string f = scenario("anti_skid: {off_speed_mps: 80}\n");
+  const Outcome o = runLgsim("run " + f + " --out " + (dir_ / "out").string() + " --set end.speed_mps=5");
+  expectBadInput(o, "short.yaml", "anti_skid.off_speed_mps");
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+TEST_F(InputReliability, TouchdownOnTheReducedModelIsBadInputAtItsKey) {
+  const Outcome o = runLgsim("run " + scenario() + " --out " + (dir_ / "out").string() + " --set initial.start=touchdown");
+  expectBadInput(o, "short.yaml", "initial.start");
+}
+
+TEST_F(InputReliability, AHugeListIndexInSetIsBadInputNotALibraryException) {
+  const Outcome o = runLgsim("run " + scenario() + " --out " + (dir_ / "out").string() +
+                             " --set 'runway.segments[99999999999].condition=wet'");
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("runway.segments[99999999999]"), std::string::npos) << o.output;
+  EXPECT_EQ(o.output.find("stoi"), std::string::npos) << o.output;
+}
+
+TEST_F(InputReliability, AnOutputFolderThatCannotBeCreatedIsBadInputBeforeTheRun) {
+  // A path below a regular file can never be a folder.
+  std::ofstream(dir_ / "a_file") << "x";
+  const Outcome o = runLgsim("run " + scenario() + " --out " + (dir_ / "a_file" / "out").string());
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_EQ(o.output.find("stop distance"), std::string::npos) << "the run went ahead: " << o.output;
+}
+
+TEST_F(InputReliability, AScenarioNameThatLeavesTheResultsFolderIsRefused) {
+  for (const std::string name : {"../escape", "/tmp/abs", "a/b", "..", "caf\xc3\xa9"}) {
+    const Outcome o = runLgsim("run " + scenario() + " --set 'name=" + name + "'");
+    expectBadInput(o, "short.yaml", "name");
+  }
+}
+
+TEST_F(InputReliability, AnExplicitEmptyValueIsAnErrorNotTheDefault) {
+  expectBadInput(runLgsim("run " + scenario("chute: {deploy_time_s: }\n") + " --out " + (dir_ / "o").string()),
+                 "short.yaml:7", "chute.deploy_time_s");
+  expectBadInput(runLgsim("run " + scenario() + " --out " + (dir_ / "o").string() + " --set chute.deploy_time_s="),
+                 "--set chute.deploy_time_s", "chute.deploy_time_s");
+  expectBadInput(runLgsim("run " + scenario("anti_skid:\n") + " --out " + (dir_ / "o").string()), "short.yaml:7",
+                 "anti_skid");
+}
+
+TEST_F(InputReliability, ASecondYamlDocumentIsAnError) {
+  const std::string f = scenario("---\nname: another\n");
+  const Outcome o = runLgsim("run " + f + " --out " + (dir_ / "o").string());
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("short.yaml:8"), std::string::npos) << o.output;
+}
+
+TEST_F(InputReliability, NonFiniteTuningPenaltiesAreBadInput) {
+  for (const std::string flag : {"--skid-penalty nan", "--lock-penalty inf", "--recovery-penalty nan"}) {
+    const Outcome o = runLgsim("tune " + scenario() + " --particles 2 --iterations 1 --out " +
+                               (dir_ / "tune").string() + " " + flag);
+    EXPECT_EQ(o.exit_code, 2) << flag << ": " << o.output;
+    EXPECT_FALSE(fs::exists(dir_ / "tune" / "best_gains.yaml")) << flag;
+  }
+}
+
+TEST_F(InputReliability, AircraftDataOutOfRangeIsBadInputNamingTheKeyInItsOwnUnit) {
+  // An aircraft lighter than its own gear, and a torque gain far out of range, in a copy of the reference file.
+  const std::string reference = readFile(fs::path(LGSIM_SOURCE_DIR) / "models/aircraft/fighter_chute.yaml");
+  {
+    std::string text = reference;
+    text.replace(text.find("mass_kg: 15000"), 14, "mass_kg: 200");
+    std::ofstream(dir_ / "light.yaml") << text;
+    const std::string f = scenario("", "light_aircraft");
+    std::string s = readFile(f);
+    s = std::regex_replace(s, std::regex("aircraft: .*"), "aircraft: " + (dir_ / "light.yaml").string());
+    std::ofstream(f) << s;
+    const Outcome o = runLgsim("run " + f + " --out " + (dir_ / "o").string() + " --set model=multibody");
+    expectBadInput(o, "light.yaml:6", "mass_kg");
+  }
+  {
+    std::string text = reference;
+    text.replace(text.find("torque_gain_Nm_per_MPa: 2000"), 28, "torque_gain_Nm_per_MPa: 1e12");
+    std::ofstream(dir_ / "gain.yaml") << text;
+    const std::string f = scenario("", "gain_aircraft");
+    std::string s = readFile(f);
+    s = std::regex_replace(s, std::regex("aircraft: .*"), "aircraft: " + (dir_ / "gain.yaml").string());
+    std::ofstream(f) << s;
+    const Outcome o = runLgsim("run " + f + " --out " + (dir_ / "o").string());
+    expectBadInput(o, "gain.yaml", "brake.torque_gain_Nm_per_MPa");
+    // The range is stated in the key's unit (N m per MPa), not the field's (N m per Pa): (0, 1e+06].
+    EXPECT_NE(o.output.find("1e+06]"), std::string::npos) << o.output;
+  }
+}
+
+TEST_F(InputReliability, ARunReplacesItsFolderWholeAndAFailedRunLeavesThePreviousOneUntouched) {
+  const fs::path out = dir_ / "out";
+  ASSERT_EQ(runLgsim("run " + scenario() + " --out " + out.string()).exit_code, 0);
+  const std::string first_summary = readFile(out / "summary.json");
+  std::ofstream(out / "plots.png") << "stale";  // an old plot beside the data
+
+  // A failed run (an observer far beyond its stable bandwidth at h = 1 ms diverges: numerical trouble,
+  // exit 1) leaves the previous folder as it was.
+  const Outcome failed =
+      runLgsim("run " + scenario() + " --out " + out.string() + " --set controller.type=adrc --set controller.beta01=1e7");
+  ASSERT_EQ(failed.exit_code, 1) << failed.output;
+  EXPECT_EQ(readFile(out / "summary.json"), first_summary);
+  EXPECT_TRUE(fs::exists(out / "plots.png"));
+  // A successful rerun replaces the folder whole: no stale plot beside the new data, nothing partial left.
+  ASSERT_EQ(runLgsim("run " + scenario() + " --out " + out.string() + " --set end.time_max_s=1").exit_code, 0);
+  EXPECT_FALSE(fs::exists(out / "plots.png"));
+  EXPECT_NE(readFile(out / "summary.json"), first_summary);
+  for (const auto& e : fs::directory_iterator(dir_))
+    EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << e.path();
+}
+
+TEST_F(InputReliability, AFolderOfTheUsersIsNeverReplaced) {
+  fs::create_directories(dir_ / "mine");
+  std::ofstream(dir_ / "mine" / "notes.txt") << "keep me";
+  const Outcome o = runLgsim("run " + scenario() + " --out " + (dir_ / "mine").string());
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_EQ(readFile(dir_ / "mine" / "notes.txt"), "keep me");
+}
+
+TEST_F(InputReliability, VersionIsPrinted) {
+  const Outcome o = runLgsim("--version");
+  EXPECT_EQ(o.exit_code, 0);
+  EXPECT_NE(o.output.find("lgsim "), std::string::npos) << o.output;
+}
+
+}  // namespace
