@@ -1,11 +1,14 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test program per concept; each links the core library.
+# One test program per concept; each links the top library layer (lgsim_scenarios, and through it every layer
+# below). Physics tests build their set-ups in code (support/setups.hpp); only test_shipped_scenarios runs the
+# shipped scenario files, and the input tests write their own.
 function(lgsim_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE lgsim_scenarios GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE LGSIM_EXE="$<TARGET_FILE:lgsim>")
+  add_dependencies(${name} lgsim)  # the input and tuning suites run the executable
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endfunction()
 
@@ -30,3 +33,8 @@ lgsim_test(test_multibody_force_elements)
 lgsim_test(test_gear_drop)
 lgsim_test(test_touchdown)
 lgsim_test(test_metrics)
+lgsim_test(test_shipped_scenarios)
+lgsim_test(test_input_reliability)
+
+# The layering rule of docs/architecture.md: no file includes a header of a higher layer.
+add_test(NAME layering COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh)

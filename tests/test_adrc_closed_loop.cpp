@@ -9,21 +9,25 @@
 #include <cmath>
 #include <string>
 
-#include "scenarios/metrics.hpp"
-#include "scenarios/runner.hpp"
+#include "scenarios/run/metrics.hpp"
+#include "scenarios/run/runner.hpp"
 #include "scenarios/scenario.hpp"
+#include "tests/support/setups.hpp"
 
 namespace lgsim {
 namespace {
 
-Scenario load(const std::string& name, std::vector<std::string> overrides) {
-  return loadScenarioFile(std::string(LGSIM_SOURCE_DIR) + "/scenarios/" + name + ".yaml", overrides);
+using test::landingOn;  // the standard landing on a runway (tests/support/setups.hpp), the oracle at 1 kHz
+
+/// The same with the shipped ADRC defaults at 1 kHz.
+Scenario adrcOn(const std::string& runway, const std::string& model = "reduced") {
+  return test::with(landingOn(runway, model), test::adrc());
 }
 
 class AdrcTargets : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(AdrcTargets, MeetsTheSlipBandEfficiencyAndSkidTargets) {
-  const RunResult r = runScenario(load(GetParam(), {"controller.type=adrc"}));
+  const RunResult r = runScenario(adrcOn(GetParam()));
   ASSERT_TRUE(r.metrics.stopped);
   EXPECT_GE(r.metrics.slip_in_band_fraction, 0.80);
   ASSERT_TRUE(r.metrics.braking_efficiency.has_value());
@@ -33,13 +37,13 @@ TEST_P(AdrcTargets, MeetsTheSlipBandEfficiencyAndSkidTargets) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ReducedModel, AdrcTargets,
-                         ::testing::Values("dry", "wet", "ice", "paper_mixed_runway", "ice_to_dry"),
+                         ::testing::Values("dry", "wet", "ice", "mixed", "ice_to_dry"),
                          [](const auto& info) { return std::string(info.param); });
 
 TEST(AdrcMixedRunway, SlipReturnsToTheBandWithin300msOfEachHighToLowSwitch) {
   // Recovered: back in [0.08, 0.12] and staying there for 100 ms (metrics.hpp, kSettleTime_s), so a slip
   // that only crosses the band on its way down does not count.
-  const Scenario sc = load("paper_mixed_runway", {"controller.type=adrc"});
+  const Scenario sc = adrcOn("mixed");
   const RunResult r = runScenario(sc);
   const std::vector<double> recoveries = switchRecoveryTimes(sc, r.record);
   ASSERT_EQ(recoveries.size(), 2u);  // dry -> wet, wet -> ice
@@ -50,18 +54,18 @@ TEST(AdrcMixedRunway, SlipReturnsToTheBandWithin300msOfEachHighToLowSwitch) {
 class AdrcTargetsMultibody : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(AdrcTargetsMultibody, MeetsTheSlipBandEfficiencyAndSkidTargets) {
-  const Scenario sc = load(GetParam(), {"controller.type=adrc", "model=multibody"});
+  const Scenario sc = adrcOn(GetParam(), "multibody");
   const RunResult r = runScenario(sc);
   ASSERT_TRUE(r.metrics.stopped);
   EXPECT_GE(r.metrics.slip_in_band_fraction, 0.80);
   EXPECT_EQ(r.metrics.deep_skid_count, 0);
   EXPECT_FALSE(r.metrics.wheel_locked);
   ASSERT_TRUE(r.metrics.braking_efficiency.has_value());
-  if (std::string(GetParam()) == "paper_mixed_runway") {
+  if (std::string(GetParam()) == "mixed") {
     // S_ideal is the reduced model's limit; on the mixed runway the multibody's braking attitude costs even
     // the oracle 4 % (efficiency 0.959, see test_multibody_vs_reduced), so the 0.95 target is taken against
     // what the oracle reaches on the same model, and the slip must recover after each switch.
-    const RunResult oracle = runScenario(load(GetParam(), {"controller.type=oracle", "model=multibody"}));
+    const RunResult oracle = runScenario(landingOn(GetParam(), "multibody"));
     EXPECT_GE(oracle.metrics.stop_distance_m / r.metrics.stop_distance_m, 0.95);
     for (double t : switchRecoveryTimes(sc, r.record)) EXPECT_LE(t, 0.3);
   } else {
@@ -70,7 +74,8 @@ TEST_P(AdrcTargetsMultibody, MeetsTheSlipBandEfficiencyAndSkidTargets) {
 }
 
 INSTANTIATE_TEST_SUITE_P(IssueFourScenarios, AdrcTargetsMultibody,
-                         ::testing::Values("dry", "wet", "ice", "paper_mixed_runway", "ice_to_dry"));
+                         ::testing::Values("dry", "wet", "ice", "mixed", "ice_to_dry"),
+                         [](const auto& info) { return std::string(info.param); });
 
 TEST(AdrcCompensationForms, PrintedFormWithGainsOverB0MatchesCanonicalAtConstantB0) {
   // Spec 6 step 4: u = u0 - z3/b0 equals (u0 - z3)/b0 when k_printed = k_canonical / b0 (constant b0).
@@ -94,8 +99,6 @@ TEST(AdrcCompensationForms, PrintedFormWithGainsOverB0MatchesCanonicalAtConstant
     in.sensors.ground_speed_mps = 60.0 - 3.0 * in.t_s;
     in.sensors.slip = 0.1 + 0.05 * std::sin(20.0 * in.t_s) + 0.02 * std::sin(170.0 * in.t_s);
     in.sensors.wheel_omega_radps = in.sensors.ground_speed_mps * (1.0 - in.sensors.slip) / ctx.wheel_radius_m;
-    in.truth.speed_mps = in.sensors.ground_speed_mps;
-    in.truth.slip = in.sensors.slip;
     return in;
   };
   canonical.reset(input(0));

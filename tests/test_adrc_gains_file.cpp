@@ -5,8 +5,12 @@
 #include <fstream>
 
 #include "controller/adrc.hpp"
-#include "controller/adrc_gains_file.hpp"
+#include "controller/brake_system.hpp"
+#include "gear_dynamics/errors.hpp"
+#include "scenarios/io/adrc_gains_file.hpp"
+#include "scenarios/io/scenario_file.hpp"
 #include "scenarios/scenario.hpp"
+#include "tests/support/files.hpp"
 
 namespace lgsim {
 namespace {
@@ -58,14 +62,12 @@ TEST(AdrcGainsFile, UnknownKeyOrBadValueIsAnInputErrorNamingTheKey) {
 TEST(AdrcGainsFile, ScenarioLoadsItRelativeToItselfAndItsOwnKeysWin) {
   const auto dir = tempDir();
   writeAdrcGainsFile((dir / "gains.yaml").string(), AdrcParams{}.withGains({111.0, 22.0, 333.0, 4.4e4, 5.5e5}));
-  const std::string src = std::string(LGSIM_SOURCE_DIR) + "/scenarios/dry.yaml";
-  std::ifstream in(src);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  text.replace(text.find("../models"), 9, std::string(LGSIM_SOURCE_DIR) + "/models");
-  std::ofstream(dir / "scenario.yaml") << text;
+  // A scenario file of the test's own beside the gains file (relative paths are the subject).
+  std::ofstream(dir / "scenario.yaml") << test::scenarioYaml(
+      "dry", "runway: {segments: [{from_m: 0, condition: dry}]}\ncontroller: {type: oracle, sample_time_s: 0.001}\n");
   const Scenario sc = loadScenarioFile((dir / "scenario.yaml").string(),
                                        {"controller.type=adrc", "controller.gains_file=gains.yaml", "controller.k2=7"});
-  const auto ctl = makeController(sc.controller, sc.controllerContext());
+  const auto ctl = makeController(sc.brakes.controller, sc.brakes.context());
   const auto& adrc = dynamic_cast<const AdrcController&>(*ctl);
   EXPECT_EQ(adrc.params().k1, 111.0);
   EXPECT_EQ(adrc.params().k2, 7.0);

@@ -2,10 +2,16 @@
 // below v_off; open-loop commands are exempt from the protection.
 #include <gtest/gtest.h>
 
+#include <string>
+
+#include "gear_dynamics/errors.hpp"
 #include "models/reduced_model.hpp"
-#include "scenarios/metrics.hpp"
-#include "scenarios/runner.hpp"
+#include "scenarios/io/scenario_file.hpp"
+#include "scenarios/run/metrics.hpp"
+#include "scenarios/run/runner.hpp"
 #include "scenarios/scenario.hpp"
+#include "tests/support/files.hpp"
+#include "tests/support/setups.hpp"
 
 namespace lgsim {
 namespace {
@@ -22,14 +28,15 @@ TEST(AntiSkid, LockedWheelProtectionReleasesAWheelFarSlowerThanTheReference) {
   // Against full pilot pressure (19.4 kN m, over twice what the wet tire carries) a release at slip 0.5
   // cannot stop the slip from touching 1 within the valve's 20 ms; what it guarantees is that the wheel
   // never stays locked: it spins up again after every skid, and the aircraft stops far shorter.
-  const Scenario sc = loadScenarioFile(std::string(LGSIM_SOURCE_DIR) + "/scenarios/wet.yaml");
-  AntiSkidBrakeSystem brakes(std::make_unique<GreedyController>(), sc.anti_skid, sc.controllerContext());
-  const RunMetrics protected_run = computeMetrics(sc, ReducedModel().run(sc, brakes));
+  // A controller of its own, so the brake system is put together here rather than by assembleBrakeSystem.
+  const Scenario sc = test::landingOn("wet");
+  AntiSkidBrakeSystem brakes(std::make_unique<GreedyController>(), sc.brakes.anti_skid, sc.brakes.context());
+  const RunMetrics protected_run = computeMetrics(sc, ReducedModel().run(sc.setup, brakes));
 
-  AntiSkidSettings off = sc.anti_skid;
+  AntiSkidSettings off = sc.brakes.anti_skid;
   off.locked_wheel_protection = false;
-  AntiSkidBrakeSystem unprotected(std::make_unique<GreedyController>(), off, sc.controllerContext());
-  const RunMetrics unprotected_run = computeMetrics(sc, ReducedModel().run(sc, unprotected));
+  AntiSkidBrakeSystem unprotected(std::make_unique<GreedyController>(), off, sc.brakes.context());
+  const RunMetrics unprotected_run = computeMetrics(sc, ReducedModel().run(sc.setup, unprotected));
 
   ASSERT_TRUE(protected_run.stopped);
   EXPECT_LT(protected_run.deep_skid_longest_s, 0.5);
@@ -39,13 +46,21 @@ TEST(AntiSkid, LockedWheelProtectionReleasesAWheelFarSlowerThanTheReference) {
 
 TEST(AntiSkid, PilotPressureWithoutAntiSkidIsNotProtected) {
   const RunResult r = runScenario(
-      loadScenarioFile(std::string(LGSIM_SOURCE_DIR) + "/scenarios/wet.yaml", {"controller.type=none"}));
+      test::with(test::landingOn("wet"), test::controller(PilotPressureParams{})));
   EXPECT_TRUE(r.metrics.wheel_locked);
 }
 
 TEST(AntiSkid, LockedWheelSettingsAreChecked) {
-  const std::string file = std::string(LGSIM_SOURCE_DIR) + "/scenarios/wet.yaml";
+  // A scenario file of the test's own (the loader's checks are the subject), on the reference aircraft.
+  const test::TempDir dir("lgsim_anti_skid");
+  const std::string file =
+      dir.write("wet.yaml", test::scenarioYaml("wet", "runway: {segments: [{from_m: 0, condition: wet}]}\n"));
+  EXPECT_NO_THROW((void)loadScenarioFile(file));
   EXPECT_THROW((void)loadScenarioFile(file, {"anti_skid.locked_wheel_reapply_slip=0.7"}), InputError);
+  // The same check on the struct itself: the reapply slip must lie below the release slip.
+  AntiSkidSettings bad;
+  bad.locked_wheel_reapply_slip = 0.7;
+  EXPECT_THROW(bad.validate(), FieldRangeError);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include "models/multibody/force_elements.hpp"
+#include "scenarios/io/aircraft_file.hpp"
 
 namespace lgsim {
 namespace {
@@ -38,24 +39,15 @@ DropSetup mainLegDrop() {
   const AircraftParams ac = referenceAircraft();
   const GearLegParams& p = ac.gear.main;
   DropSetup d;
-  d.oleo.gas_preload_Pa = p.gas_preload_Pa;
-  d.oleo.piston_area_m2 = p.piston_area_m2;
-  d.oleo.gas_volume_m3 = p.gas_volume_m3;
-  d.oleo.polytropic_exponent = p.polytropic_exponent;
-  d.oleo.orifice_compression_N_per_mps2 = p.orifice_compression_N_per_mps2;
-  d.oleo.orifice_rebound_N_per_mps2 = p.orifice_rebound_N_per_mps2;
-  d.oleo.linear_damping_Nspm = p.linear_damping_Nspm;
-  d.oleo.stroke_max_m = p.stroke_max_m;
-  d.oleo.end_stop_stiffness_Npm = p.end_stop_stiffness_Npm;
-  d.oleo.end_stop_damping_Nspm = p.end_stop_damping_Nspm;
-  d.tire = {p.tire_free_radius_m, p.tire_stiffness_Npm, p.tire_damping_Nspm};
+  d.oleo = p.strut;  // one leg's strut and tire, as the aircraft file gives them (not lumped)
+  d.tire = p.tire;
   d.unsprung_kg = p.strut_mass_kg + p.wheel_mass_kg;
   // One main leg's static share of the aircraft, W b / ((a + b) n), less its unsprung mass.
-  const double leg_share_kg =
-      ac.mass_kg * ac.geometry.nose_gear_ahead_m / (ac.geometry.main_gear_aft_m + ac.geometry.nose_gear_ahead_m) / ac.braked_wheels;
+  const double leg_share_kg = ac.mass_kg * ac.geometry.nose_gear_ahead_m /
+                              (ac.geometry.main_gear_aft_m + ac.geometry.nose_gear_ahead_m) / ac.braked_wheels;
   d.sprung_kg = leg_share_kg - d.unsprung_kg;
   d.g = ac.gravity_mps2;
-  d.sigma_m = p.relaxation_length_m;
+  d.sigma_m = p.tire.relaxation_length_m;
   d.s0 = -oleoGasForce(d.oleo, 0.0) / d.oleo.end_stop_stiffness_Npm;
   return d;
 }

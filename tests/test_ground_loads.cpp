@@ -3,6 +3,7 @@
 
 #include "models/aircraft.hpp"
 #include "models/ground_loads.hpp"
+#include "scenarios/io/aircraft_file.hpp"
 
 namespace lgsim {
 namespace {
@@ -18,8 +19,8 @@ TEST_F(GroundLoads, ReferenceAircraftFileHasSpecSection1Values) {
   EXPECT_DOUBLE_EQ(ac.geometry.main_gear_aft_m, 0.6);
   EXPECT_DOUBLE_EQ(ac.geometry.nose_gear_ahead_m, 3.9);
   EXPECT_DOUBLE_EQ(ac.brake.pressure_max_Pa, 10e6);
-  EXPECT_DOUBLE_EQ(ac.gear.main.gas_volume_m3, 3.0e-3);
-  EXPECT_DOUBLE_EQ(ac.gear.nose.wheel_bearing_damping_Nms, 0.2);
+  EXPECT_DOUBLE_EQ(ac.gear.main.strut.gas_volume_m3, 3.0e-3);
+  EXPECT_DOUBLE_EQ(ac.gear.nose.wheel.bearing_damping_Nms, 0.2);
 }
 
 TEST_F(GroundLoads, StaticNoseShareIsAOverAPlusB) {
@@ -27,7 +28,7 @@ TEST_F(GroundLoads, StaticNoseShareIsAOverAPlusB) {
   EXPECT_DOUBLE_EQ(none.lift_N, 0.0);
   // At rest with no braking, thrust still acts; take it out to see the pure static split.
   AircraftParams still = ac;
-  still.thrust_at_rest_N = 0.0;
+  still.thrust.at_rest_N = 0.0;
   const GearLoads l = quasiStaticGearLoads(still, airframeForces(still, 0.0, false), 0.0);
   EXPECT_NEAR(l.nose_N / still.weight_N(), 0.6 / 4.5, 1e-12);  // 13.3 %
   EXPECT_NEAR(l.main_per_wheel_N, still.weight_N() * 3.9 / 4.5 / 2, 1e-9);  // about 63.8 kN
@@ -64,8 +65,9 @@ TEST_F(GroundLoads, PitchMomentAboutTheCgBalances) {
   // runway: friction backwards hc below the CG pitches nose down, the chute's pull hs above pitches nose up,
   // thrust forwards ht above pitches nose down.
   const double nose_up = l.nose_N * ac.geometry.nose_gear_ahead_m + f.chute_N * ac.geometry.chute_line_above_cg_m;
-  const double nose_down = ac.braked_wheels * l.main_per_wheel_N * (ac.geometry.main_gear_aft_m + mu * ac.geometry.cg_height_m) +
-                           f.thrust_N * ac.geometry.thrust_line_above_cg_m;
+  const double nose_down =
+      ac.braked_wheels * l.main_per_wheel_N * (ac.geometry.main_gear_aft_m + mu * ac.geometry.cg_height_m) +
+      f.thrust_N * ac.geometry.thrust_line_above_cg_m;
   EXPECT_NEAR(nose_down, nose_up, 1e-6 * nose_up);
 }
 

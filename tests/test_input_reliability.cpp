@@ -13,25 +13,15 @@
 #include <sstream>
 #include <string>
 
+#include "tests/support/files.hpp"
+
+namespace lgsim {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-Outcome runLgsim(const std::string& args) {
-  const std::string cmd = std::string(LGSIM_EXE) + " " + args + " 2>&1";
-  Outcome o;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), pipe) != nullptr) o.output += buf.data();
-  const int status = pclose(pipe);
-  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return o;
-}
+using Outcome = test::CliOutcome;
+using test::runLgsim;
 
 std::string readFile(const fs::path& p) {
   std::ifstream in(p);
@@ -108,10 +98,10 @@ TEST_F(InputReliability, AScenarioNameThatLeavesTheResultsFolderIsRefused) {
 
 TEST_F(InputReliability, AnExplicitEmptyValueIsAnErrorNotTheDefault) {
   expectBadInput(runLgsim("run " + scenario("chute: {deploy_time_s: }\n") + " --out " + (dir_ / "o").string()),
-                 "short.yaml:7", "chute.deploy_time_s");
+                 "short.yaml:8", "chute.deploy_time_s");
   expectBadInput(runLgsim("run " + scenario() + " --out " + (dir_ / "o").string() + " --set chute.deploy_time_s="),
                  "--set chute.deploy_time_s", "chute.deploy_time_s");
-  expectBadInput(runLgsim("run " + scenario("anti_skid:\n") + " --out " + (dir_ / "o").string()), "short.yaml:7",
+  expectBadInput(runLgsim("run " + scenario("anti_skid:\n") + " --out " + (dir_ / "o").string()), "short.yaml:8",
                  "anti_skid");
 }
 
@@ -119,7 +109,7 @@ TEST_F(InputReliability, ASecondYamlDocumentIsAnError) {
   const std::string f = scenario("---\nname: another\n");
   const Outcome o = runLgsim("run " + f + " --out " + (dir_ / "o").string());
   EXPECT_EQ(o.exit_code, 2) << o.output;
-  EXPECT_NE(o.output.find("short.yaml:8"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("short.yaml:9"), std::string::npos) << o.output;  // where the second document begins
 }
 
 TEST_F(InputReliability, NonFiniteTuningPenaltiesAreBadInput) {
@@ -196,3 +186,4 @@ TEST_F(InputReliability, VersionIsPrinted) {
 }
 
 }  // namespace
+}  // namespace lgsim

@@ -3,15 +3,15 @@
 
 #include <cmath>
 
-#include "scenarios/metrics.hpp"
+#include "scenarios/run/metrics.hpp"
 #include "scenarios/scenario.hpp"
+#include "tests/support/setups.hpp"
 
 namespace lgsim {
 namespace {
 
-Scenario mixed() {
-  return loadScenarioFile(std::string(LGSIM_SOURCE_DIR) + "/scenarios/paper_mixed_runway.yaml");
-}
+// The mixed runway by distance (dry, wet from 300 m, ice from 450 m), oracle at 1 kHz, v_off = 7 m/s.
+Scenario mixed() { return test::landingOn("mixed"); }
 
 // A record at 1 kHz, speed falling 72 -> 8 m/s in 20 s, position from the speed, slip from `slip(t)`.
 template <class SlipOfTime>
@@ -110,7 +110,7 @@ TEST(Metrics, ADeepSkidIsLongerThan50msCountedInSamplesWhereverItStarts) {
 TEST(Metrics, StopIsMeasuredAtTheAntiSkidOffSpeedWhenTheRunGoesOnBelowIt) {
   // v(t) = 72 - 3.2 t reaches v_off = 7 m/s at t = 65 / 3.2 = 20.3125 s; x there = 72 t - 1.6 t^2.
   Scenario sc = mixed();
-  sc.end.speed_mps = 4.0;
+  sc.setup.end.speed_mps = 4.0;
   RunRecord rec;
   double x = 0.0;
   for (int k = 0; k <= 21500; ++k) {
@@ -135,7 +135,7 @@ TEST(Metrics, StopIsMeasuredAtTheAntiSkidOffSpeedWhenTheRunGoesOnBelowIt) {
 }
 
 TEST(Metrics, NoSwitchNoRecovery) {
-  const Scenario dry = loadScenarioFile(std::string(LGSIM_SOURCE_DIR) + "/scenarios/dry.yaml");
+  const Scenario dry = test::landingOn("dry");
   const RunMetrics m = computeMetrics(dry, syntheticRecord([](double, double) { return 0.1; }));
   EXPECT_FALSE(m.switch_recovery_max_s.has_value());
   EXPECT_DOUBLE_EQ(m.slip_in_band_fraction, 1.0);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "models/multibody/landing_system.hpp"
+#include "scenarios/io/aircraft_file.hpp"
 
 namespace lgsim {
 namespace {
@@ -12,10 +13,10 @@ namespace {
 using mb::Leg;
 
 void removeDamping(GearLegParams& g) {
-  g.orifice_compression_N_per_mps2 = g.orifice_rebound_N_per_mps2 = g.linear_damping_Nspm = 0.0;
-  g.tire_damping_Nspm = 0.0;
-  g.end_stop_damping_Nspm = 0.0;
-  g.wheel_bearing_damping_Nms = 0.0;
+  g.strut.orifice_compression_N_per_mps2 = g.strut.orifice_rebound_N_per_mps2 = g.strut.linear_damping_Nspm = 0.0;
+  g.tire.damping_Nspm = 0.0;
+  g.strut.end_stop_damping_Nspm = 0.0;
+  g.wheel.bearing_damping_Nms = 0.0;
 }
 
 struct DropResult {

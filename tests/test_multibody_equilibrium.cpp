@@ -4,6 +4,7 @@
 #include "gear_dynamics/oleo_strut.hpp"
 #include "models/ground_loads.hpp"
 #include "models/multibody/landing_system.hpp"
+#include "scenarios/io/aircraft_file.hpp"
 
 namespace lgsim {
 namespace {

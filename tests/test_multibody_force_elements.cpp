@@ -12,6 +12,7 @@
 
 #include "models/ground_loads.hpp"
 #include "models/multibody/landing_system.hpp"
+#include "scenarios/io/aircraft_file.hpp"
 
 namespace lgsim {
 namespace {
@@ -147,7 +148,8 @@ TEST(MultibodyForceElements, TireAppliesRadialLoadAndPacejkaForceAtTheContactPoi
         if (b != wheel) EXPECT_EQ(c.body[b].norm(), 0.0) << "body " << int(b);
       EXPECT_EQ(c.mobility.norm(), 0.0);
       // Relaxation-length slip (spec 2): sigma kappa_dot = v - omega R - max(|v|, 1) kappa.
-      const double sigma = leg == Leg::Main ? f.ac.gear.main.relaxation_length_m : f.ac.gear.nose.relaxation_length_m;
+      const double sigma =
+          leg == Leg::Main ? f.ac.gear.main.tire.relaxation_length_m : f.ac.gear.nose.tire.relaxation_length_m;
       const double kappa = f.sys.tire(leg).getRelaxedSlip(s);
       const double kappa_dot = (t.v - t.omega * t.R - std::max(std::abs(t.v), 1.0) * kappa) / sigma;
       EXPECT_NEAR(f.sys.tire(leg).getRelaxedSlipRate(s), kappa_dot, 1e-9 * std::max(std::abs(kappa_dot), 1.0));
@@ -173,7 +175,7 @@ TEST(MultibodyForceElements, BrakeTorquesAreEqualAndOppositeAndHoldAStoppedWheel
       const bool braked = leg == Leg::Main;
       const GearLegParams& g = braked ? f.ac.gear.main : f.ac.gear.nose;
       const double legs = braked ? f.ac.braked_wheels : 1.0;
-      const double Bw = legs * g.wheel_bearing_damping_Nms;
+      const double Bw = legs * g.wheel.bearing_damping_Nms;
       const double P = braked ? f.sys.brake(leg).getPressure(s) : 0.0;
       // Spec 4: Tb_capacity = Kb max(P - P0, 0), n brakes on the lumped wheel.
       const double capacity =

@@ -12,33 +12,36 @@
 #include <cmath>
 #include <string>
 
-#include "scenarios/runner.hpp"
+#include "scenarios/run/runner.hpp"
 #include "scenarios/scenario.hpp"
+#include "tests/support/setups.hpp"
 
 namespace lgsim {
 namespace {
 
 struct Case {
-  const char* scenario;
+  const char* runway;      // a standard landing of tests/support/setups.hpp
   const char* controller;  // "oracle" or "constant_pressure"
 };
 
-std::string path(const std::string& n) { return std::string(LGSIM_SOURCE_DIR) + "/scenarios/" + n + ".yaml"; }
+using test::landingOn;  // the standard landing on a runway with a model, the oracle at 1 kHz (setups.hpp)
 
 class VsReduced : public ::testing::TestWithParam<Case> {};
 
 TEST_P(VsReduced, StopDistanceWithinTwoPercentAndMainLoadWithinThreePercent) {
-  std::vector<std::string> common = {std::string("controller.type=") + GetParam().controller,
-                                     "output.sample_time_s=0.01"};
   // 1.5 MPa: Tb = Kb (P - P0) = 2.4 kN m per wheel, below the ice friction torque at 72 m/s,
   // D Fzm r = 0.2 x 49 kN x 0.35 m = 3.4 kN m (lift unloads the mains): no lock on any runway.
-  if (std::string(GetParam().controller) == "constant_pressure") common.push_back("controller.pressure_MPa=1.5");
-  auto red = common, mbo = common;
-  red.push_back("model=reduced");
-  red.push_back("reduced_model.tire_relaxation=true");
-  mbo.push_back("model=multibody");
-  const RunResult r = runScenario(loadScenarioFile(path(GetParam().scenario), red));
-  const RunResult m = runScenario(loadScenarioFile(path(GetParam().scenario), mbo));
+  const bool constant = std::string(GetParam().controller) == "constant_pressure";
+  auto make = [&](const std::string& model) {
+    Scenario sc = landingOn(GetParam().runway, model);
+    if (constant) sc.brakes.controller = test::constantPressure(1.5);
+    sc.setup.output_sample_time_s = 0.01;
+    return sc;
+  };
+  Scenario reduced = make("reduced");
+  reduced.setup.reduced.tire_relaxation = true;
+  const RunResult r = runScenario(reduced);
+  const RunResult m = runScenario(make("multibody"));
   ASSERT_TRUE(r.metrics.stopped);
   ASSERT_TRUE(m.metrics.stopped);
   EXPECT_NEAR(m.metrics.stop_distance_m, r.metrics.stop_distance_m, 0.02 * r.metrics.stop_distance_m);
@@ -63,9 +66,9 @@ INSTANTIATE_TEST_SUITE_P(Runways, VsReduced,
                          ::testing::Values(Case{"dry", "oracle"}, Case{"wet", "oracle"}, Case{"ice", "oracle"},
                                            Case{"ice_to_dry", "oracle"}, Case{"dry", "constant_pressure"},
                                            Case{"wet", "constant_pressure"}, Case{"ice", "constant_pressure"},
-                                           Case{"paper_mixed_runway", "constant_pressure"}),
+                                           Case{"mixed", "constant_pressure"}),
                          [](const auto& info) {
-                           return std::string(info.param.scenario) + "_" + info.param.controller;
+                           return std::string(info.param.runway) + "_" + info.param.controller;
                          });
 
 // The mixed runway with the oracle misses the 2 % of issue 3 (measured: multibody 618.4 m, reduced 603.9 m,
@@ -77,8 +80,7 @@ INSTANTIATE_TEST_SUITE_P(Runways, VsReduced,
 // (a + hc' theta, b - hc' theta, hc') must stop no shorter than the multibody model (the pitch relaxes on the
 // slippery segments, so the attitude held all the way over-corrects), and the nominal reduced model no longer.
 TEST(VsReducedMixedRunway, GapIsExplainedByThePitchAttitudeUnderBraking) {
-  const std::string file = path("paper_mixed_runway");
-  const RunResult m = runScenario(loadScenarioFile(file, {"model=multibody", "controller.type=oracle"}));
+  const RunResult m = runScenario(landingOn("mixed", "multibody"));  // the oracle
   ASSERT_TRUE(m.metrics.stopped);
   // Mean pitch and CG height over the dry segment after the first second.
   double pitch_sum = 0.0, height_sum = 0.0;
@@ -102,12 +104,12 @@ TEST(VsReducedMixedRunway, GapIsExplainedByThePitchAttitudeUnderBraking) {
   const double hc = height_sum / n;
   EXPECT_GT(theta, 0.0);
 
-  const std::vector<std::string> reduced = {"model=reduced", "controller.type=oracle", "reduced_model.tire_relaxation=true"};
-  Scenario nominal = loadScenarioFile(file, reduced);
+  Scenario nominal = landingOn("mixed", "reduced");  // the oracle
+  nominal.setup.reduced.tire_relaxation = true;
   Scenario attitude = nominal;
-  attitude.aircraft.geometry.main_gear_aft_m += hc * theta;
-  attitude.aircraft.geometry.nose_gear_ahead_m -= hc * theta;
-  attitude.aircraft.geometry.cg_height_m = hc;
+  attitude.setup.aircraft.geometry.main_gear_aft_m += hc * theta;
+  attitude.setup.aircraft.geometry.nose_gear_ahead_m -= hc * theta;
+  attitude.setup.aircraft.geometry.cg_height_m = hc;
   const RunResult r_nominal = runScenario(nominal);
   const RunResult r_attitude = runScenario(attitude);
   EXPECT_GE(m.metrics.stop_distance_m, r_nominal.metrics.stop_distance_m);

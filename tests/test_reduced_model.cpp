@@ -5,21 +5,19 @@
 #include <string>
 
 #include "models/ground_loads.hpp"
-#include "scenarios/physical_limit.hpp"
-#include "scenarios/runner.hpp"
+#include "models/physical_limit.hpp"
+#include "scenarios/run/runner.hpp"
 #include "scenarios/scenario.hpp"
+#include "tests/support/setups.hpp"
 
 namespace lgsim {
 namespace {
 
-std::string scenarioPath(const std::string& name) { return std::string(LGSIM_SOURCE_DIR) + "/scenarios/" + name + ".yaml"; }
-
-Scenario load(const std::string& name, const std::vector<std::string>& overrides = {}) {
-  return loadScenarioFile(scenarioPath(name), overrides);
-}
+/// The standard landings (tests/support/setups.hpp) on the reduced model, by the name of the runway.
+Scenario landingOn(const std::string& runway) { return test::landingOn(runway, "reduced"); }
 
 struct LimitCase {
-  const char* scenario;
+  const char* runway;
   double distance_m;  // spec 8, physical limit 72 -> 7 m/s
   double time_s;
 };
@@ -27,17 +25,17 @@ struct LimitCase {
 class PhysicalLimitTest : public ::testing::TestWithParam<LimitCase> {};
 
 TEST_P(PhysicalLimitTest, MatchesSpec8WithinHalfAPercent) {
-  const Scenario sc = load(GetParam().scenario);
-  const PhysicalLimit lim = physicalLimit(sc, 72.0);
+  const Scenario sc = landingOn(GetParam().runway);
+  const PhysicalLimit lim = physicalLimit(sc.setup, sc.stopSpeed(), 72.0);
   EXPECT_NEAR(lim.stop_distance_m, GetParam().distance_m, 0.005 * GetParam().distance_m);
   EXPECT_NEAR(lim.stop_time_s, GetParam().time_s, 0.005 * GetParam().time_s);
 }
 
 TEST_P(PhysicalLimitTest, OracleThroughWheelAndValveDynamicsIsWithinThreePercent) {
   // With instantaneous slip (the paper's) and with the relaxation-length tire (spec 2).
-  for (const char* relaxation : {"false", "true"}) {
-    const Scenario sc =
-        load(GetParam().scenario, {"controller.type=oracle", std::string("reduced_model.tire_relaxation=") + relaxation});
+  for (const bool relaxation : {false, true}) {
+    Scenario sc = landingOn(GetParam().runway);  // the oracle
+    sc.setup.reduced.tire_relaxation = relaxation;
     const RunResult r = runScenario(sc);
     ASSERT_TRUE(r.metrics.stopped) << relaxation;
     EXPECT_FALSE(r.metrics.wheel_locked) << relaxation;
@@ -51,21 +49,20 @@ TEST_P(PhysicalLimitTest, OracleThroughWheelAndValveDynamicsIsWithinThreePercent
 
 INSTANTIATE_TEST_SUITE_P(Spec8, PhysicalLimitTest,
                          ::testing::Values(LimitCase{"dry", 428.3, 11.36}, LimitCase{"wet", 675.8, 18.70},
-                                           LimitCase{"ice", 1060.5, 31.45},
-                                           LimitCase{"paper_mixed_runway", 593.1, 20.76}),
-                         [](const auto& info) { return std::string(info.param.scenario); });
+                                           LimitCase{"ice", 1060.5, 31.45}, LimitCase{"mixed", 593.1, 20.76}),
+                         [](const auto& info) { return std::string(info.param.runway); });
 
 TEST(ReducedModel, ConstantPressureRollBalancesKineticEnergyAndWork) {
   // Open loop: 1/2 m (v0^2 - v1^2) = integral of (n mu Fzm + Fxa + Fs - T0) v dt.
-  const Scenario sc = load("wet", {"controller.type=constant_pressure", "controller.pressure_MPa=3",
-                                   "output.sample_time_s=0.001"});
+  Scenario sc = test::with(landingOn("wet"), test::constantPressure(3.0));
+  sc.setup.output_sample_time_s = 0.001;
   const RunResult r = runScenario(sc);
   ASSERT_TRUE(r.metrics.stopped);
   const auto& rows = r.record.rows;
   ASSERT_GT(rows.size(), 100u);
-  const AircraftParams& ac = sc.aircraft;
+  const AircraftParams& ac = sc.setup.aircraft;
   auto power = [&](const OutputRow& row) {
-    const AirframeForces f = airframeForces(ac, row.v_mps, sc.chute.outAt(row.t_s));
+    const AirframeForces f = airframeForces(ac, row.v_mps, sc.setup.chute.outAt(row.t_s));
     const double resisting = ac.braked_wheels * row.mu * row.Fz_main_N + f.drag_N + f.chute_N - f.thrust_N;
     return resisting * row.v_mps;
   };
@@ -82,10 +79,12 @@ TEST(ReducedModel, ConstantPressureRollBalancesKineticEnergyAndWork) {
 TEST(ReducedModel, AValveVariationChangesThePlantNotTheControllersModel) {
   // brakes.valve_delay_s = 7 ms: the pressure stays at zero until the command issued at t = 0 arrives,
   // then follows the lag; the controllers keep the aircraft file's 5 ms valve as their model.
-  const Scenario sc = load("dry", {"controller.type=constant_pressure", "controller.pressure_MPa=5",
-                                   "brakes.valve_delay_s=0.007", "output.sample_time_s=0.001", "end.time_max_s=0.02"});
-  EXPECT_DOUBLE_EQ(sc.aircraft.brake.delay_s, 0.007);
-  EXPECT_DOUBLE_EQ(sc.controllerContext().brake.delay_s, 0.005);
+  Scenario sc = test::with(landingOn("dry"), test::constantPressure(5.0));
+  sc.setup.aircraft.brake.delay_s = 0.007;  // the plant's valve; sc.brakes.nominal_valve keeps the file's
+  sc.setup.output_sample_time_s = 0.001;
+  sc.setup.end.time_max_s = 0.02;
+  EXPECT_DOUBLE_EQ(sc.setup.aircraft.brake.delay_s, 0.007);
+  EXPECT_DOUBLE_EQ(sc.brakes.context().brake.delay_s, 0.005);
   const RunResult r = runScenario(sc);
   for (const OutputRow& row : r.record.rows) {
     if (row.t_s <= 0.007 + 1e-9) EXPECT_DOUBLE_EQ(row.brake_pressure_Pa, 0.0) << row.t_s;
@@ -98,7 +97,7 @@ TEST(ReducedModel, AValveVariationChangesThePlantNotTheControllersModel) {
 
 TEST(ReducedModel, PilotPressureOnIceLocksTheWheelAndMissesTheEndSpeed) {
   // Spec 3: a locked wheel on ice has mu = 0.03, about the idle thrust: no stop within 120 s.
-  const Scenario sc = load("ice", {"controller.type=none"});
+  const Scenario sc = test::with(landingOn("ice"), test::controller(PilotPressureParams{}));
   const RunResult r = runScenario(sc);
   EXPECT_TRUE(r.metrics.wheel_locked);
   EXPECT_FALSE(r.metrics.stopped);
@@ -106,9 +105,9 @@ TEST(ReducedModel, PilotPressureOnIceLocksTheWheelAndMissesTheEndSpeed) {
   EXPECT_NEAR(r.record.t_end_s, 120.0, 1e-9);
 }
 
-TEST(ReducedModel, OracleNeverLocksOnAnyShippedRunway) {
-  for (const char* name : {"dry", "wet", "ice", "paper_mixed_runway", "paper_mixed_runway_time", "ice_to_dry"}) {
-    const RunResult r = runScenario(load(name, {"controller.type=oracle"}));
+TEST(ReducedModel, OracleNeverLocksOnAnyStandardRunway) {
+  for (const char* name : {"dry", "wet", "ice", "mixed", "mixed_by_time", "ice_to_dry"}) {
+    const RunResult r = runScenario(landingOn(name));  // the oracle
     EXPECT_FALSE(r.metrics.wheel_locked) << name;
     EXPECT_TRUE(r.metrics.stopped) << name;
   }
@@ -118,25 +117,26 @@ TEST(ReducedModel, FreeRollingSlipCarriesOnlyTheBearingDrag) {
   // Without brakes the tire carries only the bearing torque and the wheel's own deceleration (Eq. 4):
   // mu Fz r = Bw omega + Jw omega_dot, omega_dot = v_dot / r; at small slip mu ~ B C D lambda.
   // The aircraft: (m + n Jw / r^2) v_dot = T0_ini + Kt v - k v^2 - n Bw v / r^2.
-  const Scenario sc = load("dry", {"controller.type=constant_pressure", "controller.pressure_MPa=0",
-                                   "end.time_max_s=2"});
+  Scenario sc = test::with(landingOn("dry"), test::constantPressure(0.0));
+  sc.setup.end.time_max_s = 2.0;
   const RunResult r = runScenario(sc);
   const OutputRow& last = r.record.rows.back();
-  const AircraftParams& ac = sc.aircraft;
-  const PacejkaCoefficients& dry = sc.runway.segments()[0].tire;
-  const double rw = ac.wheel_radius_m;
+  const AircraftParams& ac = sc.setup.aircraft;
+  const PacejkaCoefficients& dry = sc.setup.runway.segments()[0].tire;
+  const WheelParams& wheel = ac.mainWheel();
+  const double rw = wheel.rolling_radius_m;
   const OutputRow& before = r.record.rows[r.record.rows.size() - 2];
   const double v_dot = (last.v_mps - before.v_mps) / (last.t_s - before.t_s);
-  const double torque = ac.wheel_bearing_damping_Nms * last.wheel_omega_radps + ac.wheel_inertia_kgm2 * v_dot / rw;
+  const double torque = wheel.bearing_damping_Nms * last.wheel_omega_radps + wheel.spin_inertia_kgm2 * v_dot / rw;
   EXPECT_NEAR(last.slip, torque / (dry.B * dry.C * dry.D * last.Fz_main_N * rw), 0.02 * last.slip);
   double v = 72.0;
   const double k = 0.5 * ac.air_density_kgpm3 * (ac.aero.drag_coefficient * ac.aero.reference_area_m2 +
                                                    ac.chute.drag_coefficient * ac.chute.area_m2);
   const double n = ac.braked_wheels;
-  const double m_eff = ac.mass_kg + n * ac.wheel_inertia_kgm2 / (rw * rw);
+  const double m_eff = ac.mass_kg + n * wheel.spin_inertia_kgm2 / (rw * rw);
   for (int i = 0; i < 200000; ++i)
     v += 1e-5 * (ac.thrust.at_rest_N + ac.thrust.slope_N_per_mps * v - k * v * v -
-                 n * ac.wheel_bearing_damping_Nms * v / (rw * rw)) / m_eff;
+                 n * wheel.bearing_damping_Nms * v / (rw * rw)) / m_eff;
   EXPECT_NEAR(last.v_mps, v, 2e-3);
 }
 

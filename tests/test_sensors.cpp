@@ -5,8 +5,12 @@
 #include <cmath>
 
 #include "controller/sensors.hpp"
-#include "scenarios/runner.hpp"
+#include "gear_dynamics/errors.hpp"
+#include "scenarios/io/scenario_file.hpp"
+#include "scenarios/run/runner.hpp"
 #include "scenarios/scenario.hpp"
+#include "tests/support/files.hpp"
+#include "tests/support/setups.hpp"
 
 namespace lgsim {
 namespace {
@@ -80,12 +84,24 @@ TEST(Sensors, LatencyDelaysTheReading) {
   }
 }
 
-TEST(Sensors, ScenarioSectionIsStrictAndNoseWheelReferenceRunsTheAdrc) {
-  const std::string file = std::string(LGSIM_SOURCE_DIR) + "/scenarios/dry.yaml";
+TEST(Sensors, ScenarioSectionIsStrict) {
+  // A scenario file of the test's own (the loader's checks are the subject), on the reference aircraft.
+  const test::TempDir dir("lgsim_sensors");
+  const std::string file =
+      dir.write("dry.yaml", test::scenarioYaml("dry", "runway: {segments: [{from_m: 0, condition: dry}]}\n"));
+  EXPECT_NO_THROW((void)loadScenarioFile(file, {"sensors.ideal=false", "sensors.latency_s=0.01"}));
   EXPECT_THROW((void)loadScenarioFile(file, {"sensors.latency_s=0.01"}), InputError);  // ideal admits no other key
   EXPECT_THROW((void)loadScenarioFile(file, {"sensors.ideal=false", "sensors.latency_s=-1"}), InputError);
-  const RunResult r = runScenario(loadScenarioFile(
-      file, {"controller.type=adrc", "sensors.ideal=false", "sensors.ground_speed=nose_wheel"}));
+  const Scenario sc = loadScenarioFile(file, {"sensors.ideal=false", "sensors.ground_speed=nose_wheel"});
+  EXPECT_FALSE(sc.brakes.sensors.ideal);
+  EXPECT_EQ(sc.brakes.sensors.ground_speed, GroundSpeedSource::NoseWheel);
+}
+
+TEST(Sensors, NoseWheelReferenceRunsTheAdrc) {
+  Scenario sc = test::with(test::landingOn("dry"), test::adrc());
+  sc.brakes.sensors.ideal = false;
+  sc.brakes.sensors.ground_speed = GroundSpeedSource::NoseWheel;
+  const RunResult r = runScenario(sc);
   EXPECT_TRUE(r.metrics.stopped);
   EXPECT_FALSE(r.metrics.wheel_locked);
 }

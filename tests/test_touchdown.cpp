@@ -1,6 +1,7 @@
-// The multibody touchdown (spec 5, 10; scenarios/touchdown_dry.yaml): a 3.05 m/s sink at 6 deg nose-up with
-// the wing carrying the weight (14 CFR 25.473, initial.lift_fraction = 1), the wheels not turning, the
-// anti-skid's touchdown protection holding the brakes until spin-up, then the oracle brakes on dry.
+// The multibody touchdown (spec 5, 10; the set-up of scenarios/touchdown_dry.yaml, built in code in
+// tests/support/setups.hpp): a 3.05 m/s sink at 6 deg nose-up with the wing carrying the weight (14 CFR 25.473,
+// initial.lift_fraction = 1), the wheels not turning, the anti-skid's touchdown protection holding the brakes
+// until spin-up, then the oracle brakes on dry.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,16 +11,15 @@
 #include <string>
 
 #include "models/ground_loads.hpp"
-#include "scenarios/runner.hpp"
+#include "scenarios/run/runner.hpp"
 #include "scenarios/scenario.hpp"
+#include "tests/support/setups.hpp"
 
 namespace lgsim {
 namespace {
 
-std::string path(const std::string& n) { return std::string(LGSIM_SOURCE_DIR) + "/scenarios/" + n + ".yaml"; }
-
 struct Touchdown {
-  Scenario sc = loadScenarioFile(path("touchdown_dry"));
+  Scenario sc = test::touchdown(test::uniformRunway("dry"), "touchdown_dry");  // the oracle after spin-up
   RunResult r = runScenario(sc);
 
   [[nodiscard]] std::size_t column(const std::string& name) const {
@@ -46,7 +46,7 @@ const Touchdown& touchdown() {
 
 TEST(Touchdown, MainWheelsSpinUpInTheTimeTheirFrictionTorqueAllows) {
   const Touchdown& td = touchdown();
-  const AircraftParams& ac = td.sc.aircraft;
+  const AircraftParams& ac = td.sc.setup.aircraft;
   const double t_contact = td.mainContactTime();
   ASSERT_GE(t_contact, 0.0);
   // Free rolling: the same criterion that arms the brakes, omega R >= 0.9 v, i.e. slip <= 0.1.
@@ -54,7 +54,7 @@ TEST(Touchdown, MainWheelsSpinUpInTheTimeTheirFrictionTorqueAllows) {
   int n = 0;
   for (const ControlSample& c : td.r.record.control) {
     if (c.t_s < t_contact) continue;
-    if (c.slip <= 1.0 - td.sc.anti_skid.spin_up_fraction) {
+    if (c.slip <= 1.0 - td.sc.brakes.anti_skid.spin_up_fraction) {
       t_spun = c.t_s;
       v_spun = c.v_mps;
       break;
@@ -68,7 +68,7 @@ TEST(Touchdown, MainWheelsSpinUpInTheTimeTheirFrictionTorqueAllows) {
   // J omega_dot = mu Fz R - Bw omega with mu <= D and R <= R0: omega R reaches 0.9 v no sooner than
   // 0.9 J v / (D R0^2 Fz). The tire needs a relaxation length to build its force and mu falls beyond
   // the peak slip (0.596 locked on dry), so the spin-up takes longer, but of the same order: within 3x.
-  const double J = ac.gear.main.wheel_spin_inertia_kgm2, R0 = ac.gear.main.tire_free_radius_m, D = 0.8;
+  const double J = ac.gear.main.wheel.spin_inertia_kgm2, R0 = ac.gear.main.tire.free_radius_m, D = 0.8;
   const double bound_s = 0.9 * J * v_spun / (D * R0 * R0 * mean_load_N);
   EXPECT_GE(spin_up_s, bound_s);
   EXPECT_LE(spin_up_s, 3.0 * bound_s);
@@ -98,10 +98,10 @@ TEST(Touchdown, BrakesStayOffUntilSpinUpAndCauseNoDeepSkid) {
 
 TEST(Touchdown, NoStrutBottomsOutAtTheLimitSinkRate) {
   const Touchdown& td = touchdown();
-  const AircraftParams& ac = td.sc.aircraft;
+  const AircraftParams& ac = td.sc.setup.aircraft;
   const auto& peaks = td.r.record.extra_summary.at("strut_stroke_peak_m");
-  EXPECT_LT(peaks.at("main").get<double>(), ac.gear.main.stroke_max_m);
-  EXPECT_LT(peaks.at("nose").get<double>(), ac.gear.nose.stroke_max_m);
+  EXPECT_LT(peaks.at("main").get<double>(), ac.gear.main.strut.stroke_max_m);
+  EXPECT_LT(peaks.at("nose").get<double>(), ac.gear.nose.strut.stroke_max_m);
   std::cout << "peak strokes: main " << peaks.at("main").get<double>() << " m, nose " << peaks.at("nose").get<double>()
             << " m; peak main load " << td.r.metrics.main_load_peak_N << " N per wheel\n";
 }
@@ -130,17 +130,17 @@ TEST(Touchdown, NoseLoadAfterDerotationIsTheBrakingLoadTransferOfEqs2And3) {
   const double theta = -pitch_sum / n * std::numbers::pi / 180.0;  // nose down positive [rad]
   const double hc = height_sum / n;
   EXPECT_GT(theta, 0.0);
-  AircraftParams attitude = td.sc.aircraft;
-  attitude.main_gear_aft_m += hc * theta;
-  attitude.nose_gear_ahead_m -= hc * theta;
-  attitude.cg_height_m = hc;
+  AircraftParams attitude = td.sc.setup.aircraft;
+  attitude.geometry.main_gear_aft_m += hc * theta;
+  attitude.geometry.nose_gear_ahead_m -= hc * theta;
+  attitude.geometry.cg_height_m = hc;
   double model_sum = 0.0, eqs_sum = 0.0, eqs_nominal_sum = 0.0;
   for (const OutputRow& row : td.r.record.rows) {
     if (row.t_s < t0 || row.t_s >= t1) continue;
-    const AirframeForces f = airframeForces(td.sc.aircraft, row.v_mps, td.sc.chute.outAt(row.t_s));
+    const AirframeForces f = airframeForces(td.sc.setup.aircraft, row.v_mps, td.sc.setup.chute.outAt(row.t_s));
     model_sum += row.Fz_nose_N;
     eqs_sum += quasiStaticGearLoads(attitude, f, row.mu).nose_N;
-    eqs_nominal_sum += quasiStaticGearLoads(td.sc.aircraft, f, row.mu).nose_N;
+    eqs_nominal_sum += quasiStaticGearLoads(td.sc.setup.aircraft, f, row.mu).nose_N;
   }
   EXPECT_NEAR(model_sum / eqs_sum, 1.0, 0.05);
   std::cout << "nose load " << t0 << "-" << t1 << " s: model / Eqs. 2-3 at the braking attitude " << model_sum / eqs_sum
@@ -149,7 +149,7 @@ TEST(Touchdown, NoseLoadAfterDerotationIsTheBrakingLoadTransferOfEqs2And3) {
   // The nose-down attitude moves load onto the nose: the nominal geometry's nose load is the smaller.
   EXPECT_LT(eqs_nominal_sum, eqs_sum);
   // The braking load transfer itself: well above the static nose load W a / (a + b) less the lift share.
-  const AircraftParams& ac = td.sc.aircraft;
+  const AircraftParams& ac = td.sc.setup.aircraft;
   EXPECT_GT(model_sum / n, 1.5 * ac.weight_N() * ac.staticNoseShare());
 }
 

@@ -47,7 +47,7 @@ AdrcParams loadAdrcGainsFile(const std::string& file, const AdrcParams& base) {
 
 void writeAdrcGainsFile(const std::string& file, const AdrcParams& p, const std::string& comment) {
   std::ostringstream o;
-  o << std::setprecision(10);
+  o << std::setprecision(std::numeric_limits<double>::max_digits10);  // the gains round-trip exactly
   if (!comment.empty()) o << "# " << comment << "\n";
   o << "# ADRC gains (lgsim, controller type adrc); k1, k2 are in the " << toString(p.compensation)
     << " compensation form.\n";

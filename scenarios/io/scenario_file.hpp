@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "gear_dynamics/errors.hpp"
 #include "scenarios/scenario.hpp"
 
 namespace lgsim {

@@ -234,7 +234,7 @@ YAML::Node loadYamlFile(const std::string& file) {
     std::vector<YAML::Node> documents = YAML::LoadAll(in);
     if (documents.size() > 1) {
       std::ostringstream s;
-      s << file << ":" << (documents[1].Mark().line + 1) << ": a second YAML document ('---'): a file holds one";
+      s << file << ":" << (documents[1].Mark().line + 1) << ": a second YAML document begins here (after a '---' line): a file holds one";
       throw InputError(s.str());
     }
     if (!documents.empty()) root = documents.front();

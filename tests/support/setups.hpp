@@ -5,6 +5,7 @@
 // every 10 ms, the oracle at 1 kHz with ideal sensors.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -36,6 +37,16 @@ inline Runway mixedRunwayByTime() {
 }
 /// Ice for 250 m, then dry: a low-to-high step.
 inline Runway iceToDryRunway() { return Runway({segment(0.0, "ice"), segment(250.0, "dry")}, false); }
+
+/// The runways above by name, for parameterised tests: "dry", "wet", "ice", "mixed" (mixedRunway),
+/// "mixed_by_time" (mixedRunwayByTime), "ice_to_dry".
+inline Runway standardRunway(const std::string& name) {
+  if (name == "dry" || name == "wet" || name == "ice") return uniformRunway(name);
+  if (name == "mixed") return mixedRunway();
+  if (name == "mixed_by_time") return mixedRunwayByTime();
+  if (name == "ice_to_dry") return iceToDryRunway();
+  throw std::invalid_argument("no standard runway '" + name + "'");
+}
 
 /// The standard landing on `runway` with `model` ("reduced" | "multibody"), oracle controller.
 inline Scenario landing(Runway runway, const std::string& model = "reduced", const std::string& name = "test") {
@@ -74,6 +85,11 @@ inline ControllerConfig adrc(double sample_time_s = 0.001) {
   AdrcParams p;
   p.h0_s = sample_time_s;
   return controller(p, sample_time_s);
+}
+
+/// The standard landing on the standard runway `runway` (named after it), oracle controller.
+inline Scenario landingOn(const std::string& runway, const std::string& model = "reduced") {
+  return landing(standardRunway(runway), model, runway);
 }
 
 /// `sc` with another controller.
