@@ -55,6 +55,47 @@ std::vector<std::string> cells(const Row& r) {
 const std::vector<std::string> kHeader = {"scenario", "controller", "stop distance [m]", "braking efficiency",
                                           "slip in band", "deep skids", "wheel lock", "ITAE [s^2]", "peak slip"};
 
+/// compare.csv is for programs: snake_case names with the unit suffix, full precision, one quantity per column,
+/// flags as true/false, an empty cell where a value does not exist (efficiency of a run that did not stop).
+const std::vector<std::string> kCsvHeader = {"scenario",        "controller",     "stopped",
+                                             "stop_distance_m", "stop_time_s",    "braking_efficiency",
+                                             "slip_in_band_fraction", "deep_skid_count", "deep_skid_longest_s",
+                                             "wheel_locked",    "itae_s2",        "iae_s",
+                                             "peak_slip",       "nose_load_peak_N", "main_load_peak_N"};
+
+std::string full(double v) {
+  std::ostringstream o;
+  o << std::setprecision(17) << v;
+  return o.str();
+}
+
+std::vector<std::string> csvCells(const Row& r) {
+  const RunMetrics& m = r.m;
+  return {r.scenario,
+          r.controller,
+          m.stopped ? "true" : "false",
+          full(m.stop_distance_m),
+          full(m.stop_time_s),
+          m.braking_efficiency ? full(*m.braking_efficiency) : "",
+          full(m.slip_in_band_fraction),
+          std::to_string(m.deep_skid_count),
+          full(m.deep_skid_longest_s),
+          m.wheel_locked ? "true" : "false",
+          full(m.itae),
+          full(m.iae),
+          full(m.peak_slip),
+          full(m.nose_load_peak_N),
+          full(m.main_load_peak_N)};
+}
+
+/// A CSV field: quoted when it holds a comma or a quote (scenario names are plain, but a file name need not be).
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += (c == '"') ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
 }  // namespace
 
 int commandCompare(const CompareOptions& o) {
@@ -88,7 +129,7 @@ int commandCompare(const CompareOptions& o) {
   }
 
   std::ostringstream csv, md;
-  for (std::size_t j = 0; j < kHeader.size(); ++j) csv << (j ? "," : "") << kHeader[j];
+  for (std::size_t j = 0; j < kCsvHeader.size(); ++j) csv << (j ? "," : "") << kCsvHeader[j];
   csv << "\n";
   md << "|";
   for (const auto& h : kHeader) md << " " << h << " |";
@@ -101,7 +142,8 @@ int commandCompare(const CompareOptions& o) {
   for (const Row& r : rows) {
     auto c = cells(r);
     for (std::size_t j = 0; j < c.size(); ++j) width[j] = std::max(width[j], c[j].size());
-    for (std::size_t j = 0; j < c.size(); ++j) csv << (j ? "," : "") << c[j];
+    const auto machine = csvCells(r);
+    for (std::size_t j = 0; j < machine.size(); ++j) csv << (j ? "," : "") << csvField(machine[j]);
     csv << "\n";
     md << "|";
     for (const auto& s : c) md << " " << s << " |";
