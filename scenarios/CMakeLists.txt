@@ -7,6 +7,7 @@ add_library(lgsim_scenarios STATIC
   io/adrc_gains_file.cpp
   io/controller_section.cpp
   io/scenario_file.cpp
+  run/invariants.cpp
   run/metrics.cpp
   run/output_folder.cpp
   run/run_output.cpp

@@ -36,6 +36,7 @@ lgsim_test(test_metrics)
 lgsim_test(test_shipped_scenarios)
 lgsim_test(test_input_reliability)
 lgsim_test(test_documentation)
+lgsim_test(test_run_invariants)
 
 # The layering rule of docs/architecture.md: no file includes a header of a higher layer.
 add_test(NAME layering COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh)

@@ -1,7 +1,9 @@
 #include "scenarios/io/scenario_file.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 
 #include "models/ground_loads.hpp"
@@ -11,6 +13,35 @@
 #include "scenarios/io/strict_yaml.hpp"
 
 namespace lgsim {
+
+namespace {
+/// The data can be checked up front: the quasi-static loads of Eqs. 2-3 stay >= 0 on both gears over the run's
+/// speed range, unbraked and at the runway's highest peak friction, with and without the chute.
+void checkQuasiStaticLoads(const Scenario& sc, const YamlMap& top) {
+  const LandingSetup& s = sc.setup;
+  double mu_max = 0.0;
+  for (const RunwaySegment& seg : s.runway.segments()) mu_max = std::max(mu_max, seg.tire.peakMu());
+  const double v_lo = std::min(s.end.speed_mps, s.initial.speed_mps), v_hi = s.initial.speed_mps;
+  for (int k = 0; k <= 40; ++k) {
+    const double v = v_lo + (v_hi - v_lo) * k / 40.0;
+    for (bool chute : {false, s.chute.enabled}) {
+      for (double mu : {0.0, mu_max}) {
+        const GearLoads loads = quasiStaticGearLoads(s.aircraft, airframeForces(s.aircraft, v, chute), mu);
+        if (loads.main_per_wheel_N < 0.0 || loads.nose_N < 0.0) {
+          std::ostringstream w;
+          w << "aircraft '" << s.aircraft.name << "': at " << v << " m/s"
+            << (chute ? " with the chute" : "") << " and mu = " << mu << " the quasi-static "
+            << (loads.nose_N < 0.0 ? "nose" : "main") << "-gear load (Eqs. 2-3) is "
+            << (loads.nose_N < 0.0 ? loads.nose_N : loads.main_per_wheel_N)
+            << " N < 0: the aircraft would leave the ground or tip over; check geometry, mass, lift and thrust";
+          throw top.error("aircraft", w.str());
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
 
 namespace {
 
@@ -192,7 +223,7 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   setup.multibody.tire_relaxation = mb.boolean("tire_relaxation", setup.multibody.tire_relaxation);
   mb.finish();
   top.finish();
-
+  checkQuasiStaticLoads(sc, top);
   return sc;
 }
 

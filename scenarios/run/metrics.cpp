@@ -95,6 +95,7 @@ RunMetrics computeMetrics(const Scenario& sc, const RunRecord& rec) {
     if (c.slip >= kSlipBandLow && c.slip <= kSlipBandHigh) ++in_band;
     if (c.slip >= kLockedSlip) m.wheel_locked = true;
     m.peak_slip = std::max(m.peak_slip, c.slip);
+    m.slip_min = braking == 1 ? c.slip : std::min(m.slip_min, c.slip);
     const double err = std::abs(slip_ref - c.slip);
     m.itae += (c.t_s - rec.t_brake_s) * err * h;  // Eq. 28
     m.iae += err * h;

@@ -29,6 +29,7 @@ struct RunMetrics {
   double deep_skid_longest_s = 0.0;
   bool wheel_locked = false;
   double peak_slip = 0.0;               ///< over braking samples
+  double slip_min = 0.0;                ///< the lowest slip over braking samples (< 0: the wheel over-spins)
   std::optional<double> braking_efficiency;  ///< S_ideal / S; empty when not stopped
   double ideal_stop_distance_m = 0.0;   ///< S_ideal
   double ideal_stop_time_s = 0.0;

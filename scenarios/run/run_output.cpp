@@ -28,6 +28,7 @@ nlohmann::json makeSummary(const Scenario& sc, const RunRecord& rec, const RunMe
   j["deep_skid_longest_s"] = m.deep_skid_longest_s;
   j["wheel_locked"] = m.wheel_locked;
   j["peak_slip"] = m.peak_slip;
+  j["slip_min"] = m.slip_min;
   j["itae"] = m.itae;
   j["iae"] = m.iae;
   j["braking_time_s"] = m.braking_time_s;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "models/landing_model.hpp"
+#include "scenarios/run/invariants.hpp"
 #include "scenarios/run/run_output.hpp"
 
 namespace lgsim {
@@ -16,6 +17,7 @@ RunResult runScenario(const Scenario& sc) {
   r.record = model->run(sc.setup, brakes);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.metrics = computeMetrics(sc, r.record);
+  checkRunInvariants(sc, r.record, r.metrics);
   r.summary = makeSummary(sc, r.record, r.metrics, wall);
   for (const auto& [k, v] : r.summary.items()) {
     if (v.is_number_float() && !std::isfinite(v.get<double>()))

@@ -1,0 +1,25 @@
+// What every run checks of itself before it reports success: a physically impossible result is an error that
+// names the time and the quantity (exit 1), never a silent wrong number.
+#pragma once
+
+#include "models/run_record.hpp"
+#include "scenarios/run/metrics.hpp"
+#include "scenarios/scenario.hpp"
+
+namespace lgsim {
+
+/// The most negative slip a braked wheel may show [-]: -1 means the wheel turns twice as fast as it rolls, which
+/// a brake and the ground's friction cannot make it do (the relaxation-length tire's transient near a stop shows
+/// about -0.3 on the multibody model: docs/model.md section 15).
+inline constexpr double kSlipFloor = -1.0;
+/// The highest slip [-]: 1 is a wheel at rest on its strut; in the multibody model a locked wheel turns with the
+/// pitching fuselage, so its slip is 1 + q R / v (q the pitch rate), a few hundredths above 1 at most.
+inline constexpr double kSlipCeiling = 1.1;
+/// How far a stop in the reduced model may beat its own physical limit S_ideal (integration tolerance) [-].
+inline constexpr double kEfficiencyTolerance = 1e-3;
+
+/// Throws SimulationError at the first broken invariant: a non-finite sample; in the reduced model (no lift-off)
+/// a negative gear load; a slip outside [kSlipFloor, kSlipCeiling]; a reduced-model stop shorter than S_ideal.
+void checkRunInvariants(const Scenario& scenario, const RunRecord& record, const RunMetrics& metrics);
+
+}  // namespace lgsim
