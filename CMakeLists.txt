@@ -11,6 +11,7 @@ endif()
 
 option(LGSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LGSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(LGSIM_FUZZ "Build the libFuzzer targets (clang; scripts/fuzz.sh)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -30,6 +31,13 @@ function(lgsim_layer target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
   target_compile_definitions(${target} PUBLIC LGSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
+
+if(LGSIM_FUZZ)
+  # Only the fuzz targets: the input paths compiled with clang's instrumentation (Simbody's headers do not
+  # compile with clang and libstdc++ 12, and the loaders do not need the models).
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 add_subdirectory(gear_dynamics)
 add_subdirectory(models)

@@ -7,6 +7,7 @@ add_library(lgsim_models STATIC
   physical_limit.cpp
   reduced_model.cpp
   landing_model.cpp
+  model_names.cpp
   multibody/force_elements.cpp
   multibody/landing_system.cpp
   multibody/multibody_model.cpp

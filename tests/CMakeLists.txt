@@ -40,3 +40,6 @@ lgsim_test(test_run_invariants)
 
 # The layering rule of docs/architecture.md: no file includes a header of a higher layer.
 add_test(NAME layering COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh)
+
+# Replays of the fuzz targets' regression corpus (tests/fuzz/).
+add_subdirectory(fuzz)

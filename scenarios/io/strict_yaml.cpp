@@ -2,6 +2,7 @@
 
 #include "gear_dynamics/param_check.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -227,8 +228,17 @@ void YamlMap::finish() const {
 YAML::Node loadYamlFile(const std::string& file) {
   if (std::filesystem::exists(file) && !std::filesystem::is_regular_file(file))
     throw InputError(file + ": not a file");
-  std::ifstream in(file);
-  if (!in) throw InputError(file + ": cannot open file");
+  std::ifstream raw(file, std::ios::binary);
+  if (!raw) throw InputError(file + ": cannot open file");
+  std::ostringstream bytes;
+  bytes << raw.rdbuf();
+  const std::string text = bytes.str();
+  // A NUL byte means a binary file, not YAML (and yaml-cpp 0.7 can loop forever on one: found by fuzzing).
+  if (const auto nul = text.find('\0'); nul != std::string::npos) {
+    const long line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(nul), '\n');
+    throw InputError(file + ":" + std::to_string(line) + ": a NUL byte: this is not a text (YAML) file");
+  }
+  std::istringstream in(text);
   YAML::Node root;
   try {
     std::vector<YAML::Node> documents = YAML::LoadAll(in);
