@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "controller/controller_config.hpp"
+#include "render/figures.hpp"
 #include "scenarios/run/output_folder.hpp"
 #include "scenarios/run/run_output.hpp"
 #include "scenarios/run/runner.hpp"
@@ -84,6 +85,11 @@ int commandCompare(const CompareOptions& o) {
   std::vector<Row> rows;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const RunResult r = runScenario(runs[i]);
+    std::filesystem::path sub = folder.staging() / compareRunFolderName(runs[i].name, labels[i]);
+    for (int k = 2; std::filesystem::exists(sub); ++k)  // the same scenario given twice
+      sub = folder.staging() / (compareRunFolderName(runs[i].name, labels[i]) + "_" + std::to_string(k));
+    std::filesystem::create_directory(sub);
+    writeRunOutputs(r, sub);
     rows.push_back({runs[i].name, labels[i], r.metrics});
   }
 
@@ -110,6 +116,7 @@ int commandCompare(const CompareOptions& o) {
   }
   writeFileAtomically(folder.staging() / "compare.csv", csv.str());
   writeFileAtomically(folder.staging() / "compare.md", md.str());
+  if (o.plot) renderFolder(folder.staging());
   folder.commit();
   const std::filesystem::path& out = folder.target();
 
@@ -121,7 +128,8 @@ int commandCompare(const CompareOptions& o) {
   printRow(kHeader);
   for (const auto& c : table) printRow(c);
   std::cout << std::left << "results: " << (out / "compare.csv").string() << ", " << (out / "compare.md").string()
-            << "\n";
+            << ", " << (out / "<scenario>__<controller>").string() << "/\n";
+  if (o.plot) std::cout << "report: " << (out / "report.html").string() << "\n";
   return 0;
 }
 

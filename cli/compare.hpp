@@ -1,6 +1,7 @@
 // `lgsim compare SCENARIO... --controllers adrc,pbm,... [--model reduced|multibody] [--out DIR]`:
 // runs each controller on each scenario and writes one table (DIR/compare.csv, DIR/compare.md), also
-// printed: the table a user looks at to choose a controller.
+// printed: the table a user looks at to choose a controller; and each run's timeseries.csv and summary.json
+// in DIR/<scenario>__<controller>/ (compareRunFolderName), which the overlays of --plot read.
 #pragma once
 
 #include <string>
@@ -14,6 +15,7 @@ struct CompareOptions {
   std::string model;                       ///< empty: each scenario's own
   std::string out_dir = "results/compare";
   std::vector<std::string> overrides;      ///< --set, applied to every scenario
+  bool plot = false;                       ///< --plot: overlay figures and DIR/report.html
 };
 
 /// Throws InputError for bad input (unknown controller, scenario file errors).

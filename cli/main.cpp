@@ -1,11 +1,12 @@
 // lgsim: the command line. Subcommands:
 //   lgsim run SCENARIO [--out DIR] [--set key.path=value ...]
 //   lgsim tune SCENARIO --out DIR [...]   (PSO tuning of the ADRC; lgsim tune --help)
-//   lgsim plot DIR            (draws DIR/plots.png from a run's timeseries.csv)
+//   lgsim plot DIR            (the figures, PNG and SVG, and DIR/report.html of any output folder)
 //   lgsim compare SCENARIO... [--controllers adrc,pbm,...] [--model reduced|multibody] [--out DIR] [--set ...]
 // Exit codes: 0 success, 2 bad input (one line naming file, line and key), 1 failure during a run.
 #include <CLI/CLI.hpp>
 
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -14,7 +15,7 @@
 #include "cli/compare.hpp"
 #include "models/landing_model.hpp"
 #include "cli/tune.hpp"
-#include "render/plots.hpp"
+#include "render/figures.hpp"
 #include "scenarios/run/output_folder.hpp"
 #include "scenarios/run/run_output.hpp"
 #include "scenarios/run/runner.hpp"
@@ -31,7 +32,20 @@ struct RunOptions {
   std::string out_dir;
   std::vector<std::string> overrides;
   std::string gains_file;
+  bool plot = false;
+  bool visualize = false;
 };
+
+// Whether Simbody's visualizer can open a window: an X display to draw on and the visualizer program that
+// Debian's libsimbody ships.
+bool visualizerAvailable(std::string& why) {
+  const char* display = std::getenv("DISPLAY");
+  if (display == nullptr || *display == '\0') {
+    why = "no display ($DISPLAY is not set)";
+    return false;
+  }
+  return true;
+}
 
 int commandRun(const RunOptions& o) {
   std::vector<std::string> overrides = o.overrides;
@@ -41,16 +55,28 @@ int commandRun(const RunOptions& o) {
     overrides.insert(overrides.begin(), "controller.gains_file=" + std::filesystem::absolute(o.gains_file).string());
     overrides.insert(overrides.begin(), "controller.type=adrc");
   }
-  const lgsim::Scenario sc = lgsim::loadScenarioFile(o.scenario, overrides);
+  lgsim::Scenario sc = lgsim::loadScenarioFile(o.scenario, overrides);
+  if (o.visualize) {
+    std::string why;
+    if (sc.model != "multibody")
+      std::cout << "visualize: only the multibody model has a 3D view (this scenario runs the " << sc.model
+                << " model); running without it\n";
+    else if (!visualizerAvailable(why))
+      std::cout << "visualize: " << why << "; running without the 3D view\n";
+    else
+      sc.setup.multibody.visualize = true;
+  }
   const std::filesystem::path out =
       o.out_dir.empty() ? std::filesystem::path("results") / sc.name : std::filesystem::path(o.out_dir);
   lgsim::OutputFolder folder(out);  // checked before the run; replaced whole only when the run succeeds
   const lgsim::RunResult r = lgsim::runScenario(sc);
   lgsim::writeRunOutputs(r, folder.staging());
+  if (o.plot) lgsim::renderFolder(folder.staging());
   folder.commit();
   std::cout << lgsim::summaryTable(r.summary);
   std::cout << "  results                     " << (out / "timeseries.csv").string() << ", "
             << (out / "summary.json").string() << "\n";
+  if (o.plot) std::cout << "  report                      " << (out / "report.html").string() << "\n";
   return 0;
 }
 
@@ -69,13 +95,17 @@ int main(int argc, char** argv) {
       ->take_all()
       ->allow_extra_args(false);
   run_cmd->add_option("--gains", run.gains_file, "run the ADRC with this gains file (lgsim tune's best_gains.yaml)");
+  run_cmd->add_flag("--plot", run.plot, "also draw the figures (PNG, SVG) and DIR/report.html");
+  run_cmd->add_flag("--visualize", run.visualize,
+                    "show the multibody model in Simbody's visualizer while it runs (needs a display)");
 
   lgsim::cli::TuneOptions tune;
   CLI::App* tune_cmd = lgsim::cli::addTuneCommand(app, tune);
 
   std::string plot_dir;
-  CLI::App* plot_cmd = app.add_subcommand("plot", "draw DIR/plots.png from a run's timeseries.csv");
-  plot_cmd->add_option("dir", plot_dir, "a run's output folder")->required();
+  CLI::App* plot_cmd =
+      app.add_subcommand("plot", "draw the figures (PNG, SVG) and DIR/report.html of a run, compare or tune folder");
+  plot_cmd->add_option("dir", plot_dir, "an output folder of lgsim run, compare or tune")->required();
 
   lgsim::cli::CompareOptions compare;
   CLI::App* compare_cmd = app.add_subcommand("compare", "run each controller on each scenario; one table");
@@ -89,6 +119,7 @@ int main(int argc, char** argv) {
   compare_cmd->add_option("--set", compare.overrides, "override a key of every scenario: key.path=value (repeatable)")
       ->take_all()
       ->allow_extra_args(false);
+  compare_cmd->add_flag("--plot", compare.plot, "also draw the overlay figures and DIR/report.html");
 
   try {
     app.parse(argc, argv);
@@ -102,8 +133,8 @@ int main(int argc, char** argv) {
     if (*run_cmd) return commandRun(run);
     if (*tune_cmd) return lgsim::cli::runTuneCommand(tune);
     if (*plot_cmd) {
-      lgsim::drawRunPlots(plot_dir);
-      std::cout << "plots: " << (std::filesystem::path(plot_dir) / "plots.png").string() << "\n";
+      const std::filesystem::path report = lgsim::renderFolder(plot_dir);
+      std::cout << "figures: " << plot_dir << "/*.png, *.svg\nreport: " << report.string() << "\n";
       return 0;
     }
     if (*compare_cmd) return lgsim::cli::commandCompare(compare);

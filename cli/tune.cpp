@@ -12,6 +12,7 @@
 #include "scenarios/io/adrc_gains_file.hpp"
 #include "controller/tuning/pso.hpp"
 #include "controller/tuning/pso_comparison.hpp"
+#include "render/figures.hpp"
 #include "scenarios/run/output_folder.hpp"
 #include "scenarios/run/run_output.hpp"
 #include "scenarios/io/scenario_file.hpp"
@@ -26,6 +27,7 @@ CLI::App* addTuneCommand(CLI::App& app, TuneOptions& o) {
   c->add_option("--scenarios", o.more_scenarios, "more scenarios for a robust fitness")->take_all();
   c->add_option("--algorithm", o.algorithm, "improved (the paper's) | standard")
       ->check(CLI::IsMember({"improved", "standard"}));
+  c->add_flag("--plot", o.plot, "also draw the convergence figures (PNG, SVG) and DIR/report.html");
   c->add_option("--particles", o.particles, "swarm size")->check(CLI::Range(2, 10000));
   c->add_option("--iterations", o.iterations, "iterations (swarm evaluations)")->check(CLI::Range(1, 10000));
   c->add_option("--seed", o.seed, "random seed >= 0 (the result depends on it only, not on --threads)")
@@ -200,11 +202,13 @@ int runTuneCommand(const TuneOptions& o) {
     j["improved_final_mean"] = i.mean.back();
     j["improved_final_std"] = i.std_dev.back();
     writeFileAtomically(staging / "summary.json", j.dump(2) + "\n");
+    if (o.plot) renderFolder(staging);
     folder.commit();
     std::cout << "final best fitness, mean +- std over " << o.seeds << " seeds: standard " << s.mean.back() << " +- "
               << s.std_dev.back() << ", improved " << i.mean.back() << " +- " << i.std_dev.back() << "\n"
               << "  results: " << (out / "algorithm_comparison.csv").string() << ", " << (out / "summary.json").string()
               << "\n";
+    if (o.plot) std::cout << "  report: " << (out / "report.html").string() << "\n";
     return 0;
   }
 
@@ -264,6 +268,7 @@ int runTuneCommand(const TuneOptions& o) {
                      {"wheel_locked", details[k].locked}, {"stopped", details[k].stopped}});
   j["best_per_scenario"] = cases;
   writeFileAtomically(staging / "summary.json", j.dump(2) + "\n");
+  if (o.plot) renderFolder(staging);
   folder.commit();
 
   std::cout << "best fitness " << r.best_fitness << " after " << r.evaluations << " evaluations ("
@@ -278,6 +283,7 @@ int runTuneCommand(const TuneOptions& o) {
   std::cout << "  results: " << (out / "best_gains.yaml").string() << ", " << (out / "convergence.csv").string() << ", "
             << (out / "summary.json").string() << "\n"
             << "  use: lgsim run SCENARIO --gains " << (out / "best_gains.yaml").string() << "\n";
+  if (o.plot) std::cout << "  report: " << (out / "report.html").string() << "\n";
   return 0;
 }
 

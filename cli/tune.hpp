@@ -31,6 +31,7 @@ struct TuneOptions {
   std::string out_dir;
   bool compare_algorithms = false;
   int seeds = 10;
+  bool plot = false;  // --plot: convergence figures and DIR/report.html
 };
 
 /// Adds the subcommand to the app; returns it.

@@ -50,6 +50,7 @@ struct MultibodyOptions {
   double accuracy = 1e-4;         ///< integrator accuracy setting (relative) [-]
   double fixed_step_s = 0.0;      ///< > 0: fixed integrator step (no step-size control) [s]; 0: adaptive
   bool tire_relaxation = true;    ///< relaxation-length tire (spec 2: default in the multibody model)
+  bool visualize = false;         ///< show the run in Simbody's visualizer (lgsim run --visualize; needs a display)
 };
 
 struct LandingSetup {

@@ -1,6 +1,7 @@
 #include "models/multibody/multibody_model.hpp"
 
 #include <cmath>
+#include <iostream>
 #include <limits>
 #include <memory>
 #include <sstream>
@@ -233,6 +234,19 @@ RunRecord MultibodyModel::run(const LandingSetup& sc, BrakePort& brakes) const {
   if (std::abs(delay_in_ticks - std::round(delay_in_ticks)) > 1e-6)
     sys.system().addEventHandler(new ValveDelayHandler(&ctx));
   sys.system().addEventReporter(new OutputReporter(&ctx, sc.output_sample_time_s));
+  // Optional live view (lgsim run --visualize): Simbody's visualizer, in real time, 30 frames a second.
+  std::unique_ptr<SimTK::Visualizer> viz;
+  if (opt.visualize) {
+    try {
+      viz = std::make_unique<SimTK::Visualizer>(sys.system());
+      viz->setMode(SimTK::Visualizer::RealTime);
+      viz->setShowSimTime(true);
+      sys.system().addEventReporter(new SimTK::Visualizer::Reporter(*viz, 1.0 / 30.0));
+    } catch (const std::exception& e) {
+      std::cerr << "visualize: Simbody's visualizer did not start (" << e.what() << "); running without it\n";
+      viz.reset();
+    }
+  }
   sys.system().realizeTopology();
 
   State s = sc.initial.touchdown

@@ -43,6 +43,8 @@ bool operator==(const Index& a, const Index& b) {
 #include <simbody/internal/Body.h>
 #include <simbody/internal/Force.h>
 #include <simbody/internal/Force_Custom.h>
+#include <simbody/internal/Visualizer.h>
+#include <simbody/internal/Visualizer_Reporter.h>
 #include <simbody/internal/Force_Gravity.h>
 #include <simbody/internal/GeneralForceSubsystem.h>
 #include <simbody/internal/MobilizedBody_Ground.h>

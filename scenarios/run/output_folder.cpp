@@ -14,13 +14,27 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// The files an lgsim command writes into an output folder (and nothing else may be there to replace it).
-bool isOwnOutput(const fs::path& p) {
+bool endsWith(const std::string& s, const std::string& tail) {
+  return s.size() > tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+/// The files an lgsim command writes into an output folder (and nothing else may be there to replace it):
+/// its data files, the renderer's figures (*.png, *.svg) and report.html, and in a compare folder the runs'
+/// sub-folders "<scenario>__<controller>" holding only such files.
+bool isOwnOutput(const fs::directory_entry& entry, int depth = 0) {
   static const std::set<std::string> names = {"timeseries.csv", "summary.json", "plots.png",       "compare.csv",
                                               "compare.md",     "best_gains.yaml", "convergence.csv",
-                                              "algorithm_comparison.csv"};
-  const std::string name = p.filename().string();
-  return names.count(name) > 0 || (name.size() > 4 && name.compare(name.size() - 4, 4, ".tmp") == 0);
+                                              "algorithm_comparison.csv", "report.html"};
+  const std::string name = entry.path().filename().string();
+  std::error_code ec;
+  if (entry.is_directory(ec)) {
+    if (depth > 0 || name.find("__") == std::string::npos || name.front() == '.') return false;
+    for (const auto& e : fs::directory_iterator(entry.path(), ec))
+      if (!isOwnOutput(e, depth + 1)) return false;
+    return true;
+  }
+  if (!entry.is_regular_file(ec)) return false;
+  return names.count(name) > 0 || endsWith(name, ".tmp") || endsWith(name, ".png") || endsWith(name, ".svg");
 }
 
 }  // namespace
@@ -33,7 +47,7 @@ OutputFolder::OutputFolder(fs::path target) : target_(std::move(target)) {
     if (!fs::is_directory(target_, ec))
       throw InputError(target_.string() + ": the output folder exists and is not a folder");
     for (const auto& entry : fs::directory_iterator(target_, ec)) {
-      if (!entry.is_regular_file() || !isOwnOutput(entry.path()))
+      if (!isOwnOutput(entry))
         throw InputError(target_.string() + ": the output folder holds '" + entry.path().filename().string() +
                          "', which lgsim did not write; choose another --out (lgsim replaces its output folder whole)");
     }
@@ -63,6 +77,21 @@ void OutputFolder::commit() {
   fs::rename(staging_, target_);
   committed_ = true;
   if (had_old) fs::remove_all(old, ec);
+}
+
+std::string fileSafeName(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    const bool ok = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '.' ||
+                    c == '-' || c == '_';
+    out += ok ? c : '_';
+  }
+  if (out.empty() || out.front() == '.') out.insert(out.begin(), '_');
+  return out;
+}
+
+std::string compareRunFolderName(const std::string& scenario, const std::string& controller) {
+  return fileSafeName(scenario) + "__" + fileSafeName(controller);
 }
 
 }  // namespace lgsim

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 namespace lgsim {
 
@@ -30,5 +31,16 @@ class OutputFolder {
   std::filesystem::path staging_;
   bool committed_ = false;
 };
+
+}  // namespace lgsim
+
+namespace lgsim {
+
+/// `s` with every character outside [A-Za-z0-9._-] replaced by '_' (and no leading '.').
+[[nodiscard]] std::string fileSafeName(const std::string& s);
+
+/// The sub-folder of one run inside a `lgsim compare` folder: "<scenario>__<controller>", every character
+/// outside [A-Za-z0-9._-] replaced by '_' (a file-name-safe name on every system).
+[[nodiscard]] std::string compareRunFolderName(const std::string& scenario, const std::string& controller);
 
 }  // namespace lgsim
