@@ -106,6 +106,8 @@ int main(int argc, char** argv) {
   CLI::App* plot_cmd =
       app.add_subcommand("plot", "draw the figures (PNG, SVG) and DIR/report.html of a run, compare or tune folder");
   plot_cmd->add_option("dir", plot_dir, "an output folder of lgsim run, compare or tune")->required();
+  std::string plot_tables;
+  plot_cmd->add_option("--tables", plot_tables, "also write the plotted tables of a run's figures here (tests)");
 
   lgsim::cli::CompareOptions compare;
   CLI::App* compare_cmd = app.add_subcommand("compare", "run each controller on each scenario; one table");
@@ -133,7 +135,11 @@ int main(int argc, char** argv) {
     if (*run_cmd) return commandRun(run);
     if (*tune_cmd) return lgsim::cli::runTuneCommand(tune);
     if (*plot_cmd) {
-      const std::filesystem::path report = lgsim::renderFolder(plot_dir);
+      lgsim::FigureOptions fo;
+      fo.table_dir = plot_tables;
+      if (!plot_tables.empty() && !std::filesystem::is_directory(plot_tables))
+        throw lgsim::InputError("--tables " + plot_tables + ": no such folder");
+      const std::filesystem::path report = lgsim::renderFolder(plot_dir, fo);
       std::cout << "figures: " << plot_dir << "/*.png, *.svg\nreport: " << report.string() << "\n";
       return 0;
     }

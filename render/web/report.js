@@ -198,7 +198,7 @@
     }
     draw(f) {
       const c = this.ctx, W = this.canvas.width, H = this.canvas.height, d = this.d;
-      const scale = W / 16.0;            // pixels per metre: 16 m of runway in view
+      const scale = W / 15.0;            // pixels per metre: 15 m of runway in view
       const x = this.value('x_m', f);
       const groundY = H - 60;
       const X = (wx) => W * 0.5 + (wx - x) * scale;
@@ -292,7 +292,9 @@
         c.fillText((g.name === 'main' ? 'main/wheel ' : 'nose ') + (F / 1e3).toFixed(1) + ' kN', ax + 28, ay - len - 2);
         if (this.multibody) {
           c.fillStyle = '#333'; c.font = '12px DejaVu Sans, sans-serif';
-          c.fillText('stroke ' + (s * 1e3).toFixed(0) + ' mm', X(tx) + 12, Y(ty) + 40);
+          c.textAlign = 'right';
+          c.fillText(g.name + ' stroke ' + (s * 1e3).toFixed(0) + ' mm', X(tx) - 12, Y(ty) + 34);
+          c.textAlign = 'left';
         }
       }
       // readout
