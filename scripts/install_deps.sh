@@ -13,8 +13,15 @@ packages=(
   nlohmann-json3-dev    # summary.json
   libgtest-dev libgmock-dev
   libbenchmark-dev
-  gnuplot-nox           # plots (PNG)
+  gnuplot-nox           # figures (PNG, SVG)
+  chromium              # the report test loads report.html in headless Chromium
+  libsimbody3.7         # ships simbody-visualizer, the live 3D view of lgsim run --visualize
 )
+# Node.js and npm: npm installs the report's chart library (uPlot) and the browser test's driver into the
+# build tree at configure time; node runs the render tests. A machine that already has node and npm (for
+# example nodejs from another Debian-format source, which bundles npm) keeps them.
+if ! command -v node >/dev/null 2>&1; then packages+=(nodejs); fi
+if ! command -v npm >/dev/null 2>&1; then packages+=(npm); fi
 
 missing=()
 for p in "${packages[@]}"; do
