@@ -304,6 +304,9 @@
       const lines = ['t ' + this.value('t_s', f).toFixed(2) + ' s    x ' + x.toFixed(1) + ' m    runway ' + this.runwayAt(f),
         'v ' + v.toFixed(2) + ' m/s    omega r ' + wr.toFixed(2) + ' m/s    slip ' + slip.toFixed(3),
         'brake ' + (this.value('brake_pressure_Pa', f) / 1e6).toFixed(2) + ' MPa    ' + (this.multibody ? 'pitch ' + this.value('pitch_deg', f).toFixed(2) + ' deg' : 'rigid gear (reduced model)')];
+      c.fillStyle = 'rgba(255, 255, 255, 0.85)';
+      c.fillRect(8, 6, 470, 62);
+      c.fillStyle = '#111';
       lines.forEach((s2, i) => c.fillText(s2, 14, 22 + 18 * i));
       c.font = '12px DejaVu Sans, sans-serif'; c.fillStyle = '#555';
       c.fillText('yellow: mark on the tyre; green: where it would be rolling freely; red: vertical loads', 14, H - 8);
