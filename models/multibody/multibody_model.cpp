@@ -234,12 +234,12 @@ RunRecord MultibodyModel::run(const LandingSetup& sc, BrakePort& brakes) const {
   if (std::abs(delay_in_ticks - std::round(delay_in_ticks)) > 1e-6)
     sys.system().addEventHandler(new ValveDelayHandler(&ctx));
   sys.system().addEventReporter(new OutputReporter(&ctx, sc.output_sample_time_s));
-  // Optional live view (lgsim run --visualize): Simbody's visualizer, in real time, 30 frames a second.
+  // Optional live view (lgsim run --visualize): Simbody's visualizer, a frame every 1/30 s of simulated time.
   std::unique_ptr<SimTK::Visualizer> viz;
   if (opt.visualize) {
     try {
       viz = std::make_unique<SimTK::Visualizer>(sys.system());
-      viz->setMode(SimTK::Visualizer::RealTime);
+      viz->setMode(SimTK::Visualizer::PassThrough);  // draws in the reporter (RealTime's drawing thread outlives the run)
       viz->setShowSimTime(true);
       sys.system().addEventReporter(new SimTK::Visualizer::Reporter(*viz, 1.0 / 30.0));
     } catch (const std::exception& e) {
