@@ -18,7 +18,7 @@ struct CsvTable {
   [[nodiscard]] std::vector<double> numbers(const std::string& name) const;
 };
 
-/// Reads a CSV file (comma-separated, no quoting: lgsim writes none). Throws InputError when it cannot be read.
+/// Reads a CSV file (comma-separated, RFC 4180 quotes). Throws InputError when it cannot be read.
 [[nodiscard]] CsvTable readCsv(const std::filesystem::path& file);
 
 }  // namespace lgsim

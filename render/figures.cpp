@@ -92,10 +92,9 @@ void runwaySwitches(const CsvTable& ts, std::string& times, std::string& labels)
 std::vector<std::string> runFigures(const fs::path& dir, const fs::path& out, const std::string& fmt,
                                     const FigureOptions& o) {
   const CsvTable ts = readCsv(dir / "timeseries.csv");
-  const nlohmann::json summary = readJson(dir / "summary.json");
-  if (!summary.contains("drawing"))
-    throw InputError((dir / "summary.json").string() + ": no 'drawing' section (written by an older lgsim: run it again)");
-  const double r_main = summary["drawing"]["wheel_radius_main_m"].get<double>();
+  if (!fs::exists(dir / "drawing.json"))
+    throw InputError(dir.string() + ": no drawing.json (written by an older lgsim: run it again)");
+  const double r_main = readJson(dir / "drawing.json").at("wheel_radius_main_m").get<double>();
   std::string times, labels;
   runwaySwitches(ts, times, labels);
   const bool has_mb = ts.column("strut_stroke_main_m").has_value() && ts.column("pitch_deg").has_value();

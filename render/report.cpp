@@ -62,6 +62,7 @@ nlohmann::json runData(const fs::path& dir, const std::string& label) {
   nlohmann::json run;
   run["label"] = label;
   run["summary"] = readJsonFile(dir / "summary.json");
+  run["drawing"] = readJsonFile(dir / "drawing.json");
   const std::size_t n = ts.rows.size();
   const std::size_t stride = n > kMaxRowsPerRun ? (n + kMaxRowsPerRun - 1) / kMaxRowsPerRun : 1;
   run["stride"] = stride;

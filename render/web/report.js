@@ -78,7 +78,7 @@
 
   function runCharts(parent, run) {
     const t = { values: col(run, 't_s') };
-    const r = run.summary.drawing.wheel_radius_main_m;
+    const r = run.drawing.wheel_radius_main_m;
     chart(parent, 'Aircraft speed and braked-wheel speed (omega r)', t, [
       { label: 'aircraft v [m/s]', values: col(run, 'v_mps'), color: '#1b1b1b', width: 2 },
       { label: 'wheel omega r [m/s]', values: scaled(col(run, 'wheel_omega_radps'), r), color: '#e7298a' },
@@ -161,7 +161,7 @@
     }
     setRun(run) {
       this.run = run;
-      const d = run.summary.drawing;
+      const d = run.drawing;
       this.d = d;
       this.n = col(run, 't_s').length;
       this.multibody = has(run, 'strut_stroke_main_m') && has(run, 'pitch_deg') && has(run, 'cg_height_m');
@@ -334,7 +334,7 @@
     const canvas = document.getElementById('sideview');
     if (!view) view = new SideView(canvas, run); else view.setRun(run);
     slider.max = String(view.n - 1);
-    const ts = run.summary.drawing.runway_by_time ? 'runway switched by time' : 'runway laid out by distance';
+    const ts = run.drawing.runway_by_time ? 'runway switched by time' : 'runway laid out by distance';
     document.getElementById('sideview-note').textContent = (view.multibody
       ? 'Multibody model: fuselage pitch, strut strokes and CG height from the time series; '
       : 'Reduced model: rigid gear, no pitch; ') + ts + '. Main wheel turned by the integral of wheel_omega_radps; nose wheel rolling freely (x / r).';
@@ -367,7 +367,7 @@
   if (D.kind === 'run') {
     const run = D.runs[0];
     const s = Object.assign({}, run.summary);
-    summaryBox.appendChild(keyValueTable(s, ['drawing']));
+    summaryBox.appendChild(keyValueTable(s, []));
     runCharts(chartsBox, run);
     startView(run);
   } else if (D.kind === 'compare') {

@@ -24,7 +24,7 @@ bool endsWith(const std::string& s, const std::string& tail) {
 bool isOwnOutput(const fs::directory_entry& entry, int depth = 0) {
   static const std::set<std::string> names = {"timeseries.csv", "summary.json", "plots.png",       "compare.csv",
                                               "compare.md",     "best_gains.yaml", "convergence.csv",
-                                              "algorithm_comparison.csv", "report.html"};
+                                              "algorithm_comparison.csv", "report.html", "drawing.json"};
   const std::string name = entry.path().filename().string();
   std::error_code ec;
   if (entry.is_directory(ec)) {

@@ -47,22 +47,7 @@ nlohmann::json makeSummary(const Scenario& sc, const RunRecord& rec, const RunMe
   j["controller_sample_time_s"] = sc.brakes.controller.sample_time_s;
   j["slip_ref"] = sc.brakes.controller.slip_ref;
   for (const auto& [k, v] : rec.extra_summary.items()) j[k] = v;
-  // What the renderer (render/) needs to draw the run and nothing else: the wheels' rolling radii (wheel
-  // speed in m/s), the gear geometry of the side view, the runway's segments and their tire coefficients.
-  const AircraftParams& ac = sc.setup.aircraft;
-  nlohmann::json segs = nlohmann::json::array();
-  for (const auto& seg : sc.setup.runway.segments())
-    segs.push_back({{"from", seg.from}, {"condition", seg.condition}, {"B", seg.tire.B}, {"C", seg.tire.C},
-                    {"D", seg.tire.D}});
-  j["drawing"] = {{"wheel_radius_main_m", ac.gear.main.wheel.rolling_radius_m},
-                  {"wheel_radius_nose_m", ac.gear.nose.wheel.rolling_radius_m},
-                  {"main_gear_aft_m", ac.geometry.main_gear_aft_m},
-                  {"nose_gear_ahead_m", ac.geometry.nose_gear_ahead_m},
-                  {"cg_height_m", ac.geometry.cg_height_m},
-                  {"stroke_max_main_m", ac.gear.main.strut.stroke_max_m},
-                  {"stroke_max_nose_m", ac.gear.nose.strut.stroke_max_m},
-                  {"runway_by_time", sc.setup.runway.byTime()},
-                  {"runway_segments", segs}};
+
   return j;
 }
 
@@ -125,6 +110,23 @@ std::string summaryTable(const nlohmann::json& j) {
       }());
   row("real-time factor", num("real_time_factor", 1) + "   (" + num("sim_time_s", 2) + " s simulated)");
   return s.str();
+}
+
+nlohmann::json makeDrawing(const Scenario& sc) {
+  const AircraftParams& ac = sc.setup.aircraft;
+  nlohmann::json segs = nlohmann::json::array();
+  for (const auto& seg : sc.setup.runway.segments())
+    segs.push_back({{"from", seg.from}, {"condition", seg.condition}, {"B", seg.tire.B}, {"C", seg.tire.C},
+                    {"D", seg.tire.D}});
+  return {{"wheel_radius_main_m", ac.gear.main.wheel.rolling_radius_m},
+          {"wheel_radius_nose_m", ac.gear.nose.wheel.rolling_radius_m},
+          {"main_gear_aft_m", ac.geometry.main_gear_aft_m},
+          {"nose_gear_ahead_m", ac.geometry.nose_gear_ahead_m},
+          {"cg_height_m", ac.geometry.cg_height_m},
+          {"stroke_max_main_m", ac.gear.main.strut.stroke_max_m},
+          {"stroke_max_nose_m", ac.gear.nose.strut.stroke_max_m},
+          {"runway_by_time", sc.setup.runway.byTime()},
+          {"runway_segments", segs}};
 }
 
 }  // namespace lgsim

@@ -18,6 +18,11 @@ struct Scenario;
 [[nodiscard]] nlohmann::json makeSummary(const Scenario& sc, const RunRecord& rec, const RunMetrics& m,
                                          double wall_time_s);
 
+/// The drawing.json document of a run: what the renderer (render/) needs to draw it and is not a result: the
+/// wheels' rolling radii (wheel speed in m/s), the gear geometry of the side view, the runway's segments and
+/// their tire coefficients, the struts' full strokes.
+[[nodiscard]] nlohmann::json makeDrawing(const Scenario& sc);
+
 /// Writes `text` to `path` through `path.tmp` and a rename.
 void writeFileAtomically(const std::filesystem::path& path, const std::string& text);
 

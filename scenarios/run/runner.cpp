@@ -19,6 +19,7 @@ RunResult runScenario(const Scenario& sc) {
   r.metrics = computeMetrics(sc, r.record);
   checkRunInvariants(sc, r.record, r.metrics);
   r.summary = makeSummary(sc, r.record, r.metrics, wall);
+  r.drawing = makeDrawing(sc);
   for (const auto& [k, v] : r.summary.items()) {
     if (v.is_number_float() && !std::isfinite(v.get<double>()))
       throw SimulationError("summary value '" + k + "' is not finite");
@@ -33,6 +34,7 @@ void writeRunOutputs(const RunResult& r, const std::filesystem::path& out_dir) {
   std::filesystem::remove(out_dir / "summary.json");
   writeFileAtomically(out_dir / "timeseries.csv", timeseriesCsv(r.record));
   writeFileAtomically(out_dir / "summary.json", r.summary.dump(2) + "\n");
+  writeFileAtomically(out_dir / "drawing.json", r.drawing.dump(2) + "\n");
 }
 
 }  // namespace lgsim

@@ -14,6 +14,7 @@ struct RunResult {
   RunRecord record;
   RunMetrics metrics;
   nlohmann::json summary;
+  nlohmann::json drawing;  ///< drawing.json (makeDrawing): the renderer's geometry, not a result
 };
 
 /// Simulates the scenario with its model and controller. Throws SimulationError on numerical trouble.

@@ -84,7 +84,7 @@ function readTable(file) {
 test('the speed figure plots v and omega r of timeseries.csv', () => {
   const dir = path.join(OUT, 'run_multibody');
   const ts = readCsv(path.join(dir, 'timeseries.csv'));
-  const r = JSON.parse(fs.readFileSync(path.join(dir, 'summary.json'), 'utf8')).drawing.wheel_radius_main_m;
+  const r = JSON.parse(fs.readFileSync(path.join(dir, 'drawing.json'), 'utf8')).wheel_radius_main_m;
   const [v, wr] = readTable(path.join(OUT, 'tables', 'speeds.tab'));
   const t = ts.col('t_s'), vs = ts.col('v_mps'), w = ts.col('wheel_omega_radps');
   assert.equal(v.length, ts.n, 'one plotted point per row (v)');
