@@ -50,6 +50,12 @@ struct MultibodyOptions {
   double accuracy = 1e-4;         ///< integrator accuracy setting (relative) [-]
   double fixed_step_s = 0.0;      ///< > 0: fixed integrator step (no step-size control) [s]; 0: adaptive
   bool tire_relaxation = true;    ///< relaxation-length tire (spec 2: default in the multibody model)
+  /// "multirate": Simbody steps macro steps of macro_step_ticks controller periods while the wheel sub-model
+  /// (spin, slip, valve, brake) advances at the controller rate inside them; "monolithic": everything in
+  /// Simbody, the integrator restarted at every controller sample.
+  std::string coupling = "multirate";
+  int macro_step_ticks = 10;      ///< multirate: controller periods per Simbody macro step [-], >= 1
+  int wheel_substeps = 2;         ///< multirate: RK4 steps of the wheel sub-model per controller period [-], >= 1
 };
 
 struct LandingSetup {

@@ -51,8 +51,23 @@ TireContact TireElement::calcContact(const State& s) const {
   return c;
 }
 
+double TireElement::getHeldFriction(const State& s) const {
+  return SimTK::Value<double>::downcast(matter_.getDiscreteVariable(s, mu_ix_)).get();
+}
+
+void TireElement::setHeldFriction(State& s, double mu) const {
+  SimTK::Value<double>::updDowncast(matter_.updDiscreteVariable(s, mu_ix_)).upd() = mu;
+}
+
 void TireElement::calcForce(const State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces, SimTK::Vector_<Vec3>&,
                             SimTK::Vector&) const {
+  if (multirate_) {
+    // Both components at the hub: the tire force's moment about the axle is the sub-model's (class comment).
+    const TireRadialForce radial = calcRadial(s);
+    if (radial.load_N <= 0.0) return;
+    wheel_.applyForceToBodyPoint(s, Vec3(0), Vec3(-getHeldFriction(s) * radial.load_N, radial.load_N, 0.0), body_forces);
+    return;
+  }
   const TireContact c = calcContact(s);
   if (c.radial.load_N <= 0.0) return;
   const Vec3 p_GC(c.hub_x_m, 0.0, 0.0);  // contact point on the runway plane, below the hub
@@ -67,9 +82,20 @@ SimTK::Real TireElement::calcPotentialEnergy(const State& s) const {
 void TireElement::realizeTopology(State& s) const {
   kappa_ix_ = matter_.allocateZ(s, SimTK::Vector(1, 0.0));
   work_ix_ = matter_.allocateZ(s, SimTK::Vector(1, 0.0));
+  mu_ix_ = matter_.allocateDiscreteVariable(s, SimTK::Stage::Dynamics, new SimTK::Value<double>(0.0));
 }
 
 void TireElement::realizeAcceleration(const State& s) const {
+  if (multirate_) {
+    // The slip state belongs to the sub-model; the work is the radial damping plus the power the held
+    // longitudinal force takes from the articulated bodies (handed to the wheel sub-model).
+    const TireRadialForce radial = calcRadial(s);
+    SimTK::Vector& zdot = matter_.updZDot(s);
+    zdot[kappa_ix_] = 0.0;
+    const double Fx = radial.load_N > 0.0 ? -getHeldFriction(s) * radial.load_N : 0.0;
+    zdot[work_ix_] = radial.dissipated_W - Fx * wheel_.getBodyOriginVelocity(s)[0];
+    return;
+  }
   const TireContact c = calcContact(s);
   SimTK::Vector& zdot = matter_.updZDot(s);
   // Relaxation-length slip (spec 2); without relaxation the state is left constant.
@@ -95,8 +121,22 @@ double WheelBrakeElement::calcBrakeTorque(const State& s) const {
   return brakeTorqueOnWheel(omega, tire_.calcContact(s).drive_torque_Nm, bearing_, capacity);
 }
 
-void WheelBrakeElement::calcForce(const State& s, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<Vec3>&,
+double WheelBrakeElement::getHeldStrutTorque(const State& s) const {
+  return SimTK::Value<double>::downcast(matter_.getDiscreteVariable(s, torque_ix_)).get();
+}
+
+void WheelBrakeElement::setHeldStrutTorque(State& s, double torque_Nm) const {
+  SimTK::Value<double>::updDowncast(matter_.updDiscreteVariable(s, torque_ix_)).upd() = torque_Nm;
+}
+
+void WheelBrakeElement::calcForce(const State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces, SimTK::Vector_<Vec3>&,
                                   SimTK::Vector& mobility_forces) const {
+  if (multirate_) {
+    // The reaction of a torque retarding the wheel (about ground -Z, see landing_system.hpp) turns the strut
+    // about -Z: torque -T Z on the strut.
+    wheel_.getParentMobilizedBody().applyBodyTorque(s, Vec3(0, 0, -getHeldStrutTorque(s)), body_forces);
+    return;
+  }
   const double omega = getRelativeOmega(s);
   // Brake and bearing retard the wheel's rotation relative to the strut; the pin carries the reaction.
   wheel_.applyOneMobilityForce(s, 0, -(calcBrakeTorque(s) + bearing_ * omega), mobility_forces);
@@ -106,10 +146,17 @@ void WheelBrakeElement::realizeTopology(State& s) const {
   if (braked_) pressure_ix_ = matter_.allocateZ(s, SimTK::Vector(1, 0.0));
   work_ix_ = matter_.allocateZ(s, SimTK::Vector(1, 0.0));
   valve_ix_ = matter_.allocateDiscreteVariable(s, SimTK::Stage::Dynamics, new SimTK::Value<double>(0.0));
+  torque_ix_ = matter_.allocateDiscreteVariable(s, SimTK::Stage::Dynamics, new SimTK::Value<double>(0.0));
 }
 
 void WheelBrakeElement::realizeAcceleration(const State& s) const {
   SimTK::Vector& zdot = matter_.updZDot(s);
+  if (multirate_) {
+    // Pressure in the sub-model; the work is the held torque's power on the strut (taken out of the bodies).
+    if (braked_) zdot[pressure_ix_] = 0.0;
+    zdot[work_ix_] = getHeldStrutTorque(s) * wheel_.getParentMobilizedBody().getBodyAngularVelocity(s)[2];
+    return;
+  }
   if (braked_) zdot[pressure_ix_] = brakePressureRate(brake_, getValveCommand(s), getPressure(s));
   const double omega = getRelativeOmega(s);
   zdot[work_ix_] = (calcBrakeTorque(s) + bearing_ * omega) * omega;

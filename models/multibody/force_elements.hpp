@@ -72,10 +72,22 @@ struct TireContact {
 /// relaxation-length slip state kappa (spec 2, default on in the multibody model).
 class TireElement final : public SimTK::Force::Custom::Implementation {
  public:
+  /// `multirate`: the wheel's spin, slip and friction live in the wheel sub-model
+  /// (gear_dynamics/wheel_spin_submodel.hpp); this element then applies the radial force and
+  /// Fx = -mu_held Fz at the hub, mu_held a discrete variable the model sets at each macro step (the
+  /// sub-model's load-weighted mean friction over it), and leaves the slip state constant.
   TireElement(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::MobilizedBody& wheel, TireParams radial,
-              double relaxation_length_m, bool relaxation, const Runway& runway)
+              double relaxation_length_m, bool relaxation, const Runway& runway, bool multirate = false)
       : matter_(matter), wheel_(wheel), radial_(radial), sigma_(relaxation_length_m), relaxation_(relaxation),
-        runway_(runway) {}
+        runway_(runway), multirate_(multirate) {}
+
+  /// Multirate: the held friction coefficient (Stage::Dynamics).
+  [[nodiscard]] double getHeldFriction(const SimTK::State& s) const;
+  void setHeldFriction(SimTK::State& s, double mu) const;
+  /// Hub height, vertical speed and radial force (lumped) [N]; needs Stage::Velocity.
+  [[nodiscard]] TireRadialForce calcRadial(const SimTK::State& s) const {
+    return calcTireRadialForce(radial_, wheel_.getBodyOriginLocation(s)[1], wheel_.getBodyOriginVelocity(s)[1]);
+  }
 
   [[nodiscard]] TireContact calcContact(const SimTK::State& s) const;  // needs Stage::Velocity
   [[nodiscard]] double getRelaxedSlip(const SimTK::State& s) const { return matter_.getZ(s)[kappa_ix_]; }
@@ -98,7 +110,9 @@ class TireElement final : public SimTK::Force::Custom::Implementation {
   double sigma_;
   bool relaxation_;
   const Runway& runway_;
+  bool multirate_;
   mutable SimTK::ZIndex kappa_ix_;  // relaxed slip [-]
+  mutable SimTK::DiscreteVariableIndex mu_ix_;  // multirate: held friction coefficient [-]
   mutable SimTK::ZIndex work_ix_;   // dissipated work: radial damping and longitudinal slip [J]
 };
 
@@ -108,9 +122,18 @@ class TireElement final : public SimTK::Force::Custom::Implementation {
 class WheelBrakeElement final : public SimTK::Force::Custom::Implementation {
  public:
   /// `brake` carries the lumped torque gain (Kb times the legs); an unbraked wheel has braked = false.
+  /// `multirate`: brake, bearing and pressure live in the wheel sub-model; this element then applies only the
+  /// reaction on the strut, the sub-model's mean brake-plus-bearing torque over the macro step, held in a
+  /// discrete variable (the wheel body gets no torque about its axle).
   WheelBrakeElement(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::MobilizedBody::Pin& wheel,
-                    const TireElement& tire, BrakeActuatorParams brake, bool braked, double bearing_damping_Nms)
-      : matter_(matter), wheel_(wheel), tire_(tire), brake_(brake), braked_(braked), bearing_(bearing_damping_Nms) {}
+                    const TireElement& tire, BrakeActuatorParams brake, bool braked, double bearing_damping_Nms,
+                    bool multirate = false)
+      : matter_(matter), wheel_(wheel), tire_(tire), brake_(brake), braked_(braked), bearing_(bearing_damping_Nms),
+        multirate_(multirate) {}
+
+  /// Multirate: the held reaction torque (brake plus bearing, positive retarding the wheel) [N m].
+  [[nodiscard]] double getHeldStrutTorque(const SimTK::State& s) const;
+  void setHeldStrutTorque(SimTK::State& s, double torque_Nm) const;
 
   /// Brake torque acting on the wheel, stiction-limited (positive retarding) [N m]; needs Stage::Velocity.
   [[nodiscard]] double calcBrakeTorque(const SimTK::State& s) const;
@@ -137,7 +160,9 @@ class WheelBrakeElement final : public SimTK::Force::Custom::Implementation {
   BrakeActuatorParams brake_;
   bool braked_;
   double bearing_;
+  bool multirate_;
   mutable SimTK::ZIndex pressure_ix_;              // P [Pa] (braked wheels only)
+  mutable SimTK::DiscreteVariableIndex torque_ix_; // multirate: held reaction torque [N m]
   mutable SimTK::ZIndex work_ix_;                  // brake and bearing dissipation [J]
   mutable SimTK::DiscreteVariableIndex valve_ix_;  // delayed command at the valve [Pa]
 };

@@ -68,6 +68,7 @@ LandingSystem::LandingSystem(const AircraftParams& ac, const Runway& runway, con
     const Vec3 p_O_extended = p_O_hub[i] - Vec3(0, s_static, 0);
 
     const WheelParams wheel = p.wheel.lumped(k);
+    L.wheel_params = wheel;
     const double m_strut = k * p.strut_mass_kg, m_wheel = k * p.wheel_mass_kg, J = wheel.spin_inertia_kgm2;
     const SimTK::Body::Rigid strut_body(SimTK::MassProperties(m_strut, Vec3(0), SimTK::Inertia(m_strut * 0.01)));
     const SimTK::Body::Rigid wheel_body(SimTK::MassProperties(m_wheel, Vec3(0), SimTK::Inertia(J / 2, J / 2, J)));
@@ -79,13 +80,15 @@ LandingSystem::LandingSystem(const AircraftParams& ac, const Runway& runway, con
     auto* oleo = new OleoStrutElement(matter_, L.strut, L.oleo_params);
     L.oleo_ix = SimTK::Force::Custom(forces_, oleo).getForceIndex();  // the force subsystem owns the element
     L.oleo = oleo;
-    auto* tire = new TireElement(matter_, L.wheel, L.tire_params, L.tire_params.relaxation_length_m, options.tire_relaxation, runway);
+    auto* tire = new TireElement(matter_, L.wheel, L.tire_params, L.tire_params.relaxation_length_m, options.tire_relaxation, runway,
+                                 options.multirate);
     L.tire_ix = SimTK::Force::Custom(forces_, tire).getForceIndex();
     L.tire = tire;
     BrakeActuatorParams brake = ac.brake;
     brake.torque_gain_Nm_per_Pa *= k;  // n brakes on the lumped wheel, one command channel
+    L.brake_params = brake;
     auto* wb = new WheelBrakeElement(matter_, L.wheel, *tire, brake, /*braked=*/i == int(Leg::Main),
-                                     wheel.bearing_damping_Nms);
+                                     wheel.bearing_damping_Nms, options.multirate);
     L.brake_ix = SimTK::Force::Custom(forces_, wb).getForceIndex();
     L.brake = wb;
   }
@@ -133,6 +136,8 @@ void LandingSystem::setWheelsRollingFree(State& s) const {
   for (int i = 0; i < 2; ++i) {
     legs_[i].wheel.setOneU(s, 0, u_pin[i]);
     legs_[i].tire->setRelaxedSlip(s, 0.0);
+    // Multirate: the strut carries the bearing's reaction the monolithic brake element applies (unbraked).
+    legs_[i].brake->setHeldStrutTorque(s, legs_[i].wheel_params.bearing_damping_Nms * u_pin[i]);
   }
   system_.realize(s, SimTK::Stage::Velocity);
 }

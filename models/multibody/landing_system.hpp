@@ -39,6 +39,9 @@ struct LandingSystemOptions {
   bool airframe_loads = true;   ///< drag, lift, chute and thrust
   bool tire_relaxation = true;  ///< relaxation-length slip state (spec 2: default in the multibody model)
   double lift_slope_per_rad = 0.0;  ///< dCy/dtheta nose-up (AirframeLoadsElement); 0: ground-roll lift [1/rad]
+  /// The wheels' spin, slip, valve and brake in a wheel sub-model outside Simbody (multibody.coupling:
+  /// multirate); the tire and brake elements then apply the loads the model holds (force_elements.hpp).
+  bool multirate = false;
 };
 
 class LandingSystem {
@@ -70,6 +73,9 @@ class LandingSystem {
   [[nodiscard]] const WheelBrakeElement& brake(Leg leg) const { return *legs_[int(leg)].brake; }
   [[nodiscard]] const AirframeLoadsElement& airframe() const { return *airframe_; }
   [[nodiscard]] const SimTK::MobilizedBody::Planar& fuselage() const { return fuselage_; }
+  /// The (lumped) wheel's spin parameters and the leg's brake (lumped torque gain).
+  [[nodiscard]] const WheelParams& lumpedWheel(Leg leg) const { return legs_[int(leg)].wheel_params; }
+  [[nodiscard]] const BrakeActuatorParams& lumpedBrake(Leg leg) const { return legs_[int(leg)].brake_params; }
 
   /// The force subsystem and each element's Force handle, so that a test can read one element's
   /// contribution alone (Force::calcForceContribution).
@@ -110,6 +116,8 @@ class LandingSystem {
     SimTK::MobilizedBody::Pin wheel;
     OleoStrutParams oleo_params;
     TireParams tire_params;
+    WheelParams wheel_params;
+    BrakeActuatorParams brake_params;
     double unsprung_kg = 0.0;
     const OleoStrutElement* oleo = nullptr;    // owned by the force subsystem
     const TireElement* tire = nullptr;         // owned by the force subsystem

@@ -7,6 +7,7 @@
 
 #include "models/ground_loads.hpp"
 #include "gear_dynamics/wheel_brake.hpp"
+#include "gear_dynamics/wheel_spin_submodel.hpp"
 #include "models/multibody/landing_system.hpp"
 #include "models/run_scaffold.hpp"
 
@@ -209,10 +210,408 @@ class OutputReporter final : public SimTK::PeriodicEventReporter {
   RunContext* ctx_;  // not owned
 };
 
+
+// ------------------------------------------------------------------------------------------- multirate
+// multibody.coupling: multirate. Simbody advances the articulated bodies in macro steps of H = k h (k =
+// macro_step_ticks, h the controller period); inside each, the wheel sub-model (gear_dynamics/
+// wheel_spin_submodel.hpp: spin, relaxed slip, valve pressure, brake with stiction) of each leg advances at
+// the controller rate with the hub's speed, the tire load and the pitch rate extrapolated linearly from the
+// Simbody state at the macro step's start (values and rates at Stage::Acceleration), and the controller
+// samples at every period h through the BrakePort. The sub-model's results go back to Simbody as loads held
+// over the macro step: the load-weighted mean friction coefficient (Fx = -mu_mean Fz(t), so the longitudinal
+// force follows Simbody's own load inside the step) and the mean brake-plus-bearing reaction on the strut.
+// The record's samples inside a macro step get the plant's CG motion and gear loads by cubic Hermite
+// interpolation between the macro step's two Simbody states (what the controller saw were the
+// extrapolations; the slip and the wheel are the sub-model's own).
+
+/// What the sub-model and the record need from a Simbody state realized to Stage::Acceleration.
+struct Snapshot {
+  double t = 0.0;
+  double cg_x = 0.0, cg_v = 0.0, cg_a = 0.0;
+  double pitch = 0.0, pitch_rate = 0.0, pitch_acc = 0.0;
+  double hub_x[2] = {0, 0}, hub_v[2] = {0, 0}, hub_a[2] = {0, 0}, radius[2] = {0, 0};
+  double load[2] = {0, 0}, load_rate[2] = {0, 0};
+  double stroke[2] = {0, 0}, stroke_rate[2] = {0, 0};
+};
+
+/// Cubic Hermite interpolation on [0, H] from values and slopes at both ends.
+double hermite(double f0, double d0, double f1, double d1, double H, double tau) {
+  const double u = tau / H, u2 = u * u, u3 = u2 * u;
+  return (2 * u3 - 3 * u2 + 1) * f0 + (u3 - 2 * u2 + u) * H * d0 + (-2 * u3 + 3 * u2) * f1 + (u3 - u2) * H * d1;
+}
+
+class MultirateRun {
+ public:
+  MultirateRun(const LandingSetup& sc, LandingSystem& sys, BrakePort& brakes, RunRecord& rec)
+      : sc_(sc), sys_(sys), brakes_(brakes), rec_(rec), recorder_(rec), valve_(sc.aircraft.brake.delay_s, 0.0),
+        h_(brakes.samplePeriod()), k_(sc.multibody.macro_step_ticks), n_sub_(sc.multibody.wheel_substeps) {
+    for (Leg leg : {Leg::Main, Leg::Nose}) {
+      WheelSubmodelParams& p = params_[int(leg)];
+      p.spin_inertia_kgm2 = sys.lumpedWheel(leg).spin_inertia_kgm2;
+      p.bearing_damping_Nms = sys.lumpedWheel(leg).bearing_damping_Nms;
+      p.relaxation_length_m = sys.lumpedTire(leg).relaxation_length_m;
+      p.relaxation = sc.multibody.tire_relaxation;
+      p.braked = leg == Leg::Main;
+      p.brake = sys.lumpedBrake(leg);
+    }
+  }
+
+  void run(State s) {
+    const MultibodyOptions& opt = sc_.multibody;
+    sys_.system().realize(s, SimTK::Stage::Velocity);
+    x0_ = sys_.matter().calcSystemMassCenterLocationInGround(s)[0];
+    for (Leg leg : {Leg::Main, Leg::Nose}) {
+      WheelSubmodelState& w = wheel_[int(leg)];
+      w.omega_radps = sys_.wheel(leg).getOneU(s, 0);
+      w.kappa = sys_.tire(leg).getRelaxedSlip(s);
+      w.pressure_Pa = sys_.brake(leg).getPressure(s);
+    }
+    std::unique_ptr<SimTK::Integrator> integ = makeIntegrator(opt.integrator, sys_.system(), opt.fixed_step_s, k_ * h_);
+    integ->setAccuracy(opt.accuracy);
+    if (opt.fixed_step_s > 0.0) integ->setFixedStepSize(opt.fixed_step_s);
+    rec_.integrator = "simbody-" + opt.integrator;
+    integ->initialize(s);
+    const double tol = 1e-9 * h_;
+    const double dt_row = sc_.output_sample_time_s;
+    long tick = 0;      // global index of the next controller sample (t = tick h)
+    long next_row = 0;  // index of the next output row (t = next_row dt_row)
+    bool ended = false;
+    double end_t = 0.0, end_x = 0.0;
+    double prev_t = 0.0, prev_x = 0.0, prev_v = 0.0;
+    bool have_prev = false;
+    try {
+      while (true) {
+        const State& s0 = integ->getState();
+        sys_.system().realize(s0, SimTK::Stage::Acceleration);
+        checkFinite(s0);
+        const Snapshot A = snapshot(s0);
+        const double t0 = A.t;
+        if (t0 >= sc_.end.time_max_s - tol) break;
+        const int ticks_left = int(std::floor((sc_.end.time_max_s - t0) / h_ + 1e-6));
+        const int k = std::max(1, std::min(k_, ticks_left));
+        setInputs(A);
+        WheelSubmodelIntegrals acc[2];
+        ticks_.clear();
+        int done = 0;  // ticks completed (sub-model advanced past them)
+        for (int i = 0; i < k; ++i) {
+          const double t = double(tick + i) * h_;
+          const double tau = t - t0;
+          const double v_cg = A.cg_v + A.cg_a * tau;
+          const double x_cg = A.cg_x + A.cg_v * tau + 0.5 * A.cg_a * tau * tau;
+          if (have_prev && v_cg <= sc_.end.speed_mps) {
+            ended = true;
+            break;
+          }
+          // The sample: the sub-model's wheels with the extrapolated airframe (spec 6, 10).
+          const PlantTruth truth = truthAt(A, t, tau);
+          if (tick + i == 0) brakes_.reset(truth, sc_.pilot_pressure_Pa, /*wheels_rolling=*/!sc_.initial.touchdown);
+          held_command_Pa_ = recorder_.samplePort(brakes_, truth, sc_.pilot_pressure_Pa, x_cg, v_cg, loadAt(A, Leg::Nose, tau));
+          valve_.issue(t, held_command_Pa_);
+          if (!brakes_.isArmed())
+            spin_up_drag_peak_N_ =
+                std::max(spin_up_drag_peak_N_, std::abs(frictionAt(Leg::Main, forceSlip(Leg::Main, tau), tau) *
+                                                        loadAt(A, Leg::Main, tau)));
+          ticks_.push_back({t, tau, rec_.control.size() - 1, wheel_[0], wheel_[1], held_command_Pa_});
+          advanceWheels(t0, tau, acc);
+          ++done;
+        }
+        const double t1 = double(tick + done) * h_;
+        if (done > 0) {
+          const double span = t1 - t0;
+          State& sa = integ->updAdvancedState();
+          for (Leg leg : {Leg::Main, Leg::Nose}) {
+            const WheelSubmodelIntegrals& a = acc[int(leg)];
+            sys_.tire(leg).setHeldFriction(sa, a.load_Ns > 0.0 ? a.mu_load_Ns / a.load_Ns : 0.0);
+            sys_.brake(leg).setHeldStrutTorque(sa, a.strut_torque_Nms / span);
+            brake_work_J_[int(leg)] += a.brake_work_J;
+            slip_work_J_[int(leg)] += a.slip_work_J;
+          }
+          integ->reinitialize(SimTK::Stage::Dynamics, false);
+          ++macro_steps_;
+          // Output rows inside the macro step (at its start from A's state, after it by interpolation).
+          for (; double(next_row) * dt_row < t1 - tol; ++next_row) {
+            const double tr = double(next_row) * dt_row;
+            if (tr <= t0 + tol) {
+              recordRow(s0, tr, nearestTick(tr));
+            } else {
+              // (stepTo may return at the start of the continuous interval without advancing.)
+              while (integ->getTime() < tr - tol) integ->stepTo(tr, t1);
+              recordRow(integ->getState(), tr, nearestTick(tr));
+            }
+          }
+          while (integ->getTime() < t1 - tol) integ->stepTo(t1, t1);
+        }
+        const State& s1 = integ->getState();
+        sys_.system().realize(s1, SimTK::Stage::Acceleration);
+        const Snapshot B = snapshot(s1);
+        // The record's samples: the plant's values, Hermite-interpolated inside the macro step.
+        for (const TickInfo& ti : ticks_) {
+          ControlSample& c = rec_.control[ti.control_ix];
+          const double H = t1 - t0;
+          if (ti.tau > tol && H > 0.0) {
+            c.x_m = hermite(A.cg_x, A.cg_v, B.cg_x, B.cg_v, H, ti.tau);
+            c.v_mps = hermite(A.cg_v, A.cg_a, B.cg_v, B.cg_a, H, ti.tau);
+            c.Fz_main_N = hermite(A.load[0], A.load_rate[0], B.load[0], B.load_rate[0], H, ti.tau) / sys_.legCount();
+            c.Fz_nose_N = hermite(A.load[1], A.load_rate[1], B.load[1], B.load_rate[1], H, ti.tau);
+          }
+          const double pitch = H > 0.0 ? hermite(A.pitch, A.pitch_rate, B.pitch, B.pitch_rate, H, ti.tau) : A.pitch;
+          if (std::abs(pitch) > std::abs(pitch_peak_rad_)) pitch_peak_rad_ = pitch;
+          for (int l = 0; l < 2; ++l) {
+            const double st =
+                H > 0.0 ? hermite(A.stroke[l], A.stroke_rate[l], B.stroke[l], B.stroke_rate[l], H, ti.tau) : A.stroke[l];
+            stroke_peak_m_[l] = std::max(stroke_peak_m_[l], st);
+          }
+          prev_t = ti.t;
+          prev_x = c.x_m;
+          prev_v = c.v_mps;
+          have_prev = true;
+        }
+        tick += done;
+        if (ended) {
+          const EndCrossing at = interpolateEndCrossing(prev_t, prev_x, prev_v, B.t, B.cg_x, B.cg_v, sc_.end.speed_mps);
+          end_t = at.t_s;
+          end_x = at.x_m;
+          recordRow(s1, end_t, {B.t, 0.0, 0, wheel_[0], wheel_[1], held_command_Pa_}, end_x, sc_.end.speed_mps);
+          break;
+        }
+      }
+    } catch (const SimulationError&) {
+      throw;
+    } catch (const std::exception& ex) {
+      std::ostringstream m;
+      m << "multibody integrator failure at t = " << integ->getTime() << " s: " << ex.what();
+      throw SimulationError(m.str());
+    }
+    rec_.steps = integ->getNumStepsTaken();
+    rec_.extra_summary["eom_evaluations"] = sys_.system().getNumRealizationsOfThisStage(SimTK::Stage::Acceleration);
+    rec_.extra_summary["coupling"] = "multirate";
+    rec_.extra_summary["macro_steps"] = macro_steps_;
+    if (ended) {
+      recorder_.endAtSpeed({end_t, end_x}, sc_.end.speed_mps);
+    } else {
+      const State& sf = integ->getState();
+      checkFinite(sf);
+      sys_.system().realize(sf, SimTK::Stage::Velocity);
+      const double x = sys_.matter().calcSystemMassCenterLocationInGround(sf)[0] - x0_;
+      const double v = sys_.matter().calcSystemMassCenterVelocityInGround(sf)[0];
+      recorder_.endAtTimeLimit(sf.getTime(), x, v);
+      if (rec_.rows.empty() || sf.getTime() > rec_.rows.back().t_s + tol)
+        recordRow(sf, sf.getTime(), {sf.getTime(), 0.0, 0, wheel_[0], wheel_[1], held_command_Pa_});
+    }
+    rec_.extra_summary["pitch_peak_deg"] = pitch_peak_rad_ * kRadToDeg;
+    rec_.extra_summary["strut_stroke_peak_m"] = {{"main", stroke_peak_m_[0]}, {"nose", stroke_peak_m_[1]}};
+    if (sc_.initial.touchdown) rec_.extra_summary["spin_up_drag_peak_N"] = spin_up_drag_peak_N_;
+    rec_.extra_summary["wheel_submodel_work_J"] = {{"brake", brake_work_J_[0] + brake_work_J_[1]},
+                                                   {"slip", slip_work_J_[0] + slip_work_J_[1]}};
+  }
+
+ private:
+  struct TickInfo {
+    double t, tau;
+    size_t control_ix;
+    WheelSubmodelState main, nose;  // at t, before the sub-model advanced past it
+    double command_Pa;              // held after the sample
+  };
+
+  void checkFinite(const State& s) const {
+    const SimTK::Vector& y = s.getY();
+    bool ok = true;
+    for (int i = 0; i < y.size(); ++i) ok = ok && std::isfinite(y[i]);
+    for (const WheelSubmodelState& w : wheel_)
+      ok = ok && std::isfinite(w.omega_radps) && std::isfinite(w.kappa) && std::isfinite(w.pressure_Pa);
+    if (!ok) {
+      std::ostringstream m;
+      m << "the multibody model's state became non-finite at t = " << s.getTime() << " s";
+      throw SimulationError(m.str());
+    }
+  }
+
+  Snapshot snapshot(const State& s) const {
+    Snapshot a;
+    a.t = s.getTime();
+    const SimTK::SimbodyMatterSubsystem& matter = sys_.matter();
+    a.cg_x = matter.calcSystemMassCenterLocationInGround(s)[0] - x0_;
+    a.cg_v = matter.calcSystemMassCenterVelocityInGround(s)[0];
+    a.cg_a = matter.calcSystemMassCenterAccelerationInGround(s)[0];
+    a.pitch = sys_.getPitch(s);
+    a.pitch_rate = sys_.getPitchRate(s);
+    a.pitch_acc = sys_.fuselage().getOneUDot(s, 0);
+    for (Leg leg : {Leg::Main, Leg::Nose}) {
+      const int l = int(leg);
+      const SimTK::MobilizedBody::Pin& w = sys_.wheel(leg);
+      const SimTK::Vec3& p = w.getBodyOriginLocation(s);
+      const SimTK::Vec3& v = w.getBodyOriginVelocity(s);
+      const SimTK::Vec3& acc = w.getBodyOriginAcceleration(s);
+      a.hub_x[l] = p[0];
+      a.hub_v[l] = v[0];
+      a.hub_a[l] = acc[0];
+      const TireParams& tp = sys_.lumpedTire(leg);
+      a.radius[l] = std::min(p[1], tp.free_radius_m);
+      a.load[l] = calcTireRadialForce(tp, p[1], v[1]).load_N;
+      // dFz/dt along the motion (one-sided difference of the radial law along (height, vertical speed)).
+      const double eps = 1e-6;
+      a.load_rate[l] = (calcTireRadialForce(tp, p[1] + eps * v[1], v[1] + eps * acc[1]).load_N - a.load[l]) / eps;
+      a.stroke[l] = sys_.oleo(leg).getStroke(s);
+      a.stroke_rate[l] = sys_.oleo(leg).getStrokeRate(s);
+    }
+    return a;
+  }
+
+  void setInputs(const Snapshot& A) {
+    for (int l = 0; l < 2; ++l) {
+      WheelSubmodelInputs& in = inputs_[l];
+      in.hub_speed_mps = A.hub_v[l];
+      in.hub_accel_mps2 = A.hub_a[l];
+      in.load_N = A.load[l];
+      in.load_rate_Nps = A.load_rate[l];
+      in.pitch_rate_radps = A.pitch_rate;
+      in.pitch_accel_radps2 = A.pitch_acc;
+      in.radius_m = A.radius[l];
+      hub_x0_[l] = A.hub_x[l];
+    }
+    t0_ = A.t;
+  }
+
+  [[nodiscard]] double loadAt(const Snapshot& A, Leg leg, double tau) const {
+    return std::max(A.load[int(leg)] + A.load_rate[int(leg)] * tau, 0.0);
+  }
+  [[nodiscard]] double hubSpeedAt(Leg leg, double tau) const {
+    return inputs_[int(leg)].hub_speed_mps + inputs_[int(leg)].hub_accel_mps2 * tau;
+  }
+  [[nodiscard]] double hubXAt(Leg leg, double tau) const {
+    const WheelSubmodelInputs& in = inputs_[int(leg)];
+    return hub_x0_[int(leg)] + in.hub_speed_mps * tau + 0.5 * in.hub_accel_mps2 * tau * tau;
+  }
+  [[nodiscard]] double groundOmega(Leg leg, double tau) const {
+    const WheelSubmodelInputs& in = inputs_[int(leg)];
+    return wheel_[int(leg)].omega_radps - (in.pitch_rate_radps + in.pitch_accel_radps2 * tau);
+  }
+  [[nodiscard]] double kinematicSlipAt(Leg leg, double tau) const {
+    return kinematicSlip(hubSpeedAt(leg, tau), groundOmega(leg, tau), inputs_[int(leg)].radius_m);
+  }
+  [[nodiscard]] double forceSlip(Leg leg, double tau) const {
+    return sc_.multibody.tire_relaxation ? wheel_[int(leg)].kappa : kinematicSlipAt(leg, tau);
+  }
+  [[nodiscard]] double frictionAt(Leg leg, double slip, double tau) const {
+    return sc_.runway.segmentAt(hubXAt(leg, tau), t0_ + tau).tire.mu(slip);
+  }
+
+  PlantTruth truthAt(const Snapshot& A, double t, double tau) const {
+    PlantTruth tr;
+    tr.t_s = t;
+    tr.wheel_x_m = hubXAt(Leg::Main, tau);
+    tr.speed_mps = hubSpeedAt(Leg::Main, tau);
+    tr.wheel_omega_radps = groundOmega(Leg::Main, tau);
+    tr.rolling_radius_m = inputs_[0].radius_m;
+    tr.main_load_per_wheel_N = loadAt(A, Leg::Main, tau) / sys_.legCount();
+    tr.slip = kinematicSlipAt(Leg::Main, tau);
+    tr.brake_pressure_Pa = wheel_[0].pressure_Pa;
+    tr.nose_wheel_omega_radps = groundOmega(Leg::Nose, tau);
+    tr.nose_wheel_radius_m = inputs_[1].radius_m;
+    tr.runway = &sc_.runway;
+    return tr;
+  }
+
+  /// Both wheels over one controller period from tau (the valve's command changes split the period).
+  void advanceWheels(double t0, double tau, WheelSubmodelIntegrals acc[2]) {
+    const double tol = 1e-9 * h_;
+    double a = tau;
+    const double b = tau + h_;
+    while (a < b - tol) {
+      const double t = t0 + a;
+      const double cmd = valve_.delayedAt(t + tol);
+      const double next = valve_.nextChangeAfter(t + tol);
+      const double e = std::min(b, next - t0);
+      const int steps = std::max(1, int(std::ceil((e - a) / h_ * n_sub_ - 1e-6)));
+      inputs_[0].valve_command_Pa = cmd;
+      for (Leg leg : {Leg::Main, Leg::Nose}) {
+        const int l = int(leg);
+        auto mu = [this, leg](double slip, double at) { return frictionAt(leg, slip, at); };
+        advanceWheelSubmodel(params_[l], inputs_[l], mu, wheel_[l], acc[l], a, (e - a) / steps, steps);
+      }
+      a = e;
+    }
+  }
+
+  const TickInfo& nearestTick(double t) const {
+    const TickInfo* best = &ticks_.front();
+    for (const TickInfo& ti : ticks_)
+      if (ti.t <= t + 1e-9 * h_) best = &ti;
+    return *best;
+  }
+
+  void recordRow(const State& s, double t, const TickInfo& ti, double x = NAN, double v = NAN) {
+    sys_.system().realize(s, SimTK::Stage::Velocity);
+    const SimTK::SimbodyMatterSubsystem& matter = sys_.matter();
+    const double n = sys_.legCount();
+    OutputRow row;
+    row.t_s = t;
+    row.x_m = std::isnan(x) ? matter.calcSystemMassCenterLocationInGround(s)[0] - x0_ : x;
+    row.v_mps = std::isnan(v) ? matter.calcSystemMassCenterVelocityInGround(s)[0] : v;
+    const SimTK::MobilizedBody::Pin& mw = sys_.wheel(Leg::Main);
+    const double hub_v = mw.getBodyOriginVelocity(s)[0];
+    const double hub_x = mw.getBodyOriginLocation(s)[0];
+    const double pitch_rate = sys_.getPitchRate(s);
+    const TireRadialForce main_radial = sys_.tire(Leg::Main).calcRadial(s);
+    const TireRadialForce nose_radial = sys_.tire(Leg::Nose).calcRadial(s);
+    const double R = std::min(mw.getBodyOriginLocation(s)[1], sys_.lumpedTire(Leg::Main).free_radius_m);
+    const double omega_g = ti.main.omega_radps - pitch_rate;
+    const double slip = kinematicSlip(hub_v, omega_g, R);
+    const double force_slip = sc_.multibody.tire_relaxation ? ti.main.kappa : slip;
+    const RunwaySegment& seg = sc_.runway.segmentAt(hub_x, s.getTime());
+    const double mu = seg.tire.mu(force_slip);
+    const WheelSubmodelParams& p = params_[0];
+    const double Tb = brakeTorqueOnWheel(ti.main.omega_radps, mu * main_radial.load_N * R, p.bearing_damping_Nms,
+                                         brakeTorqueCapacity(p.brake, ti.main.pressure_Pa));
+    row.wheel_omega_radps = omega_g;
+    row.slip = slip;
+    row.mu = mu;
+    row.Fz_main_N = main_radial.load_N / n;
+    row.Fz_nose_N = nose_radial.load_N;
+    row.brake_pressure_Pa = ti.main.pressure_Pa;
+    row.brake_torque_Nm = Tb / n;
+    row.command_pressure_Pa = ti.command_Pa;
+    row.runway = seg.condition;
+    row.extra = {sys_.oleo(Leg::Main).getStroke(s),
+                 sys_.oleo(Leg::Nose).getStroke(s),
+                 sys_.oleo(Leg::Main).calcStrutForce(s).total_N,
+                 sys_.oleo(Leg::Nose).calcStrutForce(s).total_N,
+                 main_radial.load_N,
+                 nose_radial.load_N,
+                 sys_.getPitch(s) * kRadToDeg,
+                 pitch_rate * kRadToDeg,
+                 matter.calcSystemMassCenterLocationInGround(s)[1]};
+    recorder_.addRow(std::move(row));
+  }
+
+  const LandingSetup& sc_;
+  LandingSystem& sys_;
+  BrakePort& brakes_;
+  RunRecord& rec_;
+  RunRecorder recorder_;
+  CommandDelayLine valve_;
+  double h_;
+  int k_, n_sub_;
+  WheelSubmodelParams params_[2];
+  WheelSubmodelState wheel_[2];
+  WheelSubmodelInputs inputs_[2];
+  double hub_x0_[2] = {0, 0};
+  double t0_ = 0.0;
+  double x0_ = 0.0;
+  double held_command_Pa_ = 0.0;
+  std::vector<TickInfo> ticks_;
+  long macro_steps_ = 0;
+  double pitch_peak_rad_ = 0.0;
+  double stroke_peak_m_[2] = {0.0, 0.0};
+  double spin_up_drag_peak_N_ = 0.0;
+  double brake_work_J_[2] = {0, 0}, slip_work_J_[2] = {0, 0};
+};
+
 }  // namespace
 
 RunRecord MultibodyModel::run(const LandingSetup& sc, BrakePort& brakes) const {
   const MultibodyOptions& opt = sc.multibody;
+  if (opt.coupling == "multirate") return runMultirate(sc, brakes);
   // Touchdown starts: the lift at the touchdown attitude is the scenario's fraction of the weight (spec 10,
   // 14 CFR 25.473); ground starts keep the ground-roll lift of spec 3.
   const double lift_slope =
@@ -264,6 +663,7 @@ RunRecord MultibodyModel::run(const LandingSetup& sc, BrakePort& brakes) const {
   }
   rec.steps = integ->getNumStepsTaken();
   rec.extra_summary["eom_evaluations"] = sys.system().getNumRealizationsOfThisStage(SimTK::Stage::Acceleration);
+  rec.extra_summary["coupling"] = "monolithic";
   const State& sf = integ->getState();
   if (ctx.ended) {
     ctx.recorder.endAtSpeed({ctx.end_t, ctx.end_x}, sc.end.speed_mps);
@@ -276,6 +676,24 @@ RunRecord MultibodyModel::run(const LandingSetup& sc, BrakePort& brakes) const {
   rec.extra_summary["pitch_peak_deg"] = ctx.pitch_peak_rad * kRadToDeg;
   rec.extra_summary["strut_stroke_peak_m"] = {{"main", ctx.stroke_peak_m[0]}, {"nose", ctx.stroke_peak_m[1]}};
   if (sc.initial.touchdown) rec.extra_summary["spin_up_drag_peak_N"] = ctx.spin_up_drag_peak_N;
+  return rec;
+}
+
+RunRecord MultibodyModel::runMultirate(const LandingSetup& sc, BrakePort& brakes) const {
+  const double lift_slope =
+      sc.initial.touchdown ? touchdownLiftSlope(sc.aircraft, sc.initial.speed_mps, sc.initial.pitch_deg * SimTK::Pi / 180.0,
+                                                sc.initial.lift_fraction)
+                           : 0.0;
+  LandingSystem sys(sc.aircraft, sc.runway, sc.chute, {true, sc.multibody.tire_relaxation, lift_slope, /*multirate=*/true});
+  RunRecord rec;
+  rec.extra_columns = {"strut_stroke_main_m", "strut_stroke_nose_m", "strut_force_main_gear_N",
+                       "strut_force_nose_gear_N", "tire_load_main_gear_N", "tire_load_nose_gear_N",
+                       "pitch_deg", "pitch_rate_degps", "cg_height_m"};
+  State s = sc.initial.touchdown
+                ? sys.makeTouchdownState(sc.initial.speed_mps, sc.initial.sink_rate_mps,
+                                         sc.initial.pitch_deg * SimTK::Pi / 180.0, sc.initial.height_m)
+                : sys.makeTrimmedState(sc.initial.speed_mps);
+  MultirateRun(sc, sys, brakes, rec).run(s);
   return rec;
 }
 

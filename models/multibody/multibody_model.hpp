@@ -11,6 +11,10 @@ class MultibodyModel final : public LandingModel {
  public:
   [[nodiscard]] std::string name() const override { return "multibody"; }
   [[nodiscard]] RunRecord run(const LandingSetup& setup, BrakePort& brakes) const override;
+
+ private:
+  /// multibody.coupling: multirate (multibody_model.cpp).
+  [[nodiscard]] RunRecord runMultirate(const LandingSetup& setup, BrakePort& brakes) const;
 };
 
 }  // namespace lgsim

@@ -190,6 +190,9 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   setup.multibody.accuracy = mb.number("accuracy", setup.multibody.accuracy, 1e-10, 1e-1);
   setup.multibody.fixed_step_s = mb.number("fixed_step_s", setup.multibody.fixed_step_s, 0.0, 0.1);
   setup.multibody.tire_relaxation = mb.boolean("tire_relaxation", setup.multibody.tire_relaxation);
+  setup.multibody.coupling = mb.choice("coupling", setup.multibody.coupling, {"multirate", "monolithic"});
+  setup.multibody.macro_step_ticks = mb.integer("macro_step_ticks", setup.multibody.macro_step_ticks, 1, 100);
+  setup.multibody.wheel_substeps = mb.integer("wheel_substeps", setup.multibody.wheel_substeps, 1, 100);
   mb.finish();
   top.finish();
 

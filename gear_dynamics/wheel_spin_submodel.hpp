@@ -1,0 +1,129 @@
+// The fast part of a braked (or free) wheel as its own small model: wheel spin, relaxed slip, valve
+// pressure and brake torque with stiction, driven by the hub's motion and the tire load, which the slow
+// (airframe) model supplies as straight lines in time over one exchange interval. The multibody model's
+// multirate coupling advances this at the controller rate inside each macro step of the articulated body
+// (models/multibody/multibody_model.cpp); the laws are the same functions the monolithic model uses
+// (wheel_brake.hpp, tire_slip.hpp, brake_actuator.hpp).
+//
+// Equations, over one step starting at tau = 0 (all inputs held or linear in tau):
+//   v(tau)   = v0 + a tau                   hub speed along the runway [m/s]
+//   Fz(tau)  = max(Fz0 + Fz_rate tau, 0)    tire load [N]
+//   q(tau)   = q0 + q_dot tau               pitch rate of the strut (= fuselage) in ground [rad/s]
+//   omega                                   spin of the wheel relative to its strut (the pin rate) [rad/s]
+//   omega_g  = omega - q                    spin in ground (the tire's slip uses it)
+//   kappa_dot = relaxedSlipRate(kappa, v, omega_g, R, sigma)         (without relaxation: kappa = kinematic slip)
+//   T_drive  = mu(kappa) Fz R
+//   Tb       = brakeTorqueOnWheel(omega, T_drive, Bw, Kb max(P - P0, 0))
+//   J omega_g_dot = T_drive - Bw omega - Tb, so omega_dot = (T_drive - Bw omega - Tb) / J + q_dot,
+//                   except that a held wheel (omega <= 0, free torque within the capacity) keeps omega_dot = 0
+//   P_dot    = brakePressureRate(Pc, P)      (braked wheels; Pc held over the step)
+// Integrated alongside (the exchange to the slow model and the energy bookkeeping):
+//   int Fz, int mu Fz, int (Tb + Bw omega)  (the reaction on the strut), int (Tb + Bw omega) omega (brake and
+//   bearing dissipation), int mu Fz (v - omega_g R) (slip dissipation at the contact).
+// Integration: classical fourth-order Runge-Kutta with a fixed step; a wheel whose rate crosses zero inside
+// a step is put back at rest (withoutBackwardRotation), as the monolithic model does at its samples.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "gear_dynamics/brake_actuator.hpp"
+#include "gear_dynamics/tire_slip.hpp"
+#include "gear_dynamics/wheel_brake.hpp"
+
+namespace lgsim {
+
+struct WheelSubmodelParams {
+  double spin_inertia_kgm2 = 3.6;    ///< J (lumped axle) [kg m^2], > 0
+  double bearing_damping_Nms = 1.0;  ///< Bw (lumped) [N m s], >= 0
+  double relaxation_length_m = 0.25; ///< sigma [m], > 0
+  bool relaxation = true;            ///< relaxed slip state; false: the force slip is the kinematic slip
+  bool braked = true;                ///< false: no brake (capacity 0, pressure stays)
+  BrakeActuatorParams brake;         ///< valve and (lumped) torque gain
+};
+
+/// State of the sub-model.
+struct WheelSubmodelState {
+  double omega_radps = 0.0;  ///< spin relative to the strut [rad/s]
+  double kappa = 0.0;        ///< relaxed slip [-]
+  double pressure_Pa = 0.0;  ///< actuator pressure [Pa]
+};
+
+/// The slow model's motion over one step (tau from the step's start).
+struct WheelSubmodelInputs {
+  double hub_speed_mps = 0.0, hub_accel_mps2 = 0.0;
+  double load_N = 0.0, load_rate_Nps = 0.0;
+  double pitch_rate_radps = 0.0, pitch_accel_radps2 = 0.0;
+  double radius_m = 0.0;  ///< loaded radius R, held [m], > 0
+  double valve_command_Pa = 0.0;  ///< delayed command at the valve, held [Pa]
+};
+
+/// Integrals over a step (accumulated by advanceWheelSubmodel).
+struct WheelSubmodelIntegrals {
+  double load_Ns = 0.0;            ///< int Fz dt
+  double mu_load_Ns = 0.0;         ///< int mu Fz dt
+  double strut_torque_Nms = 0.0;   ///< int (Tb + Bw omega) dt
+  double brake_work_J = 0.0;       ///< int (Tb + Bw omega) omega dt
+  double slip_work_J = 0.0;        ///< int mu Fz (v - omega_g R) dt
+};
+
+namespace detail {
+struct WheelSubmodelRates {
+  double omega, kappa, pressure;
+  WheelSubmodelIntegrals integrand;
+};
+
+template <class Friction>
+WheelSubmodelRates wheelSubmodelRates(const WheelSubmodelParams& p, const WheelSubmodelInputs& in, const Friction& mu_of,
+                                      const WheelSubmodelState& x, double tau) {
+  const double v = in.hub_speed_mps + in.hub_accel_mps2 * tau;
+  const double Fz = std::max(in.load_N + in.load_rate_Nps * tau, 0.0);
+  const double R = in.radius_m;
+  const double omega_g = x.omega_radps - (in.pitch_rate_radps + in.pitch_accel_radps2 * tau);
+  const double force_slip = p.relaxation ? x.kappa : kinematicSlip(v, omega_g, R);
+  const double mu = mu_of(force_slip, tau);
+  const double drive = mu * Fz * R;
+  const double capacity = p.braked ? brakeTorqueCapacity(p.brake, x.pressure_Pa) : 0.0;
+  const double Tb = brakeTorqueOnWheel(x.omega_radps, drive, p.bearing_damping_Nms, capacity);
+  const double free_torque = drive - p.bearing_damping_Nms * x.omega_radps;
+  const bool held = x.omega_radps <= 0.0 && free_torque <= capacity;
+  WheelSubmodelRates r{};
+  r.omega = held ? 0.0 : (free_torque - Tb) / p.spin_inertia_kgm2 + in.pitch_accel_radps2;
+  r.kappa = p.relaxation ? relaxedSlipRate(x.kappa, v, omega_g, R, p.relaxation_length_m) : 0.0;
+  r.pressure = p.braked ? brakePressureRate(p.brake, in.valve_command_Pa, x.pressure_Pa) : 0.0;
+  const double strut = Tb + p.bearing_damping_Nms * x.omega_radps;
+  r.integrand = {Fz, mu * Fz, strut, strut * x.omega_radps, mu * Fz * (v - omega_g * R)};
+  return r;
+}
+}  // namespace detail
+
+/// Advances `x` by `steps` fixed RK4 steps of `dt` from tau = tau0 (tau measured from the inputs' origin) and
+/// adds the integrals to `acc`. `mu_of(slip, tau)` is the friction law on the runway under the tire at tau.
+template <class Friction>
+void advanceWheelSubmodel(const WheelSubmodelParams& p, const WheelSubmodelInputs& in, const Friction& mu_of,
+                          WheelSubmodelState& x, WheelSubmodelIntegrals& acc, double tau0, double dt, int steps) {
+  using detail::wheelSubmodelRates;
+  auto shifted = [](const WheelSubmodelState& s, const detail::WheelSubmodelRates& r, double h) {
+    return WheelSubmodelState{s.omega_radps + h * r.omega, s.kappa + h * r.kappa, s.pressure_Pa + h * r.pressure};
+  };
+  double tau = tau0;
+  for (int i = 0; i < steps; ++i) {
+    const auto k1 = wheelSubmodelRates(p, in, mu_of, x, tau);
+    const auto k2 = wheelSubmodelRates(p, in, mu_of, shifted(x, k1, dt / 2), tau + dt / 2);
+    const auto k3 = wheelSubmodelRates(p, in, mu_of, shifted(x, k2, dt / 2), tau + dt / 2);
+    const auto k4 = wheelSubmodelRates(p, in, mu_of, shifted(x, k3, dt), tau + dt);
+    auto combine = [dt](double a, double b, double c, double d) { return dt / 6.0 * (a + 2.0 * b + 2.0 * c + d); };
+    x.omega_radps = withoutBackwardRotation(x.omega_radps + combine(k1.omega, k2.omega, k3.omega, k4.omega));
+    x.kappa += combine(k1.kappa, k2.kappa, k3.kappa, k4.kappa);
+    x.pressure_Pa += combine(k1.pressure, k2.pressure, k3.pressure, k4.pressure);
+    const auto &i1 = k1.integrand, &i2 = k2.integrand, &i3 = k3.integrand, &i4 = k4.integrand;
+    acc.load_Ns += combine(i1.load_Ns, i2.load_Ns, i3.load_Ns, i4.load_Ns);
+    acc.mu_load_Ns += combine(i1.mu_load_Ns, i2.mu_load_Ns, i3.mu_load_Ns, i4.mu_load_Ns);
+    acc.strut_torque_Nms += combine(i1.strut_torque_Nms, i2.strut_torque_Nms, i3.strut_torque_Nms, i4.strut_torque_Nms);
+    acc.brake_work_J += combine(i1.brake_work_J, i2.brake_work_J, i3.brake_work_J, i4.brake_work_J);
+    acc.slip_work_J += combine(i1.slip_work_J, i2.slip_work_J, i3.slip_work_J, i4.slip_work_J);
+    tau += dt;
+  }
+}
+
+}  // namespace lgsim
