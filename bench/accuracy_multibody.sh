@@ -5,6 +5,7 @@
 # loads 0.5 %, the same deep-skid count and the same wheel-lock flag. Prints the table; exits 1 if a row fails.
 #
 # Usage: bench/accuracy_multibody.sh [path/to/lgsim] [extra --set for the fast run, e.g. multibody.macro_step_ticks=10]
+# ACCURACY_REF_DIR=dir keeps the reference runs there and reuses them on the next call (same build).
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 lgsim="${1:-$here/build/lgsim}"
@@ -13,13 +14,18 @@ extra=()
 for kv in "$@"; do extra+=(--set "$kv"); done
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
+refs="${ACCURACY_REF_DIR:-$work}"
+mkdir -p "$refs"
 cd "$here"
 for scenario in scenarios/*.yaml; do
   name="$(basename "$scenario" .yaml)"
   for controller in oracle adrc pbm; do
     common=(--set model=multibody --set controller.type="$controller")
-    "$lgsim" run "$scenario" "${common[@]}" --set multibody.coupling=monolithic --set multibody.accuracy=1e-7 \
-      --out "$work/$name-$controller-ref" >/dev/null
+    if [[ ! -f "$refs/$name-$controller-ref/summary.json" ]]; then
+      "$lgsim" run "$scenario" "${common[@]}" --set multibody.coupling=monolithic --set multibody.accuracy=1e-7 \
+        --out "$refs/$name-$controller-ref" >/dev/null
+    fi
+    [[ "$refs" == "$work" ]] || cp -r "$refs/$name-$controller-ref" "$work/"
     "$lgsim" run "$scenario" "${common[@]}" ${extra[@]+"${extra[@]}"} --out "$work/$name-$controller-fast" >/dev/null
   done
 done

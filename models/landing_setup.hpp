@@ -56,6 +56,11 @@ struct MultibodyOptions {
   std::string coupling = "multirate";
   int macro_step_ticks = 10;      ///< multirate: controller periods per Simbody macro step [-], >= 1
   int wheel_substeps = 2;         ///< multirate: RK4 steps of the wheel sub-model per controller period [-], >= 1
+  /// multirate: a macro step falls back to one controller period while a tire's load would change by more than
+  /// this fraction of the weight over macro_step_ticks periods, or a tire is off the ground [-]
+  double macro_load_change = 0.01;
+  /// multirate: ... or while a wheel's |kinematic slip| exceeds this (spin-up, deep skids) [-]
+  double macro_deep_slip = 0.3;
 };
 
 struct LandingSetup {

@@ -22,10 +22,17 @@ struct DropResult {
   double e0, e1, dissipated, energy_scale;
 };
 
-DropResult dropAndRoll(const AircraftParams& ac, double accuracy) {
+DropResult dropAndRoll(const AircraftParams& ac, double accuracy, bool multirate = false) {
   const Runway runway({RunwaySegment{0.0, "dry", PacejkaCoefficients{14.0326, 1.5344, 0.8}}}, false);
-  mb::LandingSystem sys(ac, runway, ChuteSettings{}, {/*airframe_loads=*/false, /*tire_relaxation=*/true});
+  mb::LandingSystem sys(ac, runway, ChuteSettings{},
+                        {/*airframe_loads=*/false, /*tire_relaxation=*/true, /*lift_slope_per_rad=*/0.0, multirate});
   SimTK::State s = sys.makeTrimmedState(20.0);
+  if (multirate) {
+    // The loads the wheel sub-model would hand over: a braking friction and the brake's reaction on the strut.
+    sys.tire(Leg::Main).setHeldFriction(s, 0.5);
+    sys.tire(Leg::Nose).setHeldFriction(s, 0.01);
+    sys.brake(Leg::Main).setHeldStrutTorque(s, 5000.0);
+  }
   // Drop from 0.15 m above the equilibrium height with a sink rate: the gear strokes and rebounds.
   sys.system().realize(s, SimTK::Stage::Position);
   const int kHeight = 2;
@@ -61,6 +68,15 @@ TEST(MultibodyEnergy, WithDampersEnergyPlusDissipationIsConserved) {
   const AircraftParams ac = referenceAircraft();
   const DropResult r = dropAndRoll(ac, 1e-7);
   EXPECT_GT(r.dissipated, 1e3);  // the dampers did work
+  EXPECT_NEAR(r.e1 + r.dissipated, r.e0, 1e-4 * r.energy_scale);
+}
+
+// Multirate elements (multibody.coupling: multirate): the held longitudinal force and strut torque take
+// energy out of the articulated bodies; the elements integrate that power, so the bodies' balance closes.
+TEST(MultibodyEnergy, MultirateElementsAccountForTheEnergyHandedToTheWheels) {
+  const AircraftParams ac = referenceAircraft();
+  const DropResult r = dropAndRoll(ac, 1e-7, /*multirate=*/true);
+  EXPECT_GT(r.dissipated, 0.1 * r.energy_scale);  // the held braking force did substantial work
   EXPECT_NEAR(r.e1 + r.dissipated, r.e0, 1e-4 * r.energy_scale);
 }
 

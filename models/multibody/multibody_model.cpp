@@ -244,7 +244,8 @@ class MultirateRun {
  public:
   MultirateRun(const LandingSetup& sc, LandingSystem& sys, BrakePort& brakes, RunRecord& rec)
       : sc_(sc), sys_(sys), brakes_(brakes), rec_(rec), recorder_(rec), valve_(sc.aircraft.brake.delay_s, 0.0),
-        h_(brakes.samplePeriod()), k_(sc.multibody.macro_step_ticks), n_sub_(sc.multibody.wheel_substeps) {
+        h_(brakes.samplePeriod()), k_(sc.multibody.macro_step_ticks), n_sub_(sc.multibody.wheel_substeps),
+        weight_N_(sc.aircraft.weight_N()) {
     for (Leg leg : {Leg::Main, Leg::Nose}) {
       WheelSubmodelParams& p = params_[int(leg)];
       p.spin_inertia_kgm2 = sys.lumpedWheel(leg).spin_inertia_kgm2;
@@ -288,7 +289,17 @@ class MultirateRun {
         const double t0 = A.t;
         if (t0 >= sc_.end.time_max_s - tol) break;
         const int ticks_left = int(std::floor((sc_.end.time_max_s - t0) / h_ + 1e-6));
-        const int k = std::max(1, std::min(k_, ticks_left));
+        int k = std::max(1, std::min(macroTicks(A), ticks_left));
+        // A macro step ends at the next output row when the row is on the sample grid, so that rows are read
+        // from Simbody's own states (an interpolated state costs a State copy, about as much as 60 evaluations).
+        {
+          long r = next_row;
+          while (double(r) * dt_row <= t0 + tol) ++r;
+          const double to_row = double(r) * dt_row - t0;
+          const long ticks_to_row = std::lround(to_row / h_);
+          if (ticks_to_row >= 1 && std::abs(double(ticks_to_row) * h_ - to_row) < 1e-6 * h_ && ticks_to_row < k)
+            k = int(ticks_to_row);
+        }
         setInputs(A);
         WheelSubmodelIntegrals acc[2];
         ticks_.clear();
@@ -457,6 +468,21 @@ class MultirateRun {
     return a;
   }
 
+  /// Ticks in the macro step that starts at A: k, or one while a tire is off the ground or its load changes
+  /// faster than the linear extrapolation can follow (more than load_change x weight over k periods), or a
+  /// wheel slides deep (|slip| > deep_slip: spin-up, skids), where the friction changes within milliseconds.
+  [[nodiscard]] int macroTicks(const Snapshot& A) const {
+    const double H = k_ * h_;
+    for (Leg leg : {Leg::Main, Leg::Nose}) {
+      const int l = int(leg);
+      if (A.load[l] <= 0.0) return 1;
+      if (std::abs(A.load_rate[l]) * H > sc_.multibody.macro_load_change * weight_N_) return 1;
+      const double omega_g = wheel_[l].omega_radps - A.pitch_rate;
+      if (std::abs(kinematicSlip(A.hub_v[l], omega_g, A.radius[l])) > sc_.multibody.macro_deep_slip) return 1;
+    }
+    return k_;
+  }
+
   void setInputs(const Snapshot& A) {
     for (int l = 0; l < 2; ++l) {
       WheelSubmodelInputs& in = inputs_[l];
@@ -592,6 +618,7 @@ class MultirateRun {
   CommandDelayLine valve_;
   double h_;
   int k_, n_sub_;
+  double weight_N_;
   WheelSubmodelParams params_[2];
   WheelSubmodelState wheel_[2];
   WheelSubmodelInputs inputs_[2];

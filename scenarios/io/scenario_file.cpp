@@ -193,6 +193,12 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   setup.multibody.coupling = mb.choice("coupling", setup.multibody.coupling, {"multirate", "monolithic"});
   setup.multibody.macro_step_ticks = mb.integer("macro_step_ticks", setup.multibody.macro_step_ticks, 1, 100);
   setup.multibody.wheel_substeps = mb.integer("wheel_substeps", setup.multibody.wheel_substeps, 1, 100);
+  setup.multibody.macro_load_change = mb.number("macro_load_change", setup.multibody.macro_load_change, 1e-6, 1e3);
+  setup.multibody.macro_deep_slip = mb.number("macro_deep_slip", setup.multibody.macro_deep_slip, 0.0, 1e3);
+  // Without relaxation the wheel's slip equation is stiff at low speed (rate ~ mu' Fz R^2 / (J v)), beyond the
+  // sub-model's fixed RK4 step: that variant runs only monolithic.
+  if (setup.multibody.coupling == "multirate" && !setup.multibody.tire_relaxation)
+    throw mb.error("tire_relaxation", "multibody.tire_relaxation: false needs multibody.coupling: monolithic");
   mb.finish();
   top.finish();
 
