@@ -28,7 +28,9 @@ class OleoStrutElement final : public SimTK::Force::Custom::Implementation {
  public:
   OleoStrutElement(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::MobilizedBody::Slider& strut,
                    OleoStrutParams params)
-      : matter_(matter), strut_(strut), params_(params) {}
+      : matter_(matter), strut_(strut), params_(params) {
+    params_.validate();
+  }
 
   [[nodiscard]] double getStroke(const SimTK::State& s) const { return strut_.getOneQ(s, 0); }
   [[nodiscard]] double getStrokeRate(const SimTK::State& s) const { return strut_.getOneU(s, 0); }
@@ -79,7 +81,9 @@ class TireElement final : public SimTK::Force::Custom::Implementation {
   TireElement(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::MobilizedBody& wheel, TireParams radial,
               double relaxation_length_m, bool relaxation, const Runway& runway, bool multirate = false)
       : matter_(matter), wheel_(wheel), radial_(radial), sigma_(relaxation_length_m), relaxation_(relaxation),
-        runway_(runway), multirate_(multirate) {}
+        runway_(runway), multirate_(multirate) {
+    radial_.validate();
+  }
 
   /// Multirate: the held friction coefficient (Stage::Dynamics).
   [[nodiscard]] double getHeldFriction(const SimTK::State& s) const;
@@ -129,7 +133,9 @@ class WheelBrakeElement final : public SimTK::Force::Custom::Implementation {
                     const TireElement& tire, BrakeActuatorParams brake, bool braked, double bearing_damping_Nms,
                     bool multirate = false)
       : matter_(matter), wheel_(wheel), tire_(tire), brake_(brake), braked_(braked), bearing_(bearing_damping_Nms),
-        multirate_(multirate) {}
+        multirate_(multirate) {
+    brake_.validate();
+  }
 
   /// Multirate: the held reaction torque (brake plus bearing, positive retarding the wheel) [N m].
   [[nodiscard]] double getHeldStrutTorque(const SimTK::State& s) const;
