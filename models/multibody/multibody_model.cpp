@@ -395,8 +395,6 @@ class MultirateRun {
     }
     rec_.steps = integ->getNumStepsTaken();
     rec_.extra_summary["eom_evaluations"] = sys_.system().getNumRealizationsOfThisStage(SimTK::Stage::Acceleration);
-    rec_.extra_summary["coupling"] = "multirate";
-    rec_.extra_summary["macro_steps"] = macro_steps_;
     if (ended) {
       recorder_.endAtSpeed({end_t, end_x}, sc_.end.speed_mps);
     } else {
@@ -412,8 +410,6 @@ class MultirateRun {
     rec_.extra_summary["pitch_peak_deg"] = pitch_peak_rad_ * kRadToDeg;
     rec_.extra_summary["strut_stroke_peak_m"] = {{"main", stroke_peak_m_[0]}, {"nose", stroke_peak_m_[1]}};
     if (sc_.initial.touchdown) rec_.extra_summary["spin_up_drag_peak_N"] = spin_up_drag_peak_N_;
-    rec_.extra_summary["wheel_submodel_work_J"] = {{"brake", brake_work_J_[0] + brake_work_J_[1]},
-                                                   {"slip", slip_work_J_[0] + slip_work_J_[1]}};
   }
 
  private:
@@ -690,7 +686,6 @@ RunRecord MultibodyModel::run(const LandingSetup& sc, BrakePort& brakes) const {
   }
   rec.steps = integ->getNumStepsTaken();
   rec.extra_summary["eom_evaluations"] = sys.system().getNumRealizationsOfThisStage(SimTK::Stage::Acceleration);
-  rec.extra_summary["coupling"] = "monolithic";
   const State& sf = integ->getState();
   if (ctx.ended) {
     ctx.recorder.endAtSpeed({ctx.end_t, ctx.end_x}, sc.end.speed_mps);
