@@ -1,10 +1,13 @@
-// Cost of the reduced model: one evaluation of its right-hand side, and one whole landing roll.
+// Cost of the reduced model: one evaluation of its right-hand side, one model run (what the summary's real-time
+// factor times) and one whole landing roll as `lgsim run` and the tuner do it (model run + metrics).
 // Run: build/bench/bench_reduced_model --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// Figures and method: bench/PERFORMANCE_REDUCED.md.
 #include <benchmark/benchmark.h>
 
+#include "controller/brake_system.hpp"
 #include "models/reduced_model.hpp"
-#include "scenarios/run/runner.hpp"
 #include "scenarios/io/scenario_file.hpp"
+#include "scenarios/run/runner.hpp"
 
 namespace {
 
@@ -25,6 +28,28 @@ void BM_ReducedModelRightHandSide(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ReducedModelRightHandSide);
+
+/// The model's run alone (brake system assembled outside the timing is not possible per iteration: it is cheap).
+void BM_ReducedModelRun(benchmark::State& state, const char* controller, const char* integrator) {
+  const lgsim::Scenario sc = load("paper_mixed_runway", {std::string("controller.type=") + controller,
+                                                        std::string("reduced_model.integrator=") + integrator});
+  const lgsim::ReducedModel model;
+  double simulated = 0.0;
+  long steps = 0;
+  for (auto _ : state) {
+    lgsim::AntiSkidBrakeSystem brakes = lgsim::assembleBrakeSystem(sc.brakes);
+    const lgsim::RunRecord rec = model.run(sc.setup, brakes);
+    simulated += rec.t_end_s;
+    steps = rec.steps;
+    benchmark::DoNotOptimize(rec.x_end_m);
+  }
+  state.counters["sim_s_per_cpu_s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+  state.counters["steps"] = static_cast<double>(steps);
+}
+BENCHMARK_CAPTURE(BM_ReducedModelRun, adrc_default, "adrc", "bs3")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ReducedModelRun, oracle_default, "oracle", "bs3")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ReducedModelRun, pbm_default, "pbm", "bs3")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ReducedModelRun, adrc_dopri5, "adrc", "dopri5")->Unit(benchmark::kMillisecond);
 
 void BM_ReducedModelLandingRoll(benchmark::State& state, const char* controller) {
   const lgsim::Scenario sc = load("paper_mixed_runway", {std::string("controller.type=") + controller});

@@ -16,15 +16,6 @@ void BrakeActuatorParams::validate() const {
   requireInRange("torque_gain", "Nm_per_Pa", torque_gain_Nm_per_Pa, 0.0, 1.0, true);
 }
 
-double brakePressureRate(const BrakeActuatorParams& p, double delayed_command_Pa, double pressure_Pa) {
-  const double target = std::clamp(delayed_command_Pa, 0.0, p.pressure_max_Pa);
-  return std::clamp((target - pressure_Pa) / p.lag_s, -p.rate_limit_Pa_per_s, p.rate_limit_Pa_per_s);
-}
-
-double brakeTorqueCapacity(const BrakeActuatorParams& p, double pressure_Pa) {
-  return p.torque_gain_Nm_per_Pa * std::max(pressure_Pa - p.return_pressure_Pa, 0.0);
-}
-
 double brakePressureForTorque(const BrakeActuatorParams& p, double torque_Nm) {
   if (torque_Nm <= 0.0) return 0.0;
   return torque_Nm / p.torque_gain_Nm_per_Pa + p.return_pressure_Pa;

@@ -3,6 +3,7 @@
 // torque Tb = Kb max(P - P0, 0).
 #pragma once
 
+#include <algorithm>
 #include <deque>
 #include <utility>
 
@@ -26,11 +27,18 @@ struct BrakeActuatorParams {
 
 /// P_dot = clamp((Pc_delayed - P)/tau, -rate, +rate) [Pa/s] (spec 4). The command is clamped to
 /// [0, Pmax] first, so P, starting inside [0, Pmax], never leaves it.
-[[nodiscard]] double brakePressureRate(const BrakeActuatorParams& p, double delayed_command_Pa, double pressure_Pa);
+/// (Inline: the reduced model evaluates it several times per step.)
+[[nodiscard]] inline double brakePressureRate(const BrakeActuatorParams& p, double delayed_command_Pa,
+                                              double pressure_Pa) {
+  const double target = std::clamp(delayed_command_Pa, 0.0, p.pressure_max_Pa);
+  return std::clamp((target - pressure_Pa) / p.lag_s, -p.rate_limit_Pa_per_s, p.rate_limit_Pa_per_s);
+}
 
 /// Torque capacity of the brake at pressure P: Kb max(P - P0, 0) [N m] (spec 4). How much of it acts
 /// on a wheel depends on the wheel's motion: see brakeTorqueOnWheel.
-[[nodiscard]] double brakeTorqueCapacity(const BrakeActuatorParams& p, double pressure_Pa);
+[[nodiscard]] inline double brakeTorqueCapacity(const BrakeActuatorParams& p, double pressure_Pa) {
+  return p.torque_gain_Nm_per_Pa * std::max(pressure_Pa - p.return_pressure_Pa, 0.0);
+}
 
 /// The pressure to command for a brake torque Tc: Tc / Kb + P0 for Tc > 0, else 0, a full release (spec 10).
 [[nodiscard]] double brakePressureForTorque(const BrakeActuatorParams& p, double torque_Nm);

@@ -15,8 +15,6 @@ void PacejkaCoefficients::validate() const {
   requireInRange("D", "", D, 0.0, 1.5, true);
 }
 
-double PacejkaCoefficients::mu(double slip) const { return D * std::sin(C * std::atan(B * slip)); }
-
 double PacejkaCoefficients::dMuDSlip(double slip) const {
   const double bs = B * slip;
   return D * std::cos(C * std::atan(bs)) * C * B / (1.0 + bs * bs);

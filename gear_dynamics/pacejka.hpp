@@ -2,6 +2,7 @@
 // Reference: spec section 2; the paper's Eq. 10 (mu(lambda), with Eq. 9's slip).
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <string_view>
 
@@ -17,7 +18,7 @@ struct PacejkaCoefficients {
   void validate() const;
 
   /// mu(lambda); odd in lambda (a driven wheel pushes), finite for every finite lambda.
-  [[nodiscard]] double mu(double slip) const;
+  [[nodiscard]] double mu(double slip) const { return D * std::sin(C * std::atan(B * slip)); }
   /// d mu / d lambda.
   [[nodiscard]] double dMuDSlip(double slip) const;
   /// Slip of the friction peak, lambda* = tan(pi / (2 C)) / B (spec 2).

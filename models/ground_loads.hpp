@@ -4,6 +4,8 @@
 
 #include "models/aircraft.hpp"
 
+// The force laws are inline: the reduced model evaluates them several times per integrator step.
+
 namespace lgsim {
 
 /// The forces on the airframe that depend on speed only [N].
@@ -14,7 +16,15 @@ struct AirframeForces {
   double thrust_N = 0.0;  ///< T0 = T0_ini + Kt v, forwards
 };
 
-[[nodiscard]] AirframeForces airframeForces(const AircraftParams& ac, double speed_mps, bool chute_out);
+[[nodiscard]] inline AirframeForces airframeForces(const AircraftParams& ac, double speed_mps, bool chute_out) {
+  const double q = 0.5 * ac.air_density_kgpm3 * speed_mps * speed_mps;  // dynamic pressure [Pa]
+  AirframeForces f;
+  f.drag_N = q * ac.aero.drag_coefficient * ac.aero.reference_area_m2;
+  f.lift_N = q * ac.aero.lift_coefficient * ac.aero.reference_area_m2;
+  f.chute_N = chute_out ? q * ac.chute.drag_coefficient * ac.chute.area_m2 : 0.0;
+  f.thrust_N = ac.thrust.at_rest_N + ac.thrust.slope_N_per_mps * speed_mps;
+  return f;
+}
 
 /// Vertical gear loads [N].
 struct GearLoads {
@@ -25,7 +35,20 @@ struct GearLoads {
 /// Quasi-static vertical and pitch balance (Eqs. 2-3, spec 3):
 /// n Fzm = ((m g - Fy) b + Fs hs - T0 ht) / (a + b + mu hc), Fzf = m g - Fy - n Fzm.
 /// `mu_main` is the friction coefficient at the braked main wheels (the braking load transfer).
-[[nodiscard]] GearLoads quasiStaticGearLoads(const AircraftParams& ac, const AirframeForces& f, double mu_main);
+[[nodiscard]] inline GearLoads quasiStaticGearLoads(const AircraftParams& ac, const AirframeForces& f, double mu_main) {
+  const double a = ac.geometry.main_gear_aft_m;
+  const double b = ac.geometry.nose_gear_ahead_m;
+  const double supported = ac.weight_N() - f.lift_N;
+  // Moments about the nose contact: the main gear carries the weight's lever b, the chute's pull hs above
+  // the CG lifts the nose (adds to the mains), thrust ht above the CG pushes the nose down, and the main
+  // tires' braking friction mu Fzm acting hc below the CG transfers load forward.
+  const double n_fzm = (supported * b + f.chute_N * ac.geometry.chute_line_above_cg_m - f.thrust_N * ac.geometry.thrust_line_above_cg_m) /
+                       (a + b + mu_main * ac.geometry.cg_height_m);
+  GearLoads loads;
+  loads.main_per_wheel_N = n_fzm / ac.braked_wheels;
+  loads.nose_N = supported - n_fzm;
+  return loads;
+}
 
 /// The nose-up lift slope dCy/dtheta [1/rad] that makes the lift at a touchdown at `speed` and nose-up
 /// `pitch` equal `lift_fraction` of the weight (14 CFR 25.473 assesses the limit sink rate with lift
@@ -36,7 +59,9 @@ struct GearLoads {
                                         double lift_fraction);
 
 /// Longitudinal acceleration m v_dot = T0 - Fxa - Fs - n mu Fzm (spec 3) [m/s^2].
-[[nodiscard]] double longitudinalAcceleration(const AircraftParams& ac, const AirframeForces& f, double mu_main,
-                                              double main_load_per_wheel_N);
+[[nodiscard]] inline double longitudinalAcceleration(const AircraftParams& ac, const AirframeForces& f, double mu_main,
+                                double main_load_per_wheel_N) {
+  return (f.thrust_N - f.drag_N - f.chute_N - ac.braked_wheels * mu_main * main_load_per_wheel_N) / ac.mass_kg;
+}
 
 }  // namespace lgsim

@@ -10,6 +10,11 @@ const std::vector<std::string>& modelNames() {
   return names;
 }
 
+const std::vector<std::string>& reducedIntegratorNames() {
+  static const std::vector<std::string> names = {"dopri5", "bs3"};
+  return names;
+}
+
 const std::vector<std::string>& multibodyIntegratorNames() {
   static const std::vector<std::string> names = {"rk_merson", "rk2", "rk3", "rk_feldberg", "semi_explicit_euler2",
                                                  "verlet", "cpodes", "explicit_euler", "semi_explicit_euler"};

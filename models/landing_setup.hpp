@@ -35,9 +35,15 @@ struct EndConditions {
   double time_max_s = 120.0;      ///< or at this time [s]
 };
 
+/// The reduced model's integrators (the scenario key `reduced_model.integrator`): embedded Runge-Kutta pairs
+/// with step-size control, "dopri5" (Dormand-Prince 5(4)) and "bs3" (Bogacki-Shampine 3(2)).
+[[nodiscard]] const std::vector<std::string>& reducedIntegratorNames();
+
 struct ReducedModelOptions {
   bool tire_relaxation = false;   ///< relaxation-length tire instead of instantaneous slip (spec 2)
-  double rel_tolerance = 1e-8;    ///< adaptive integrator tolerance (relative) [-]
+  std::string integrator = "bs3";     ///< one of reducedIntegratorNames()
+  double rel_tolerance = 1e-6;    ///< adaptive integrator tolerance (relative) [-]
+  double abs_tolerance = 1e-9;    ///< adaptive integrator tolerance (absolute, in each state's unit) [-]
 };
 
 /// The Simbody integrators the multibody model offers (the scenario key `multibody.integrator`).

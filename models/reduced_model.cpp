@@ -1,6 +1,7 @@
 #include "models/reduced_model.hpp"
 
-#include <boost/numeric/odeint.hpp>
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -12,8 +13,11 @@
 
 namespace lgsim {
 
-ReducedEvaluation evaluateReducedModel(const AircraftParams& ac, const Runway& runway, bool tire_relaxation,
-                                       bool chute_out, double t_s, const ReducedState& s, double delayed_command_Pa) {
+namespace {
+
+// The equations, inline so that the integrator's stages (which use only the rates) are compiled without the rest.
+inline ReducedEvaluation equations(const AircraftParams& ac, const Runway& runway, bool tire_relaxation, bool chute_out,
+                                   double t_s, const ReducedState& s, double delayed_command_Pa) {
   ReducedEvaluation e;
   const WheelParams& wheel = ac.mainWheel();
   const double r = wheel.rolling_radius_m;
@@ -44,9 +48,17 @@ ReducedEvaluation evaluateReducedModel(const AircraftParams& ac, const Runway& r
   return e;
 }
 
+}  // namespace
+
+ReducedEvaluation evaluateReducedModel(const AircraftParams& ac, const Runway& runway, bool tire_relaxation,
+                                       bool chute_out, double t_s, const ReducedState& s, double delayed_command_Pa) {
+  return equations(ac, runway, tire_relaxation, chute_out, t_s, s, delayed_command_Pa);
+}
+
 namespace {
 
-using StateArray = std::array<double, 5>;
+constexpr int kN = 5;
+using StateArray = std::array<double, kN>;
 
 StateArray toArray(const ReducedState& s) { return {s.x_m, s.v_mps, s.omega_radps, s.pressure_Pa, s.relaxed_slip}; }
 ReducedState fromArray(const StateArray& a) { return {a[0], a[1], a[2], a[3], a[4]}; }
@@ -58,10 +70,120 @@ bool allFinite(const StateArray& a) {
   return true;
 }
 
-}  // namespace
+/// An explicit embedded Runge-Kutta pair with the "first same as last" property (the last stage is evaluated
+/// at the new state, and is the first stage of the next step): S stages, a (lower triangular), b (the
+/// propagated solution; b = a[S-1]), e (b minus the embedded solution's weights), c (stage times).
+struct DormandPrince54 {  // Dormand & Prince (1980), the published tableau; 6 new evaluations per step
+  static constexpr int S = 7;
+  static constexpr int order = 5;  // of the propagated solution (local extrapolation)
+  static constexpr std::array<double, S> c{0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0};
+  static constexpr std::array<std::array<double, S>, S> a{{
+      {},
+      {1.0 / 5.0},
+      {3.0 / 40.0, 9.0 / 40.0},
+      {44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0},
+      {19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0},
+      {9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0},
+      {35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0},
+  }};
+  static constexpr std::array<double, S> e{71.0 / 57600.0,      0.0,           -71.0 / 16695.0, 71.0 / 1920.0,
+                                           -17253.0 / 339200.0, 22.0 / 525.0, -1.0 / 40.0};
+};
+struct BogackiShampine32 {  // Bogacki & Shampine (1989), the published tableau; 3 new evaluations per step
+  static constexpr int S = 4;
+  static constexpr int order = 3;
+  static constexpr std::array<double, S> c{0.0, 1.0 / 2.0, 3.0 / 4.0, 1.0};
+  static constexpr std::array<std::array<double, S>, S> a{{
+      {},
+      {1.0 / 2.0},
+      {0.0, 3.0 / 4.0},
+      {2.0 / 9.0, 1.0 / 3.0, 4.0 / 9.0},
+  }};
+  // b - b*, b* = (7/24, 1/4, 1/3, 1/8)
+  static constexpr std::array<double, S> e{2.0 / 9.0 - 7.0 / 24.0, 1.0 / 3.0 - 1.0 / 4.0, 4.0 / 9.0 - 1.0 / 3.0,
+                                           -1.0 / 8.0};
+};
 
-RunRecord ReducedModel::run(const LandingSetup& sc, BrakePort& brakes) const {
-  namespace odeint = boost::numeric::odeint;
+/// Advances with a first-same-as-last pair, keeping the higher-order solution. Steps are controlled on the
+/// error norm max_i |err_i| / (atol + rtol (|y_i| + h |y'_i|)) taken at the step's start, and the step size is
+/// carried from one interval to the next (an interval ends at a controller sample, an output row, a valve
+/// arrival or the chute deployment: the right-hand side may change there, so the first stage is given afresh).
+template <class Tableau>
+class EmbeddedRungeKutta {
+ public:
+  EmbeddedRungeKutta(double abs_tolerance, double rel_tolerance) : atol_(abs_tolerance), rtol_(rel_tolerance) {}
+
+  /// Advances y from t0 to t1 with the first stage k1 = f(t0, y) given. `rhs(t, y)` returns the full
+  /// evaluation; on return `last` holds the evaluation at (t1, y(t1)) under this interval's inputs.
+  /// Returns the accepted steps.
+  template <class Rhs>
+  long advance(Rhs&& rhs, StateArray& y, double t0, double t1, const StateArray& k1, ReducedEvaluation& last) {
+    constexpr int S = Tableau::S;
+    std::array<StateArray, S> k;
+    k[0] = k1;
+    double t = t0;
+    long accepted = 0;
+    int rejected_in_a_row = 0;
+    while (t < t1) {
+      const bool clipped = h_ >= (t1 - t) * (1.0 - 1e-9);  // no sliver of a step left before t1
+      const double h = clipped ? t1 - t : h_;
+      const double t_end = clipped ? t1 : t + h;
+      StateArray yi;
+      for (int st = 1; st < S; ++st) {
+        for (int i = 0; i < kN; ++i) {
+          double acc = 0.0;
+          for (int j = 0; j < st; ++j) acc += Tableau::a[st][j] * k[j][i];
+          yi[i] = y[i] + h * acc;
+        }
+        if (st < S - 1) {
+          k[st] = toArray(rhs(t + Tableau::c[st] * h, yi).rate);
+        } else {
+          stage_last_ = rhs(t_end, yi);
+          k[st] = toArray(stage_last_.rate);
+        }
+      }
+      // yi is now the propagated solution; the error estimate is its difference from the embedded one.
+      double err = 0.0;
+      for (int i = 0; i < kN; ++i) {
+        double d = 0.0;
+        for (int j = 0; j < S; ++j) d += Tableau::e[j] * k[j][i];
+        const double scale = atol_ + rtol_ * (std::abs(y[i]) + h * std::abs(k[0][i]));
+        err = std::max(err, std::abs(h * d) / scale);
+      }
+      if (!(err <= 1.0)) {  // rejected (NaN too)
+        const double fac = std::isfinite(err) ? std::max(0.2, 0.9 * inverseRoot(err)) : 0.2;
+        h_ = h * fac;
+        if (++rejected_in_a_row > 500 || !(h_ > 1e-15 * std::max(1.0, std::abs(t))))
+          throw SimulationError("step size control failed (the step fell below 1e-15 s or 500 rejections in a row)");
+        continue;
+      }
+      rejected_in_a_row = 0;
+      ++accepted;
+      const double fac = err > 0.0 ? std::min(5.0, std::max(0.2, 0.9 * inverseRoot(err))) : 5.0;
+      // A step cut short by the interval's end says nothing against the step size carried so far.
+      h_ = clipped ? std::max(h_, h * fac) : h * fac;
+      y = yi;
+      t = t_end;
+      k[0] = k[S - 1];
+    }
+    last = stage_last_;
+    return accepted;
+  }
+
+ private:
+  /// err^(-1/order): the step-size factor's power (cbrt for order 3 is cheaper than pow).
+  static double inverseRoot(double err) {
+    if constexpr (Tableau::order == 3) return 1.0 / std::cbrt(err);
+    return std::pow(err, -1.0 / Tableau::order);
+  }
+  double atol_, rtol_;
+  double h_ = 1e-4;
+  ReducedEvaluation stage_last_;
+};
+
+/// The run loop, for one integrator.
+template <class Stepper>
+RunRecord runReduced(const LandingSetup& sc, BrakePort& brakes, Stepper& stepper, const char* integrator_name) {
   const AircraftParams& ac = sc.aircraft;
   const bool relax = sc.reduced.tire_relaxation;
   if (sc.initial.touchdown)
@@ -69,7 +191,7 @@ RunRecord ReducedModel::run(const LandingSetup& sc, BrakePort& brakes) const {
 
   RunRecord rec;
   RunRecorder recorder(rec);
-  rec.integrator = "boost-odeint-dopri5";
+  rec.integrator = integrator_name;
 
   // On the ground, wheels rolling free, brakes off; the pilot's pressure is commanded at t = 0.
   ReducedState s;
@@ -81,6 +203,9 @@ RunRecord ReducedModel::run(const LandingSetup& sc, BrakePort& brakes) const {
   const double pilot = sc.pilot_pressure_Pa;
   CommandDelayLine valve(ac.brake.delay_s, 0.0);
   double held_command = 0.0;
+  // A command that reaches the valve within this of an event (a controller sample: the delay is usually a whole
+  // number of samples, off by a rounding error) is applied at that event instead of opening an interval of 1e-16 s.
+  const double arrival_snap = 1e-9;
 
   auto truthAt = [&](double t, const ReducedState& st, const ReducedEvaluation& e) {
     PlantTruth truth;
@@ -99,10 +224,10 @@ RunRecord ReducedModel::run(const LandingSetup& sc, BrakePort& brakes) const {
     return truth;
   };
   auto evaluate = [&](double t, const ReducedState& st) {
-    return evaluateReducedModel(ac, sc.runway, relax, sc.chute.outAt(t), t, st, valve.delayedAt(t));
+    return equations(ac, sc.runway, relax, sc.chute.outAt(t), t, st, valve.delayedAt(t + arrival_snap));
   };
-  auto recordRow = [&](double t, const ReducedState& st) {
-    const ReducedEvaluation e = evaluate(t, st);
+  // `e` is the evaluation at (t, st); only its state-dependent fields are used (not the pressure rate).
+  auto recordRow = [&](double t, const ReducedState& st, const ReducedEvaluation& e) {
     OutputRow row;
     row.t_s = t;
     row.x_m = st.x_m;
@@ -121,29 +246,27 @@ RunRecord ReducedModel::run(const LandingSetup& sc, BrakePort& brakes) const {
   };
   if (relax) rec.extra_columns = {"relaxed_slip"};
 
-  {
-    const ReducedEvaluation e0 = evaluate(0.0, s);
-    brakes.reset(truthAt(0.0, s, e0), pilot, /*wheels_rolling=*/true);
-  }
+  // The evaluation at the present (t, s), with the chute as it is at t. Everything in it but the pressure rate
+  // depends on (t, s) and the chute only, so it serves the controller sample, the output row and the
+  // integrator's first stage (whose pressure rate is recomputed for the command then at the valve).
+  ReducedEvaluation e_now = evaluate(0.0, s);
+  brakes.reset(truthAt(0.0, s, e_now), pilot, /*wheels_rolling=*/true);
 
-  auto stepper = odeint::make_controlled<odeint::runge_kutta_dopri5<StateArray>>(1e-9, sc.reduced.rel_tolerance);
   long tick = 0;
   long out_index = 0;
   double t = 0.0;
-  double dt_guess = 1e-4;
   const double t_max = sc.end.time_max_s;
   const double eps = 1e-12;
 
   while (true) {
     const double t_tick = tick * h;
     if (t >= t_tick - eps) {
-      const ReducedEvaluation e = evaluate(t, s);
-      held_command = recorder.samplePort(brakes, truthAt(t, s, e), pilot, s.x_m, s.v_mps, e.Fz_nose_N);
+      held_command = recorder.samplePort(brakes, truthAt(t, s, e_now), pilot, s.x_m, s.v_mps, e_now.Fz_nose_N);
       valve.issue(t, held_command);
       ++tick;
     }
     if (t >= out_index * dt_out - eps) {
-      recordRow(t, s);
+      recordRow(t, s, e_now);
       ++out_index;
     }
     if (t >= t_max - eps) {
@@ -151,20 +274,23 @@ RunRecord ReducedModel::run(const LandingSetup& sc, BrakePort& brakes) const {
       break;
     }
 
-    double t_next = std::min({tick * h, out_index * dt_out, valve.nextChangeAfter(t), t_max});
+    double t_next = std::min({tick * h, out_index * dt_out, valve.nextChangeAfter(t + arrival_snap), t_max});
     if (sc.chute.enabled && sc.chute.deploy_time_s > t + eps) t_next = std::min(t_next, sc.chute.deploy_time_s);
 
-    const double command = valve.delayedAt(t);
+    const double command = valve.delayedAt(t + arrival_snap);
     const bool chute_out = sc.chute.outAt(t);
-    auto rhs = [&](const StateArray& y, StateArray& dydt, double tt) {
-      const ReducedEvaluation e = evaluateReducedModel(ac, sc.runway, relax, chute_out, tt, fromArray(y), command);
-      dydt = toArray(e.rate);
+    auto rhs = [&](double tt, const StateArray& y) {
+      return equations(ac, sc.runway, relax, chute_out, tt, fromArray(y), command);
     };
+    StateArray k1 = toArray(e_now.rate);
+    k1[3] = brakePressureRate(ac.brake, command, s.pressure_Pa);
     StateArray y = toArray(s);
     const ReducedState before = s;
+    ReducedEvaluation e_end;
+    long steps = 0;
     try {
-      rec.steps += static_cast<long>(
-          odeint::integrate_adaptive(stepper, rhs, y, t, t_next, std::min(dt_guess, t_next - t)));
+      steps = stepper.advance(rhs, y, t, t_next, k1, e_end);
+      rec.steps += steps;
     } catch (const std::exception& ex) {
       std::ostringstream m;
       m << "integrator failure at t = " << t << " s: " << ex.what();
@@ -179,6 +305,11 @@ RunRecord ReducedModel::run(const LandingSetup& sc, BrakePort& brakes) const {
     s.omega_radps = withoutBackwardRotation(s.omega_radps);
     const double t_prev = t;
     t = t_next;
+    // The last stage was evaluated at (t, y): reuse it unless the wheel was put back at rest or the chute came out.
+    if (steps > 0 && s.omega_radps == y[2] && sc.chute.outAt(t) == chute_out)
+      e_now = e_end;
+    else
+      e_now = evaluate(t, s);
 
     const double v_end = sc.end.speed_mps;
     if (s.v_mps <= v_end) {
@@ -187,12 +318,27 @@ RunRecord ReducedModel::run(const LandingSetup& sc, BrakePort& brakes) const {
       t = at.t_s;
       s.x_m = at.x_m;
       s.v_mps = v_end;
-      recordRow(t, s);
+      recordRow(t, s, evaluate(t, s));
       recorder.endAtSpeed(at, v_end);
       break;
     }
   }
   return rec;
+}
+
+}  // namespace
+
+RunRecord ReducedModel::run(const LandingSetup& sc, BrakePort& brakes) const {
+  const ReducedModelOptions& o = sc.reduced;
+  if (o.integrator == "dopri5") {
+    EmbeddedRungeKutta<DormandPrince54> stepper(o.abs_tolerance, o.rel_tolerance);
+    return runReduced(sc, brakes, stepper, "dopri5");
+  }
+  if (o.integrator == "bs3") {
+    EmbeddedRungeKutta<BogackiShampine32> stepper(o.abs_tolerance, o.rel_tolerance);
+    return runReduced(sc, brakes, stepper, "bs3");
+  }
+  throw InputError("unknown reduced-model integrator '" + o.integrator + "' (one of reducedIntegratorNames())");
 }
 
 }  // namespace lgsim

@@ -13,11 +13,4 @@ Runway::Runway(std::vector<RunwaySegment> segments, bool by_time) : segments_(st
   }
 }
 
-std::size_t Runway::segmentIndexAt(double x_m, double t_s) const {
-  const double where = by_time_ ? t_s : x_m;
-  std::size_t k = 0;
-  while (k + 1 < segments_.size() && where >= segments_[k + 1].from) ++k;
-  return k;
-}
-
 }  // namespace lgsim

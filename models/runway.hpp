@@ -22,7 +22,13 @@ class Runway {
   Runway(std::vector<RunwaySegment> segments, bool by_time);
 
   /// Index of the segment under a point at runway distance x [m] at time t [s].
-  [[nodiscard]] std::size_t segmentIndexAt(double x_m, double t_s) const;
+  /// (Inline: the reduced model looks the segment up at every evaluation of its right-hand side.)
+  [[nodiscard]] std::size_t segmentIndexAt(double x_m, double t_s) const {
+    const double where = by_time_ ? t_s : x_m;
+    std::size_t k = 0;
+    while (k + 1 < segments_.size() && where >= segments_[k + 1].from) ++k;
+    return k;
+  }
   [[nodiscard]] const RunwaySegment& segmentAt(double x_m, double t_s) const {
     return segments_[segmentIndexAt(x_m, t_s)];
   }

@@ -182,7 +182,9 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
 
   YamlMap red = top.map("reduced_model", true);
   setup.reduced.tire_relaxation = red.boolean("tire_relaxation", false);
-  setup.reduced.rel_tolerance = red.number("rel_tolerance", 1e-8, 1e-12, 1e-3);
+  setup.reduced.integrator = red.choice("integrator", setup.reduced.integrator, reducedIntegratorNames());
+  setup.reduced.rel_tolerance = red.number("rel_tolerance", setup.reduced.rel_tolerance, 1e-12, 1e-3);
+  setup.reduced.abs_tolerance = red.number("abs_tolerance", setup.reduced.abs_tolerance, 1e-14, 1e-3);
   red.finish();
 
   YamlMap mb = top.map("multibody", true);
