@@ -108,6 +108,8 @@ struct BogackiShampine32 {  // Bogacki & Shampine (1989), the published tableau;
 /// error norm max_i |err_i| / (atol + rtol (|y_i| + h |y'_i|)) taken at the step's start, and the step size is
 /// carried from one interval to the next (an interval ends at a controller sample, an output row, a valve
 /// arrival or the chute deployment: the right-hand side may change there, so the first stage is given afresh).
+constexpr double ipow(double x, int n) { return n == 0 ? 1.0 : x * ipow(x, n - 1); }
+
 template <class Tableau>
 class EmbeddedRungeKutta {
  public:
@@ -159,7 +161,9 @@ class EmbeddedRungeKutta {
       }
       rejected_in_a_row = 0;
       ++accepted;
-      const double fac = err > 0.0 ? std::min(5.0, std::max(0.2, 0.9 * inverseRoot(err))) : 5.0;
+      // 0.9 err^(-1/order) in [0.2, 5]; below (0.9/5)^order it is 5, without the root.
+      constexpr double kGrowAll = ipow(0.9 / 5.0, Tableau::order);
+      const double fac = err > kGrowAll ? std::min(5.0, std::max(0.2, 0.9 * inverseRoot(err))) : 5.0;
       // A step cut short by the interval's end says nothing against the step size carried so far.
       h_ = clipped ? std::max(h_, h * fac) : h * fac;
       y = yi;
