@@ -189,6 +189,7 @@ class EmbeddedRungeKutta {
 template <class Stepper>
 RunRecord runReduced(const LandingSetup& sc, BrakePort& brakes, Stepper& stepper, const char* integrator_name) {
   const AircraftParams& ac = sc.aircraft;
+  ac.validate();  // a set-up built in code is checked as strictly as one read from a file
   const bool relax = sc.reduced.tire_relaxation;
   if (sc.initial.touchdown)
     throw InputError("the reduced model starts on the ground; touchdown starts need model: multibody");
