@@ -32,6 +32,7 @@ std::vector<std::string> splitList(const std::string& text) {
 struct Row {
   std::string scenario, controller;
   RunMetrics m;
+  std::string error;  ///< the run failed (numerical trouble, a broken invariant): its message; the metrics are empty
 };
 
 std::string fixed(double v, int digits) {
@@ -42,6 +43,7 @@ std::string fixed(double v, int digits) {
 
 std::vector<std::string> cells(const Row& r) {
   const RunMetrics& m = r.m;
+  if (!r.error.empty()) return {r.scenario, r.controller, "failed (see compare.csv)", "-", "-", "-", "-", "-", "-"};
   return {r.scenario,
           r.controller,
           fixed(m.stop_distance_m, 1) + (m.stopped ? "" : " (not stopped)"),
@@ -62,7 +64,8 @@ const std::vector<std::string> kCsvHeader = {"scenario",        "controller",   
                                              "stop_distance_m", "stop_time_s",    "braking_efficiency",
                                              "slip_in_band_fraction", "deep_skid_count", "deep_skid_longest_s",
                                              "wheel_locked",    "itae_s2",        "iae_s",
-                                             "peak_slip",       "nose_load_peak_N", "main_load_peak_N"};
+                                             "peak_slip",       "nose_load_peak_N", "main_load_peak_N",
+                                             "error"};
 
 std::string full(double v) {
   std::ostringstream o;
@@ -72,6 +75,13 @@ std::string full(double v) {
 
 std::vector<std::string> csvCells(const Row& r) {
   const RunMetrics& m = r.m;
+  if (!r.error.empty()) {
+    std::vector<std::string> c(kCsvHeader.size());
+    c.front() = r.scenario;
+    c[1] = r.controller;
+    c.back() = r.error;
+    return c;
+  }
   return {r.scenario,
           r.controller,
           m.stopped ? "true" : "false",
@@ -86,7 +96,8 @@ std::vector<std::string> csvCells(const Row& r) {
           full(m.iae),
           full(m.peak_slip),
           full(m.nose_load_peak_N),
-          full(m.main_load_peak_N)};
+          full(m.main_load_peak_N),
+          ""};
 }
 
 /// A CSV field: quoted when it holds a comma or a quote (scenario names are plain, but a file name need not be).
@@ -124,8 +135,18 @@ int commandCompare(const CompareOptions& o) {
   }
   OutputFolder folder(o.out_dir);  // checked before the runs; replaced whole when they have all succeeded
   std::vector<Row> rows;
+  int failed = 0;
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    const RunResult r = runScenario(runs[i]);
+    RunResult r;
+    try {
+      r = runScenario(runs[i]);
+    } catch (const SimulationError& e) {
+      // One run's numerical trouble is that run's result, reported in its row; the others still count.
+      std::cerr << "lgsim: run failed: " << runs[i].name << " with " << labels[i] << ": " << e.what() << "\n";
+      rows.push_back({runs[i].name, labels[i], RunMetrics{}, e.what()});
+      ++failed;
+      continue;
+    }
     std::filesystem::path sub = folder.staging() / compareRunFolderName(runs[i].name, labels[i]);
     for (int k = 2; std::filesystem::exists(sub); ++k)  // the same scenario given twice
       sub = folder.staging() / (compareRunFolderName(runs[i].name, labels[i]) + "_" + std::to_string(k));
@@ -172,6 +193,10 @@ int commandCompare(const CompareOptions& o) {
   std::cout << std::left << "results: " << (out / "compare.csv").string() << ", " << (out / "compare.md").string()
             << ", " << (out / "<scenario>__<controller>").string() << "/\n";
   if (o.plot) std::cout << "report: " << (out / "report.html").string() << "\n";
+  if (failed > 0) {
+    std::cerr << "lgsim: " << failed << " of " << rows.size() << " runs failed (their rows say why); exit code 1\n";
+    return 1;
+  }
   return 0;
 }
 
