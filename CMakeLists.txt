@@ -19,6 +19,14 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(Simbody REQUIRED)
 find_package(Threads REQUIRED)
+# MPI (Open MPI from Debian: openmpi-bin, libopenmpi-dev) for `mpirun -np K build/lgsim sweep|tune`: on by default
+# when found; the build works without it (one process, threads only).
+find_package(MPI COMPONENTS CXX QUIET)
+option(LGSIM_WITH_MPI "Spread sweep samples and tuning evaluations over MPI processes" ${MPI_CXX_FOUND})
+if(LGSIM_WITH_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "LGSIM_WITH_MPI=ON but no MPI was found (install openmpi-bin and libopenmpi-dev)")
+endif()
+message(STATUS "lgsim: MPI ${LGSIM_WITH_MPI}")
 
 # One static library per layer, linked in one direction only (docs/architecture.md):
 #   lgsim_laws (gear_dynamics/) -> lgsim_models (models/) -> lgsim_control (controller/, controller/tuning/)

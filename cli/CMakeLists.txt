@@ -1,7 +1,12 @@
 # The lgsim executable: command-line parsing over the scenarios and render layers.
-add_executable(lgsim main.cpp tune.cpp compare.cpp)
+add_executable(lgsim main.cpp tune.cpp compare.cpp sweep.cpp process_group.cpp)
 target_link_libraries(lgsim PRIVATE lgsim_scenarios lgsim_render CLI11::CLI11)
 target_compile_options(lgsim PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(lgsim PRIVATE LGSIM_VERSION="${PROJECT_VERSION}")
 # The executable lives at build/lgsim (README contract).
 set_target_properties(lgsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# Optional: spreading sweep samples and tuning evaluations over processes (mpirun -np K build/lgsim ...).
+if(LGSIM_WITH_MPI)
+  target_link_libraries(lgsim PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(lgsim PRIVATE LGSIM_WITH_MPI=1)
+endif()

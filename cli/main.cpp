@@ -1,6 +1,7 @@
 // lgsim: the command line. Subcommands:
 //   lgsim run SCENARIO [--out DIR] [--set key.path=value ...]
 //   lgsim tune SCENARIO --out DIR [...]   (PSO tuning of the ADRC; lgsim tune --help)
+//   lgsim sweep SCENARIO --vary key=dist ... --samples N --out DIR   (Monte Carlo; lgsim sweep --help)
 //   lgsim plot DIR            (draws DIR/plots.png from a run's timeseries.csv)
 //   lgsim compare SCENARIO... [--controllers adrc,pbm,...] [--model reduced|multibody] [--out DIR] [--set ...]
 // Exit codes: 0 success, 2 bad input (one line naming file, line and key), 1 failure during a run.
@@ -13,6 +14,8 @@
 
 #include "cli/compare.hpp"
 #include "models/landing_model.hpp"
+#include "cli/process_group.hpp"
+#include "cli/sweep.hpp"
 #include "cli/tune.hpp"
 #include "render/plots.hpp"
 #include "scenarios/run/output_folder.hpp"
@@ -54,6 +57,15 @@ int commandRun(const RunOptions& o) {
   return 0;
 }
 
+/// Prints the message (once: on rank 0 under mpirun, where every rank meets the same bad input) and ends every
+/// process of an mpirun launch with the code.
+int failed(int code, const std::string& message) {
+  const lgsim::cli::ProcessGroup* group = lgsim::cli::ProcessGroup::ifStarted();
+  if (group == nullptr || group->isRoot()) std::cerr << message << "\n" << std::flush;
+  if (group != nullptr) group->abortAll(code);
+  return code;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -72,6 +84,9 @@ int main(int argc, char** argv) {
 
   lgsim::cli::TuneOptions tune;
   CLI::App* tune_cmd = lgsim::cli::addTuneCommand(app, tune);
+
+  lgsim::cli::SweepOptions sweep;
+  CLI::App* sweep_cmd = lgsim::cli::addSweepCommand(app, sweep);
 
   std::string plot_dir;
   CLI::App* plot_cmd = app.add_subcommand("plot", "draw DIR/plots.png from a run's timeseries.csv");
@@ -101,6 +116,7 @@ int main(int argc, char** argv) {
   try {
     if (*run_cmd) return commandRun(run);
     if (*tune_cmd) return lgsim::cli::runTuneCommand(tune);
+    if (*sweep_cmd) return lgsim::cli::runSweepCommand(sweep);
     if (*plot_cmd) {
       lgsim::drawRunPlots(plot_dir);
       std::cout << "plots: " << (std::filesystem::path(plot_dir) / "plots.png").string() << "\n";
@@ -108,14 +124,11 @@ int main(int argc, char** argv) {
     }
     if (*compare_cmd) return lgsim::cli::commandCompare(compare);
   } catch (const lgsim::InputError& e) {
-    std::cerr << "lgsim: error: " << e.what() << "\n";
-    return kExitBadInput;
+    return failed(kExitBadInput, std::string("lgsim: error: ") + e.what());
   } catch (const lgsim::SimulationError& e) {
-    std::cerr << "lgsim: run failed: " << e.what() << "\n";
-    return kExitRunFailure;
+    return failed(kExitRunFailure, std::string("lgsim: run failed: ") + e.what());
   } catch (const std::exception& e) {
-    std::cerr << "lgsim: run failed: " << e.what() << "\n";
-    return kExitRunFailure;
+    return failed(kExitRunFailure, std::string("lgsim: run failed: ") + e.what());
   }
   return 0;
 }

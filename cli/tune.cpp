@@ -6,9 +6,12 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli/process_group.hpp"
+#include "controller/tuning/thread_pool.hpp"
 #include "scenarios/io/adrc_gains_file.hpp"
 #include "controller/tuning/pso.hpp"
 #include "controller/tuning/pso_comparison.hpp"
@@ -141,6 +144,67 @@ void progressLine(const PsoIterationRecord& h, int iterations) {
   if (h.iteration + 1 == iterations) std::cerr << "\n";
 }
 
+/// Spreads each iteration's particle evaluations over the processes of an mpirun launch: rank 0 (which runs the
+/// swarm and draws every random number) broadcasts the positions, every rank evaluates particles rank, rank + K,
+/// ... on its own threads, and rank 0 gathers the fitness values back into particle order. The other ranks sit in
+/// serve() until rank 0 calls stop().
+class DistributedEvaluator {
+ public:
+  DistributedEvaluator(const ProcessGroup& group, const PsoObjective& objective, int threads)
+      : group_(group), objective_(objective), pool_(static_cast<std::size_t>(threads)) {}
+
+  /// Rank 0: the swarm's evaluation hook.
+  std::vector<PsoEvaluation> evaluate(const std::vector<std::vector<double>>& positions) {
+    std::string message = nlohmann::json{{"stop", false}, {"positions", positions}}.dump();
+    group_.broadcast(message);
+    const std::vector<std::string> parts = group_.gather(evaluateShare(positions));
+    std::vector<PsoEvaluation> out(positions.size());
+    for (const auto& part : parts) {
+      for (const auto& e : nlohmann::json::parse(part)) {
+        PsoEvaluation& x = out.at(e.at("i").get<std::size_t>());
+        x.fitness = e.at("fitness").get<double>();
+        x.failed = e.at("failed").get<bool>();
+        x.failure = e.at("failure").get<std::string>();
+      }
+    }
+    return out;
+  }
+  /// Rank 0: releases the other ranks.
+  void stop() {
+    if (stopped_) return;
+    stopped_ = true;
+    std::string message = nlohmann::json{{"stop", true}}.dump();
+    group_.broadcast(message);
+  }
+  /// The other ranks: evaluate their share of every batch until rank 0 stops.
+  void serve() {
+    for (;;) {
+      std::string message;
+      group_.broadcast(message);
+      const nlohmann::json m = nlohmann::json::parse(message);
+      if (m.at("stop").get<bool>()) return;
+      const auto positions = m.at("positions").get<std::vector<std::vector<double>>>();
+      (void)group_.gather(evaluateShare(positions));
+    }
+  }
+
+ private:
+  std::string evaluateShare(const std::vector<std::vector<double>>& positions) {
+    std::vector<std::size_t> mine;
+    for (std::size_t i = static_cast<std::size_t>(group_.rank()); i < positions.size(); i += group_.size()) mine.push_back(i);
+    std::vector<PsoEvaluation> out(positions.size());
+    evaluatePsoPositions(pool_, objective_, positions, mine, out);
+    nlohmann::json j = nlohmann::json::array();
+    for (std::size_t i : mine) j.push_back({{"i", i}, {"fitness", out[i].fitness}, {"failed", out[i].failed}, {"failure", out[i].failure}});
+    return j.dump();
+  }
+
+  const ProcessGroup& group_;
+  const PsoObjective& objective_;
+  ThreadPool pool_;
+  bool stopped_ = false;
+};
+
 }  // namespace
 
 int runTuneCommand(const TuneOptions& o) {
@@ -169,6 +233,24 @@ int runTuneCommand(const TuneOptions& o) {
   ps.threads = o.threads;
   const PsoObjective fn = [&objective](const std::vector<double>& g) { return objective(g); };
 
+  // Under mpirun: every rank has loaded the same scenarios; rank 0 runs the swarm, the others evaluate.
+  const ProcessGroup& group = ProcessGroup::get();
+  std::optional<DistributedEvaluator> distributed;
+  PsoHooks batch_hooks;
+  if (group.size() > 1) {
+    distributed.emplace(group, fn, group.threadsPerProcess(o.threads));
+    if (!group.isRoot()) {
+      distributed->serve();
+      return 0;
+    }
+    batch_hooks.evaluate_batch = [&](const std::vector<std::vector<double>>& positions) {
+      return distributed->evaluate(positions);
+    };
+  }
+  const auto stopOtherRanks = [&] {
+    if (distributed) distributed->stop();
+  };
+
   OutputFolder folder(o.out_dir);  // checked now; replaced whole when the tuning has finished
   const std::filesystem::path& staging = folder.staging();
   const std::filesystem::path& out = folder.target();
@@ -178,7 +260,8 @@ int runTuneCommand(const TuneOptions& o) {
     for (int k = 1; k <= o.seeds; ++k) seeds.push_back(static_cast<std::uint64_t>(k));
     std::cerr << "comparing standard and improved PSO over " << o.seeds << " seeds (" << o.particles << " particles, "
               << o.iterations << " iterations each)\n";
-    const PsoAlgorithmComparison cmp = comparePsoAlgorithms(fn, bounds, ps, seeds);
+    const PsoAlgorithmComparison cmp = comparePsoAlgorithms(fn, bounds, ps, seeds, batch_hooks);
+    stopOtherRanks();
     std::ostringstream csv;
     csv << std::setprecision(10)
         << "iteration,standard_mean,standard_std,standard_min,standard_max,improved_mean,improved_std,improved_min,"
@@ -208,9 +291,10 @@ int runTuneCommand(const TuneOptions& o) {
     return 0;
   }
 
-  PsoHooks hooks;
+  PsoHooks hooks = batch_hooks;
   hooks.progress = [&](const PsoIterationRecord& h) { progressLine(h, o.iterations); };
   const PsoResult r = runPso(fn, bounds, ps, hooks);
+  stopOtherRanks();
 
   const AdrcParams best = objective.paramsFor(r.best_position);
   std::ostringstream how;
@@ -244,7 +328,8 @@ int runTuneCommand(const TuneOptions& o) {
   j["failed_evaluations"] = r.failed_evaluations;
   j["first_failure"] = r.first_failure;
   j["wall_time_s"] = r.wall_time_s;
-  j["threads"] = r.threads_used;
+  j["threads"] = group.size() > 1 ? static_cast<std::size_t>(group.threadsPerProcess(o.threads)) : r.threads_used;
+  j["processes"] = group.size();
   j["seed"] = o.seed;
   j["algorithm"] = o.algorithm;
   j["fitness"] = o.fitness;

@@ -35,6 +35,7 @@ ControllerInput AntiSkidBrakeSystem::makeInput(const PlantTruth& truth, double p
 void AntiSkidBrakeSystem::reset(const PlantTruth& truth, double pilot_pressure_Pa, bool wheels_rolling) {
   armed_ = wheels_rolling;
   locked_release_ = false;
+  protection_activations_ = 0;
   sensors_.reset();
   controller_->reset(makeInput(truth, pilot_pressure_Pa));
 }
@@ -55,7 +56,10 @@ double AntiSkidBrakeSystem::sample(const PlantTruth& truth, double pilot_pressur
   // Locked-wheel protection: a full release while the wheel is far slower than the reference, latched
   // until it has spun back up (hysteresis), whatever the controller asks.
   if (settings_.locked_wheel_protection && controller_->isAntiSkid() && v > settings_.off_speed_mps) {
-    if (in.sensors.slip >= settings_.locked_wheel_slip) locked_release_ = true;
+    if (in.sensors.slip >= settings_.locked_wheel_slip) {
+      if (!locked_release_) ++protection_activations_;
+      locked_release_ = true;
+    }
     if (in.sensors.slip < settings_.locked_wheel_reapply_slip) locked_release_ = false;
   } else {
     locked_release_ = false;

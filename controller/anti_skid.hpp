@@ -39,6 +39,10 @@ class AntiSkidBrakeSystem final : public BrakePort {
     return armed_ && ground_speed_mps > settings_.off_speed_mps;
   }
   [[nodiscard]] bool isArmed() const override { return armed_; }
+  /// `protection_activations`: how many times the locked-wheel protection latched a release since reset().
+  [[nodiscard]] std::vector<BrakePortCounter> counters() const override {
+    return {{"protection_activations", protection_activations_}};
+  }
 
   [[nodiscard]] const ControllerContext& context() const { return context_; }
   [[nodiscard]] const Controller& controller() const { return *controller_; }
@@ -56,6 +60,7 @@ class AntiSkidBrakeSystem final : public BrakePort {
   SensorModel sensors_;
   bool armed_ = true;
   bool locked_release_ = false;
+  long protection_activations_ = 0;  // releases latched (rising edges of locked_release_)
 };
 
 }  // namespace lgsim

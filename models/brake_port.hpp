@@ -3,6 +3,9 @@
 // The anti-skid brake system (controller/anti_skid.hpp) implements it; the models know only this interface.
 #pragma once
 
+#include <string>
+#include <vector>
+
 namespace lgsim {
 
 class Runway;
@@ -23,6 +26,13 @@ struct PlantTruth {
   const Runway* runway = nullptr;      ///< the runway (for a controller that knows it)
 };
 
+/// A named count of events of the port's own logic (the anti-skid's locked-wheel releases, say). The models
+/// never read it; whoever ran the model reads it after the run (scenarios/run/runner.cpp puts it in the summary).
+struct BrakePortCounter {
+  std::string name;  ///< a summary key: stem, no unit (a count)
+  long count = 0;
+};
+
 class BrakePort {
  public:
   virtual ~BrakePort() = default;
@@ -37,6 +47,8 @@ class BrakePort {
   [[nodiscard]] virtual bool isBraking(double ground_speed_mps) const = 0;
   /// True once the brakes are armed (brake application).
   [[nodiscard]] virtual bool isArmed() const = 0;
+  /// The port's event counts since reset(), for the run's summary; none by default.
+  [[nodiscard]] virtual std::vector<BrakePortCounter> counters() const { return {}; }
 };
 
 }  // namespace lgsim

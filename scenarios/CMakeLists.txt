@@ -7,10 +7,12 @@ add_library(lgsim_scenarios STATIC
   io/adrc_gains_file.cpp
   io/controller_section.cpp
   io/scenario_file.cpp
+  io/sweep_vary.cpp
   run/metrics.cpp
   run/output_folder.cpp
   run/run_output.cpp
   run/runner.cpp
+  run/sweep.cpp
   run/tuning_objective.cpp
 )
 lgsim_layer(lgsim_scenarios)

@@ -14,6 +14,7 @@ packages=(
   libgtest-dev libgmock-dev
   libbenchmark-dev
   gnuplot-nox           # plots (PNG)
+  openmpi-bin libopenmpi-dev  # optional MPI runs (mpirun -np K build/lgsim sweep|tune); the build works without
 )
 
 missing=()

@@ -93,20 +93,18 @@ class UniformStream {
   std::mt19937_64 engine_;
 };
 
-struct Evaluation {
-  double fitness = 0.0;
-  bool failed = false;
-  std::string failure;
-};
+}  // namespace
 
-/// Evaluates every particle's position on the pool; a failure becomes the penalty (spec 7, 10).
-void evaluateSwarm(ThreadPool& pool, const PsoObjective& objective, const std::vector<PsoParticle>& particles,
-                   double penalty, std::vector<Evaluation>& out) {
-  pool.parallelFor(particles.size(), [&](std::size_t i) {
-    Evaluation& e = out[i];
-    e = Evaluation{};
+void evaluatePsoPositions(ThreadPool& pool, const PsoObjective& objective,
+                          const std::vector<std::vector<double>>& positions, const std::vector<std::size_t>& indices,
+                          std::vector<PsoEvaluation>& out) {
+  if (out.size() != positions.size()) throw std::invalid_argument("evaluatePsoPositions: out and positions differ in size");
+  pool.parallelFor(indices.size(), [&](std::size_t k) {
+    const std::size_t i = indices[k];
+    PsoEvaluation& e = out[i];
+    e = PsoEvaluation{};
     try {
-      const double f = objective(particles[i].position);
+      const double f = objective(positions[i]);
       if (std::isfinite(f)) {
         e.fitness = f;
         return;
@@ -118,17 +116,14 @@ void evaluateSwarm(ThreadPool& pool, const PsoObjective& objective, const std::v
       e.failure = "exception of unknown type";
     }
     e.failed = true;
-    e.fitness = penalty;
   });
 }
-
-}  // namespace
 
 PsoResult runPso(const PsoObjective& objective, const PsoBounds& bounds, const PsoSettings& settings,
                  const PsoHooks& hooks) {
   settings.validate();
   bounds.validate();
-  if (!objective) throw std::invalid_argument("runPso: objective is empty");
+  if (!objective && !hooks.evaluate_batch) throw std::invalid_argument("runPso: objective is empty");
 
   using Clock = std::chrono::steady_clock;
   const Clock::time_point start = Clock::now();
@@ -142,6 +137,7 @@ PsoResult runPso(const PsoObjective& objective, const PsoBounds& bounds, const P
 
   std::size_t threads = settings.threads == 0 ? std::max(1u, std::thread::hardware_concurrency())
                                               : static_cast<std::size_t>(settings.threads);
+  if (hooks.evaluate_batch) threads = 1;  // the batch evaluator does the work
   ThreadPool pool(std::min(threads, n_particles));
 
   UniformStream random(settings.seed);
@@ -164,13 +160,36 @@ PsoResult runPso(const PsoObjective& objective, const PsoBounds& bounds, const P
   result.best_fitness = std::numeric_limits<double>::infinity();
   result.history.reserve(static_cast<std::size_t>(n_iterations));
 
-  std::vector<Evaluation> evaluations(n_particles);
+  std::vector<PsoEvaluation> evaluations(n_particles);
+  std::vector<std::vector<double>> positions(n_particles);
+  std::vector<std::size_t> all_particles(n_particles);
+  for (std::size_t i = 0; i < n_particles; ++i) all_particles[i] = i;
+  // Evaluates the swarm into `evaluations`; a failure gets the penalty (spec 7, 10).
+  const auto evaluateSwarm = [&] {
+    for (std::size_t i = 0; i < n_particles; ++i) positions[i] = swarm[i].position;
+    if (hooks.evaluate_batch) {
+      evaluations = hooks.evaluate_batch(positions);
+      if (evaluations.size() != n_particles)
+        throw std::runtime_error("runPso: the batch evaluator returned " + std::to_string(evaluations.size()) +
+                                 " evaluations for " + std::to_string(n_particles) + " particles");
+      for (PsoEvaluation& e : evaluations) {
+        if (!e.failed && !std::isfinite(e.fitness)) {
+          e.failed = true;
+          e.failure = "non-finite fitness " + std::to_string(e.fitness);
+        }
+      }
+    } else {
+      evaluatePsoPositions(pool, objective, positions, all_particles, evaluations);
+    }
+    for (PsoEvaluation& e : evaluations)
+      if (e.failed) e.fitness = settings.failure_penalty;
+  };
   std::vector<double> inertia(n_particles);
   std::vector<double> r1(n_dims);
   std::vector<double> r2(n_dims);
 
   for (int t = 0; t < n_iterations; ++t) {
-    evaluateSwarm(pool, objective, swarm, settings.failure_penalty, evaluations);
+    evaluateSwarm();
 
     // Serial reduction in particle order.
     PsoIterationRecord record;
@@ -179,7 +198,7 @@ PsoResult runPso(const PsoObjective& objective, const PsoBounds& bounds, const P
     record.swarm_worst = -std::numeric_limits<double>::infinity();
     double sum = 0.0;
     for (std::size_t i = 0; i < n_particles; ++i) {
-      const Evaluation& e = evaluations[i];
+      const PsoEvaluation& e = evaluations[i];
       PsoParticle& p = swarm[i];
       p.fitness = e.fitness;
       if (e.failed) {

@@ -76,6 +76,29 @@ struct PsoSettings {
 /// (no shared mutable state without a lock). It may throw: see PsoSettings::failure_penalty.
 using PsoObjective = std::function<double(const std::vector<double>&)>;
 
+/// What one evaluation of the objective gave. A failure (an exception, NaN or an infinity) carries its message;
+/// the swarm gives it PsoSettings::failure_penalty as its fitness.
+struct PsoEvaluation {
+  double fitness = 0.0;
+  bool failed = false;
+  std::string failure;  ///< "" unless failed
+};
+
+class ThreadPool;
+
+/// Evaluates the objective at positions[indices[k]] into out[indices[k]] for each k, on the pool's threads
+/// (out must be as long as positions). What runPso does with its own pool; a PsoBatchEvaluator spreading a
+/// batch over processes can call it for its share.
+void evaluatePsoPositions(ThreadPool& pool, const PsoObjective& objective,
+                          const std::vector<std::vector<double>>& positions, const std::vector<std::size_t>& indices,
+                          std::vector<PsoEvaluation>& out);
+
+/// Evaluates a whole batch of positions (one per particle, in particle order) and returns one PsoEvaluation per
+/// position in the same order. runPso calls it, on the calling thread, instead of evaluating the swarm on its own
+/// pool: a way to spread the evaluations over several processes (cli/ does it with MPI). The swarm stays
+/// reproducible as long as out[i] depends on positions[i] only.
+using PsoBatchEvaluator = std::function<std::vector<PsoEvaluation>(const std::vector<std::vector<double>>& positions)>;
+
 /// One row of the convergence history (convergence.csv).
 struct PsoIterationRecord {
   int iteration = 0;          ///< t, from 0
@@ -124,6 +147,9 @@ struct PsoHooks {
   std::function<void(const PsoIterationRecord&)> progress;
   /// After each move.
   std::function<void(const PsoSwarmView&)> inspect;
+  /// When set, evaluates each iteration's swarm instead of runPso's own thread pool (PsoSettings::threads is
+  /// then not used; PsoResult::threads_used is 1). The objective passed to runPso is then not called by it.
+  PsoBatchEvaluator evaluate_batch;
 };
 
 /// Runs one optimisation. Validates the settings and the bounds first (std::invalid_argument).

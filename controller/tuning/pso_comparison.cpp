@@ -45,7 +45,7 @@ PsoConvergenceBand summariseGlobalBest(std::span<const PsoResult> runs) {
 }
 
 PsoSeedStudy runPsoOverSeeds(const PsoObjective& objective, const PsoBounds& bounds, const PsoSettings& settings,
-                             std::span<const std::uint64_t> seeds) {
+                             std::span<const std::uint64_t> seeds, const PsoHooks& hooks) {
   if (seeds.empty()) throw std::invalid_argument("runPsoOverSeeds: seeds must not be empty");
   PsoSeedStudy study;
   study.algorithm = settings.algorithm;
@@ -54,20 +54,21 @@ PsoSeedStudy runPsoOverSeeds(const PsoObjective& objective, const PsoBounds& bou
   PsoSettings s = settings;
   for (std::uint64_t seed : seeds) {
     s.seed = seed;
-    study.runs.push_back(runPso(objective, bounds, s));
+    study.runs.push_back(runPso(objective, bounds, s, hooks));
   }
   study.global_best = summariseGlobalBest(study.runs);
   return study;
 }
 
 PsoAlgorithmComparison comparePsoAlgorithms(const PsoObjective& objective, const PsoBounds& bounds,
-                                            const PsoSettings& settings, std::span<const std::uint64_t> seeds) {
+                                            const PsoSettings& settings, std::span<const std::uint64_t> seeds,
+                             const PsoHooks& hooks) {
   PsoSettings s = settings;
   PsoAlgorithmComparison comparison;
   s.algorithm = PsoAlgorithm::Standard;
-  comparison.standard = runPsoOverSeeds(objective, bounds, s, seeds);
+  comparison.standard = runPsoOverSeeds(objective, bounds, s, seeds, hooks);
   s.algorithm = PsoAlgorithm::Improved;
-  comparison.improved = runPsoOverSeeds(objective, bounds, s, seeds);
+  comparison.improved = runPsoOverSeeds(objective, bounds, s, seeds, hooks);
   return comparison;
 }
 

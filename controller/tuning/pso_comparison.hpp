@@ -35,7 +35,8 @@ struct PsoSeedStudy {
 /// One run per seed with `settings` (its seed replaced by each of `seeds`, which must not be empty).
 /// Runs one after the other; each evaluates its swarm on settings.threads threads.
 [[nodiscard]] PsoSeedStudy runPsoOverSeeds(const PsoObjective& objective, const PsoBounds& bounds,
-                                           const PsoSettings& settings, std::span<const std::uint64_t> seeds);
+                                           const PsoSettings& settings, std::span<const std::uint64_t> seeds,
+                                           const PsoHooks& hooks = {});
 
 struct PsoAlgorithmComparison {
   PsoSeedStudy standard;
@@ -46,6 +47,7 @@ struct PsoAlgorithmComparison {
 /// (settings.algorithm is ignored).
 [[nodiscard]] PsoAlgorithmComparison comparePsoAlgorithms(const PsoObjective& objective, const PsoBounds& bounds,
                                                           const PsoSettings& settings,
-                                                          std::span<const std::uint64_t> seeds);
+                                                          std::span<const std::uint64_t> seeds,
+                                                          const PsoHooks& hooks = {});
 
 }  // namespace lgsim

@@ -109,6 +109,24 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   setup.aircraft = loadAircraftFile(sc.aircraft_file);
   AircraftParams& aircraft = setup.aircraft;
 
+  // The plant's aircraft where it differs from the file's (a robustness sample: fuel load, CG height). The
+  // controllers hold no model of either (their design model is the nominal wheel and valve), so only the
+  // plant and its physical limit S_ideal change.
+  YamlMap ao = top.map("aircraft_overrides", true);
+  aircraft.mass_kg = ao.number("mass_kg", aircraft.mass_kg, 1.0, 1e7);
+  const double cg_offset_m = ao.number("cg_height_offset_m", 0.0, -1.0, 1.0);
+  aircraft.geometry.cg_height_m += cg_offset_m;
+  if (!(aircraft.geometry.cg_height_m > 0.0))
+    throw ao.error("cg_height_offset_m", "moves the CG to or below the runway (the file's cg_height_m is " +
+                                             std::to_string(aircraft.geometry.cg_height_m - cg_offset_m) + " m)");
+  try {
+    aircraft.validate();
+  } catch (const FieldRangeError& e) {
+    if (e.stem() == "mass") throw ao.errorFromField(e);
+    throw ao.error("cg_height_offset_m", e.what());
+  }
+  ao.finish();
+
   sc.model = top.choice("model", "reduced", modelNames());
 
   YamlMap init = top.map("initial");
@@ -145,6 +163,8 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   aircraft.brake.lag_s = brakes.number("valve_lag_s", aircraft.brake.lag_s, 1e-4, 0.5);
   aircraft.brake.rate_limit_Pa_per_s =
       brakes.number("valve_rate_limit_MPa_per_s", aircraft.brake.rate_limit_Pa_per_s * 1e-6, 1.0, 1e5) * 1e6;
+  // The lining's friction (heat, wear): the plant's Kb only; the controllers keep the file's as their model.
+  aircraft.brake.torque_gain_Nm_per_Pa *= brakes.number("torque_gain_scale", 1.0, 0.5, 2.0);
   brakes.finish();
 
   YamlMap as = top.map("anti_skid", true);

@@ -18,7 +18,7 @@ namespace {
 bool isOwnOutput(const fs::path& p) {
   static const std::set<std::string> names = {"timeseries.csv", "summary.json", "plots.png",       "compare.csv",
                                               "compare.md",     "best_gains.yaml", "convergence.csv",
-                                              "algorithm_comparison.csv"};
+                                              "algorithm_comparison.csv", "samples.csv",     "statistics.json"};
   const std::string name = p.filename().string();
   return names.count(name) > 0 || (name.size() > 4 && name.compare(name.size() - 4, 4, ".tmp") == 0);
 }

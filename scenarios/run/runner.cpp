@@ -14,6 +14,8 @@ RunResult runScenario(const Scenario& sc) {
   const auto start = std::chrono::steady_clock::now();
   RunResult r;
   r.record = model->run(sc.setup, brakes);
+  // The brake system's own event counts (protection_activations), read through the port after the run.
+  for (const BrakePortCounter& c : static_cast<const BrakePort&>(brakes).counters()) r.record.extra_summary[c.name] = c.count;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.metrics = computeMetrics(sc, r.record);
   r.summary = makeSummary(sc, r.record, r.metrics, wall);
