@@ -89,7 +89,15 @@ int runSweepCommand(const SweepOptions& o) {
       throw InputError(what + ": " + e.what());
     }
   };
-  check(plan.samples.front().overrides, "lgsim sweep: sample 0's draws");
+  {
+    // Sample 0's draws, a normal's at its mean (a single draw in its tail is that sample's error, not bad input).
+    std::vector<std::string> first = plan.samples.front().overrides;
+    const std::size_t offset = first.size() - settings.vary.size();
+    for (std::size_t k = 0; k < settings.vary.size(); ++k)
+      if (settings.vary[k].distribution.kind == SweepDistributionKind::Normal)
+        first[offset + k] = settings.vary[k].key + "=" + sweepNumberText(settings.vary[k].distribution.a);
+    check(first, "lgsim sweep: sample 0's draws");
+  }
   for (const auto& v : settings.vary) {
     const SweepDistribution& d = v.distribution;
     std::vector<std::string> ends;

@@ -30,3 +30,12 @@ lgsim_test(test_multibody_force_elements)
 lgsim_test(test_gear_drop)
 lgsim_test(test_touchdown)
 lgsim_test(test_metrics)
+lgsim_test(test_sweep)
+
+# With MPI: mpirun -np 2 gives the single-process outputs of a small sweep and a small tuning run.
+if(LGSIM_WITH_MPI)
+  add_test(NAME mpi_equivalence
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_equivalence.sh $<TARGET_FILE:lgsim> ${MPIEXEC_EXECUTABLE}
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(mpi_equivalence PROPERTIES TIMEOUT 300)
+endif()
