@@ -96,6 +96,8 @@ void ProcessGroup::broadcast(std::string& text) const {
   MPI_Bcast(&length, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD);
   text.resize(length);
   MPI_Bcast(text.data(), static_cast<int>(length), MPI_CHAR, 0, MPI_COMM_WORLD);
+#else
+  (void)text;
 #endif
 }
 

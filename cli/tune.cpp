@@ -150,8 +150,8 @@ void progressLine(const PsoIterationRecord& h, int iterations) {
 /// serve() until rank 0 calls stop().
 class DistributedEvaluator {
  public:
-  DistributedEvaluator(const ProcessGroup& group, const PsoObjective& objective, int threads)
-      : group_(group), objective_(objective), pool_(static_cast<std::size_t>(threads)) {}
+  DistributedEvaluator(const ProcessGroup& group, const TuningObjective& objective, int threads)
+      : group_(group), local_(objective, static_cast<std::size_t>(threads)) {}
 
   /// Rank 0: the swarm's evaluation hook.
   std::vector<PsoEvaluation> evaluate(const std::vector<std::vector<double>>& positions) {
@@ -193,15 +193,14 @@ class DistributedEvaluator {
     std::vector<std::size_t> mine;
     for (std::size_t i = static_cast<std::size_t>(group_.rank()); i < positions.size(); i += group_.size()) mine.push_back(i);
     std::vector<PsoEvaluation> out(positions.size());
-    evaluatePsoPositions(pool_, objective_, positions, mine, out);
+    local_.evaluate(positions, mine, out);
     nlohmann::json j = nlohmann::json::array();
     for (std::size_t i : mine) j.push_back({{"i", i}, {"fitness", out[i].fitness}, {"failed", out[i].failed}, {"failure", out[i].failure}});
     return j.dump();
   }
 
   const ProcessGroup& group_;
-  const PsoObjective& objective_;
-  ThreadPool pool_;
+  TuningBatchEvaluator local_;  // this rank's share, case by case on its threads
   bool stopped_ = false;
 };
 
@@ -236,9 +235,17 @@ int runTuneCommand(const TuneOptions& o) {
   // Under mpirun: every rank has loaded the same scenarios; rank 0 runs the swarm, the others evaluate.
   const ProcessGroup& group = ProcessGroup::get();
   std::optional<DistributedEvaluator> distributed;
+  std::optional<TuningBatchEvaluator> local;
   PsoHooks batch_hooks;
+  const int threads = group.threadsPerProcess(o.threads);
+  if (group.size() == 1 && threads > 1) {
+    // Case by case on the threads (each candidate's landings spread over them); the same result as particle by
+    // particle, with less waiting at the end of each iteration.
+    local.emplace(objective, static_cast<std::size_t>(threads));
+    batch_hooks.evaluate_batch = [&](const std::vector<std::vector<double>>& positions) { return (*local)(positions); };
+  }
   if (group.size() > 1) {
-    distributed.emplace(group, fn, group.threadsPerProcess(o.threads));
+    distributed.emplace(group, objective, threads);
     if (!group.isRoot()) {
       distributed->serve();
       return 0;
@@ -328,7 +335,7 @@ int runTuneCommand(const TuneOptions& o) {
   j["failed_evaluations"] = r.failed_evaluations;
   j["first_failure"] = r.first_failure;
   j["wall_time_s"] = r.wall_time_s;
-  j["threads"] = group.size() > 1 ? static_cast<std::size_t>(group.threadsPerProcess(o.threads)) : r.threads_used;
+  j["threads"] = batch_hooks.evaluate_batch ? static_cast<std::size_t>(threads) : r.threads_used;
   j["processes"] = group.size();
   j["seed"] = o.seed;
   j["algorithm"] = o.algorithm;

@@ -31,6 +31,7 @@ lgsim_test(test_gear_drop)
 lgsim_test(test_touchdown)
 lgsim_test(test_metrics)
 lgsim_test(test_sweep)
+lgsim_test(test_tuning_batch)
 
 # With MPI: mpirun -np 2 gives the single-process outputs of a small sweep and a small tuning run.
 if(LGSIM_WITH_MPI)

@@ -1,6 +1,7 @@
 #include "scenarios/run/tuning_objective.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -50,35 +51,113 @@ AdrcParams TuningObjective::paramsFor(const std::vector<double>& position) const
   return base().withGains({g[0], g[1], g[2], g[3], g[4]});
 }
 
-std::vector<TuningCaseResult> TuningObjective::evaluate(const std::vector<double>& gains) const {
+TuningCaseResult TuningObjective::evaluateCase(const std::vector<double>& gains, std::size_t scenario) const {
   const std::vector<double> g = gainsAt(gains);
+  const Scenario& sc = scenarios_.at(scenario);
+  // The scenario's own brake system, with the candidate's gains in its ADRC.
+  BrakeSystemSpec spec = sc.brakes;
+  spec.controller.params = std::get<AdrcParams>(sc.brakes.controller.params).withGains({g[0], g[1], g[2], g[3], g[4]});
+  AntiSkidBrakeSystem brakes = assembleBrakeSystem(spec);
+  const auto model = makeLandingModel(sc.model);
+  const RunRecord rec = model->run(sc.setup, brakes);
+  const RunMetrics m = computeMetrics(sc, rec);
+  TuningCaseResult r;
+  r.itae = m.itae;
+  r.stopped = m.stopped;
+  r.braking_efficiency = m.braking_efficiency.value_or(0.0);
+  r.deep_skids = m.deep_skid_count;
+  r.locked = m.wheel_locked;
+  r.fitness = tuningFitness(m, settings_);
+  return r;
+}
+
+std::vector<TuningCaseResult> TuningObjective::evaluate(const std::vector<double>& gains) const {
   std::vector<TuningCaseResult> out;
-  for (const Scenario& sc : scenarios_) {
-    // The scenario's own brake system, with the candidate's gains in its ADRC.
-    BrakeSystemSpec spec = sc.brakes;
-    spec.controller.params = std::get<AdrcParams>(sc.brakes.controller.params).withGains({g[0], g[1], g[2], g[3], g[4]});
-    AntiSkidBrakeSystem brakes = assembleBrakeSystem(spec);
-    const auto model = makeLandingModel(sc.model);
-    const RunRecord rec = model->run(sc.setup, brakes);
-    const RunMetrics m = computeMetrics(sc, rec);
-    TuningCaseResult r;
-    r.itae = m.itae;
-    r.stopped = m.stopped;
-    r.braking_efficiency = m.braking_efficiency.value_or(0.0);
-    r.deep_skids = m.deep_skid_count;
-    r.locked = m.wheel_locked;
-    r.fitness = tuningFitness(m, settings_);
-    out.push_back(r);
-  }
+  for (std::size_t k = 0; k < scenarios_.size(); ++k) out.push_back(evaluateCase(gains, k));
   return out;
 }
 
-double TuningObjective::operator()(const std::vector<double>& gains) const {
-  const auto cases = evaluate(gains);
+double TuningObjective::combine(const std::vector<TuningCaseResult>& cases) const {
   double total = 0.0;
   for (const auto& c : cases)
     total = settings_.combine == TuningCombine::Sum ? total + c.fitness : std::max(total, c.fitness);
   return total;
+}
+
+double TuningObjective::operator()(const std::vector<double>& gains) const { return combine(evaluate(gains)); }
+
+TuningBatchEvaluator::TuningBatchEvaluator(const TuningObjective& objective, std::size_t threads)
+    : objective_(objective), pool_(threads) {}
+
+std::vector<PsoEvaluation> TuningBatchEvaluator::operator()(const std::vector<std::vector<double>>& positions) {
+  std::vector<std::size_t> all(positions.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  std::vector<PsoEvaluation> out(positions.size());
+  evaluate(positions, all, out);
+  return out;
+}
+
+void TuningBatchEvaluator::evaluate(const std::vector<std::vector<double>>& positions,
+                                    const std::vector<std::size_t>& candidates, std::vector<PsoEvaluation>& out) {
+  const std::size_t n_cases = objective_.scenarios().size();
+  if (out.size() != positions.size()) throw std::invalid_argument("TuningBatchEvaluator: out and positions differ in size");
+  if (last_cost_s_.size() != positions.size() * n_cases) last_cost_s_.assign(positions.size() * n_cases, 0.0);
+
+  struct Task {
+    std::size_t candidate, scenario;
+  };
+  std::vector<Task> tasks;
+  for (std::size_t i : candidates)
+    for (std::size_t k = 0; k < n_cases; ++k) tasks.push_back({i, k});
+  // Longest first (a stable sort: ties, and the first batch, keep candidate order).
+  std::stable_sort(tasks.begin(), tasks.end(), [&](const Task& a, const Task& b) {
+    return last_cost_s_[a.candidate * n_cases + a.scenario] > last_cost_s_[b.candidate * n_cases + b.scenario];
+  });
+
+  struct CaseOutcome {
+    TuningCaseResult result;
+    bool failed = false;
+    std::string failure;
+  };
+  std::vector<CaseOutcome> cases(positions.size() * n_cases);
+  pool_.parallelFor(tasks.size(), [&](std::size_t t) {
+    const Task& task = tasks[t];
+    const std::size_t slot = task.candidate * n_cases + task.scenario;
+    CaseOutcome& c = cases[slot];
+    const auto start = std::chrono::steady_clock::now();
+    try {
+      c.result = objective_.evaluateCase(positions[task.candidate], task.scenario);
+    } catch (const std::exception& ex) {
+      c.failed = true;
+      c.failure = std::string("exception: ") + ex.what();  // as evaluatePsoPositions words it
+    } catch (...) {
+      c.failed = true;
+      c.failure = "exception of unknown type";
+    }
+    last_cost_s_[slot] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  });
+
+  for (std::size_t i : candidates) {
+    PsoEvaluation& e = out[i];
+    e = PsoEvaluation{};
+    std::vector<TuningCaseResult> results;
+    for (std::size_t k = 0; k < n_cases && !e.failed; ++k) {
+      const CaseOutcome& c = cases[i * n_cases + k];
+      if (c.failed) {
+        e.failed = true;  // the sequential evaluation stops at its first failing case
+        e.failure = c.failure;
+      }
+      results.push_back(c.result);
+    }
+    if (e.failed) continue;
+    const double f = objective_.combine(results);
+    if (std::isfinite(f)) {
+      e.fitness = f;
+    } else {
+      e.failed = true;
+      e.failure = "non-finite fitness " + std::to_string(f);
+    }
+  }
 }
 
 PsoBounds adrcTuningBounds(const std::string& name) {

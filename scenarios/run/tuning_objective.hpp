@@ -7,7 +7,9 @@
 #include <vector>
 
 #include "controller/adrc.hpp"
+#include "controller/tuning/pso.hpp"
 #include "controller/tuning/pso_bounds.hpp"
+#include "controller/tuning/thread_pool.hpp"
 #include "scenarios/run/metrics.hpp"
 #include "scenarios/scenario.hpp"
 
@@ -53,6 +55,10 @@ class TuningObjective {
   [[nodiscard]] double operator()(const std::vector<double>& gains) const;
   /// Per-scenario details of one candidate.
   [[nodiscard]] std::vector<TuningCaseResult> evaluate(const std::vector<double>& gains) const;
+  /// What evaluate() gives for scenarios()[scenario] alone. Thread-safe; throws as operator() does.
+  [[nodiscard]] TuningCaseResult evaluateCase(const std::vector<double>& gains, std::size_t scenario) const;
+  /// The fitness of a candidate's cases, in scenario order: what operator() returns for them.
+  [[nodiscard]] double combine(const std::vector<TuningCaseResult>& cases) const;
 
   /// The first scenario's ADRC: what a gains file of the result carries besides the five gains.
   [[nodiscard]] const AdrcParams& base() const;
@@ -65,6 +71,28 @@ class TuningObjective {
  private:
   std::vector<Scenario> scenarios_;
   TuningObjectiveSettings settings_;
+};
+
+/// Evaluates a swarm's candidates case by case: every (candidate, scenario) pair is one task on the pool, those that
+/// took longest in the previous batch first, so that the threads finish an iteration together (a candidate's six
+/// landings no longer run on one thread while the other waits at the iteration's end). Gives exactly what
+/// PsoSettings::threads-parallel evaluation of TuningObjective::operator() gives: each fitness combines the cases
+/// in scenario order, and a candidate with a failing case fails with the message of its first failing case.
+class TuningBatchEvaluator {
+ public:
+  /// threads: 0 = all cores.
+  TuningBatchEvaluator(const TuningObjective& objective, std::size_t threads);
+  /// out[i] for each i in `candidates` (out has positions.size() entries); the other entries are left alone.
+  void evaluate(const std::vector<std::vector<double>>& positions, const std::vector<std::size_t>& candidates,
+                std::vector<PsoEvaluation>& out);
+  /// All candidates (a PsoBatchEvaluator).
+  [[nodiscard]] std::vector<PsoEvaluation> operator()(const std::vector<std::vector<double>>& positions);
+  [[nodiscard]] std::size_t threadCount() const { return pool_.threadCount(); }
+
+ private:
+  const TuningObjective& objective_;
+  ThreadPool pool_;
+  std::vector<double> last_cost_s_;  ///< by candidate * scenarios + scenario: seconds in the previous batch
 };
 
 /// Bounds for the five gains: "table3" (the paper's Table 3, meant for its printed compensation
