@@ -7,3 +7,7 @@ endfunction()
 
 lgsim_bench(bench_reduced_model)
 lgsim_bench(bench_multibody)
+
+# Not a Google Benchmark: replays the thread pool's schedule over measured task costs (bench/SCALING.md).
+add_executable(scaling_model scaling_model.cpp)
+target_link_libraries(scaling_model PRIVATE lgsim_scenarios)
