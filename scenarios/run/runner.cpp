@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "models/landing_model.hpp"
+#include "scenarios/run/invariants.hpp"
 #include "scenarios/run/run_output.hpp"
 
 namespace lgsim {
@@ -18,6 +19,7 @@ RunResult runScenario(const Scenario& sc) {
   for (const BrakePortCounter& c : static_cast<const BrakePort&>(brakes).counters()) r.record.extra_summary[c.name] = c.count;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.metrics = computeMetrics(sc, r.record);
+  checkRunInvariants(sc, r.record, r.metrics);
   r.summary = makeSummary(sc, r.record, r.metrics, wall);
   for (const auto& [k, v] : r.summary.items()) {
     if (v.is_number_float() && !std::isfinite(v.get<double>()))
