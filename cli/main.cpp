@@ -1,6 +1,7 @@
 // lgsim: the command line. Subcommands:
 //   lgsim run SCENARIO [--out DIR] [--set key.path=value ...]
 //   lgsim tune SCENARIO --out DIR [...]   (PSO tuning of the ADRC; lgsim tune --help)
+//   lgsim sweep SCENARIO --vary key=dist ... --samples N --out DIR   (Monte Carlo; lgsim sweep --help)
 //   lgsim plot DIR            (the figures, PNG and SVG, and DIR/report.html of any output folder)
 //   lgsim compare SCENARIO... [--controllers adrc,pbm,...] [--model reduced|multibody] [--out DIR] [--set ...]
 // Exit codes: 0 success, 2 bad input (one line naming file, line and key), 1 failure during a run.
@@ -14,6 +15,8 @@
 
 #include "cli/compare.hpp"
 #include "models/landing_model.hpp"
+#include "cli/process_group.hpp"
+#include "cli/sweep.hpp"
 #include "cli/tune.hpp"
 #include "render/figures.hpp"
 #include "scenarios/run/output_folder.hpp"
@@ -80,6 +83,15 @@ int commandRun(const RunOptions& o) {
   return 0;
 }
 
+/// Prints the message (once: on rank 0 under mpirun, where every rank meets the same bad input) and ends every
+/// process of an mpirun launch with the code.
+int failed(int code, const std::string& message) {
+  const lgsim::cli::ProcessGroup* group = lgsim::cli::ProcessGroup::ifStarted();
+  if (group == nullptr || group->isRoot()) std::cerr << message << "\n" << std::flush;
+  if (group != nullptr) group->abortAll(code);
+  return code;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -101,6 +113,9 @@ int main(int argc, char** argv) {
 
   lgsim::cli::TuneOptions tune;
   CLI::App* tune_cmd = lgsim::cli::addTuneCommand(app, tune);
+
+  lgsim::cli::SweepOptions sweep;
+  CLI::App* sweep_cmd = lgsim::cli::addSweepCommand(app, sweep);
 
   std::string plot_dir;
   CLI::App* plot_cmd =
@@ -134,6 +149,7 @@ int main(int argc, char** argv) {
   try {
     if (*run_cmd) return commandRun(run);
     if (*tune_cmd) return lgsim::cli::runTuneCommand(tune);
+    if (*sweep_cmd) return lgsim::cli::runSweepCommand(sweep);
     if (*plot_cmd) {
       lgsim::FigureOptions fo;
       fo.table_dir = plot_tables;
@@ -145,14 +161,11 @@ int main(int argc, char** argv) {
     }
     if (*compare_cmd) return lgsim::cli::commandCompare(compare);
   } catch (const lgsim::InputError& e) {
-    std::cerr << "lgsim: error: " << e.what() << "\n";
-    return kExitBadInput;
+    return failed(kExitBadInput, std::string("lgsim: error: ") + e.what());
   } catch (const lgsim::SimulationError& e) {
-    std::cerr << "lgsim: run failed: " << e.what() << "\n";
-    return kExitRunFailure;
+    return failed(kExitRunFailure, std::string("lgsim: run failed: ") + e.what());
   } catch (const std::exception& e) {
-    std::cerr << "lgsim: run failed: " << e.what() << "\n";
-    return kExitRunFailure;
+    return failed(kExitRunFailure, std::string("lgsim: run failed: ") + e.what());
   }
   return 0;
 }

@@ -16,6 +16,8 @@ packages=(
   gnuplot-nox           # figures (PNG, SVG)
   chromium              # the report test loads report.html in headless Chromium
   libsimbody3.7         # ships simbody-visualizer, the live 3D view of lgsim run --visualize
+  clang libclang-rt-14-dev  # libFuzzer and its sanitizers (scripts/fuzz.sh)
+  openmpi-bin libopenmpi-dev  # optional MPI runs (mpirun -np K build/lgsim sweep|tune); the build works without
 )
 # Node.js and npm: npm installs the report's chart library (uPlot) and the browser test's driver into the
 # build tree at configure time; node runs the render tests. A machine that already has node and npm (for

@@ -44,3 +44,13 @@ add_test(NAME layering COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_layers.s
 
 # Replays of the fuzz targets' regression corpus (tests/fuzz/).
 add_subdirectory(fuzz)
+lgsim_test(test_sweep)
+lgsim_test(test_tuning_batch)
+
+# With MPI: mpirun -np 2 gives the single-process outputs of a small sweep and a small tuning run.
+if(LGSIM_WITH_MPI)
+  add_test(NAME mpi_equivalence
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_equivalence.sh $<TARGET_FILE:lgsim> ${MPIEXEC_EXECUTABLE}
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(mpi_equivalence PROPERTIES TIMEOUT 300)
+endif()
