@@ -38,6 +38,8 @@ lgsim_test(test_shipped_scenarios)
 lgsim_test(test_input_reliability)
 lgsim_test(test_documentation)
 lgsim_test(test_run_invariants)
+lgsim_test(test_random_scenarios)
+lgsim_test(test_determinism)
 
 # The layering rule of docs/architecture.md: no file includes a header of a higher layer.
 add_test(NAME layering COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh)
