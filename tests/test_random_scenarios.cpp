@@ -36,7 +36,7 @@ namespace {
 using test::TempDir;
 
 constexpr int kReducedScenarios = 450;
-constexpr int kMultibodyScenarios = 80;
+constexpr int kMultibodyScenarios = 150;
 constexpr double kRunWallLimit_s = 20.0;     // a single run slower than this fails the test
 constexpr double kWatchdogLimit_s = 120.0;   // a run this slow counts as a hang: print it and abort the program
 
@@ -148,6 +148,7 @@ Drawn drawScenario(Draw& d, const std::string& model, int index) {
     s << "reduced_model: {tire_relaxation: " << (d.chance(0.5) ? "true" : "false") << "}\n";
   } else {
     s << "end: {time_max_s: " << num(d.uniform(0.5, 2.0)) << "}\n";
+    if (d.chance(0.15)) s << "multibody: {coupling: monolithic, tire_relaxation: " << (d.chance(0.5) ? "true" : "false") << "}\n";
   }
   s << "output: {sample_time_s: 0.01}\n";
   out.scenario = s.str();
