@@ -148,7 +148,8 @@ Drawn drawScenario(Draw& d, const std::string& model, int index) {
     s << "reduced_model: {tire_relaxation: " << (d.chance(0.5) ? "true" : "false") << "}\n";
   } else {
     s << "end: {time_max_s: " << num(d.uniform(0.5, 2.0)) << "}\n";
-    if (d.chance(0.15)) s << "multibody: {coupling: monolithic, tire_relaxation: " << (d.chance(0.5) ? "true" : "false") << "}\n";
+    if (d.chance(0.15))
+      s << "multibody: {coupling: monolithic, tire_relaxation: " << (d.chance(0.5) ? "true" : "false") << "}\n";
   }
   s << "output: {sample_time_s: 0.01}\n";
   out.scenario = s.str();
