@@ -22,6 +22,7 @@
 #include "scenarios/io/sweep_vary.hpp"
 #include "scenarios/run/runner.hpp"
 #include "scenarios/run/sweep.hpp"
+#include "tests/support/files.hpp"
 
 namespace lgsim {
 namespace {
@@ -30,21 +31,8 @@ namespace fs = std::filesystem;
 
 const std::string kScenarios = std::string(LGSIM_SOURCE_DIR) + "/scenarios/";
 
-struct Outcome {
-  int exit_code = -1;
-  std::string output;
-};
-
-Outcome runLgsim(const std::string& args) {
-  const std::string cmd = std::string(LGSIM_EXE) + " " + args + " 2>&1";
-  Outcome o;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), pipe) != nullptr) o.output += buf.data();
-  const int status = pclose(pipe);
-  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return o;
-}
+using Outcome = test::CliOutcome;
+using test::runLgsim;
 
 std::string readFile(const fs::path& p) {
   std::ifstream f(p, std::ios::binary);
