@@ -97,6 +97,7 @@ int failed(int code, const std::string& message) {
 int main(int argc, char** argv) {
   CLI::App app{"lgsim: multibody landing-gear and anti-skid braking simulator"};
   app.set_version_flag("--version", std::string("lgsim ") + LGSIM_VERSION);
+  app.option_defaults()->always_capture_default(true);  // --help shows every default
   app.require_subcommand(1);
 
   RunOptions run;

@@ -64,7 +64,10 @@ CLI::App* addTuneCommand(CLI::App& app, TuneOptions& o) {
   c->add_option("--base-gains", o.base_gains, "gains file whose other ADRC parameters are kept");
   c->add_option("--out", o.out_dir, "output folder")->required();
   c->add_flag("--compare-algorithms", o.compare_algorithms, "run both algorithms over --seeds seeds (Figure 8)");
-  c->add_option("--seeds", o.seeds, "seeds for --compare-algorithms (1..seeds)")->check(CLI::Range(1, 1000));
+  c->add_option("--seeds", o.seeds, "seeds for --compare-algorithms (1..seeds)")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str()
+      ->each([&o](const std::string&) { o.seeds_given = true; });
   return c;
 }
 
@@ -209,6 +212,12 @@ class DistributedEvaluator {
 }  // namespace
 
 int runTuneCommand(const TuneOptions& o) {
+  // An option that does nothing in this mode is a mistake, not something to ignore.
+  if (o.seeds_given && !o.compare_algorithms) throw InputError("--seeds: only applies with --compare-algorithms");
+  for (const auto& kv : o.overrides) {
+    if (kv.rfind("controller.type=", 0) == 0 && kv != "controller.type=adrc")
+      throw InputError("--set " + kv + ": lgsim tune tunes the ADRC's gains; the controller type is adrc");
+  }
   const std::string compensation = !o.compensation.empty() ? o.compensation : (o.bounds == "table3" ? "printed" : "canonical");
   const std::vector<Scenario> scenarios = loadScenarios(o, compensation);
 

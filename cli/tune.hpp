@@ -31,6 +31,7 @@ struct TuneOptions {
   std::string out_dir;
   bool compare_algorithms = false;
   int seeds = 10;
+  bool seeds_given = false;  // --seeds on the command line (it only applies with --compare-algorithms)
   bool plot = false;  // --plot: convergence figures and DIR/report.html
 };
 

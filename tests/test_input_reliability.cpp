@@ -179,6 +179,16 @@ TEST_F(InputReliability, AFolderOfTheUsersIsNeverReplaced) {
   EXPECT_EQ(readFile(dir_ / "mine" / "notes.txt"), "keep me");
 }
 
+TEST_F(InputReliability, TuneOptionsThatDoNothingAreErrorsAndHelpShowsTheDefaults) {
+  const std::string common = "tune " + scenario() + " --particles 2 --iterations 1 --out " + (dir_ / "t").string();
+  EXPECT_EQ(runLgsim(common + " --seeds 3").exit_code, 2);  // --seeds without --compare-algorithms
+  EXPECT_EQ(runLgsim(common + " --set controller.type=pid").exit_code, 2);  // tune tunes the ADRC
+  const Outcome help = runLgsim("tune --help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.output.find("=50"), std::string::npos) << help.output;      // --particles default
+  EXPECT_NE(help.output.find("=improved"), std::string::npos) << help.output;
+}
+
 TEST_F(InputReliability, VersionIsPrinted) {
   const Outcome o = runLgsim("--version");
   EXPECT_EQ(o.exit_code, 0);
