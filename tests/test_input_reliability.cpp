@@ -109,7 +109,7 @@ TEST_F(InputReliability, ASecondYamlDocumentIsAnError) {
   const std::string f = scenario("---\nname: another\n");
   const Outcome o = runLgsim("run " + f + " --out " + (dir_ / "o").string());
   EXPECT_EQ(o.exit_code, 2) << o.output;
-  EXPECT_NE(o.output.find("short.yaml:9"), std::string::npos) << o.output;  // where the second document begins
+  EXPECT_NE(o.output.find("short.yaml:8"), std::string::npos) << o.output;  // the '---' line
 }
 
 TEST_F(InputReliability, NonFiniteTuningPenaltiesAreBadInput) {

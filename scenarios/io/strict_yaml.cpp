@@ -238,16 +238,28 @@ YAML::Node loadYamlFile(const std::string& file) {
     const long line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(nul), '\n');
     throw InputError(file + ":" + std::to_string(line) + ": a NUL byte: this is not a text (YAML) file");
   }
+  // A second document ('---' or '...' after content): the file holds one. Found by scanning lines, because
+  // yaml-cpp 0.7's LoadAll can loop forever on some malformed inputs (found by fuzzing); Load reads the first.
+  {
+    std::istringstream lines(text);
+    bool content = false;
+    int n = 0;
+    for (std::string line; std::getline(lines, line);) {
+      ++n;
+      const bool marker = (line.rfind("---", 0) == 0 || line.rfind("...", 0) == 0) &&
+                          (line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '\r');
+      if (marker && content) {
+        throw InputError(file + ":" + std::to_string(n) + ": a second YAML document ('" + line.substr(0, 3) +
+                         "'): a file holds one");
+      }
+      const auto first = line.find_first_not_of(" \t\r");
+      if (!marker && first != std::string::npos && line[first] != '#' && line[first] != '%') content = true;
+    }
+  }
   std::istringstream in(text);
   YAML::Node root;
   try {
-    std::vector<YAML::Node> documents = YAML::LoadAll(in);
-    if (documents.size() > 1) {
-      std::ostringstream s;
-      s << file << ":" << (documents[1].Mark().line + 1) << ": a second YAML document begins here (after a '---' line): a file holds one";
-      throw InputError(s.str());
-    }
-    if (!documents.empty()) root = documents.front();
+    root = YAML::Load(in);
   } catch (const YAML::Exception& e) {
     std::ostringstream s;
     s << file << ":" << (e.mark.line + 1) << ": malformed YAML: " << e.msg;
