@@ -22,6 +22,21 @@ namespace {
 
 const double kRadToDeg = 180.0 / SimTK::Pi;
 
+/// Runs `step` (which advances `integ`), turning any exception other than our own into a SimulationError that
+/// names the time the integrator had reached: numerical trouble is an error with a message, never a crash.
+template <class Step>
+void withIntegratorErrors(const SimTK::Integrator& integ, Step&& step) {
+  try {
+    step();
+  } catch (const SimulationError&) {
+    throw;
+  } catch (const std::exception& ex) {
+    std::ostringstream m;
+    m << "multibody integrator failure at t = " << integ.getTime() << " s: " << ex.what();
+    throw SimulationError(m.str());
+  }
+}
+
 std::unique_ptr<SimTK::Integrator> makeIntegrator(const std::string& name, const SimTK::MultibodySystem& system,
                                                   double fixed_step_s, double controller_period_s) {
   if (name == "rk_merson") return std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system);
@@ -281,7 +296,7 @@ class MultirateRun {
     double end_t = 0.0, end_x = 0.0;
     double prev_t = 0.0, prev_x = 0.0, prev_v = 0.0;
     bool have_prev = false;
-    try {
+    withIntegratorErrors(*integ, [&] {
       while (true) {
         const State& s0 = integ->getState();
         sys_.system().realize(s0, SimTK::Stage::Acceleration);
@@ -387,13 +402,7 @@ class MultirateRun {
           break;
         }
       }
-    } catch (const SimulationError&) {
-      throw;
-    } catch (const std::exception& ex) {
-      std::ostringstream m;
-      m << "multibody integrator failure at t = " << integ->getTime() << " s: " << ex.what();
-      throw SimulationError(m.str());
-    }
+    });
     rec_.steps = integ->getNumStepsTaken();
     rec_.extra_summary["eom_evaluations"] = sys_.system().getNumRealizationsOfThisStage(SimTK::Stage::Acceleration);
     if (ended) {
@@ -688,16 +697,10 @@ RunRecord MultibodyModel::run(const LandingSetup& sc, BrakePort& brakes) const {
   rec.integrator = "simbody-" + opt.integrator;
   SimTK::TimeStepper ts(sys.system(), *integ);
   ts.setReportAllSignificantStates(false);
-  try {
+  withIntegratorErrors(*integ, [&] {
     ts.initialize(s);
     ts.stepTo(sc.end.time_max_s);
-  } catch (const SimulationError&) {
-    throw;
-  } catch (const std::exception& ex) {
-    std::ostringstream m;
-    m << "multibody integrator failure at t = " << integ->getTime() << " s: " << ex.what();
-    throw SimulationError(m.str());
-  }
+  });
   rec.steps = integ->getNumStepsTaken();
   rec.extra_summary["eom_evaluations"] = sys.system().getNumRealizationsOfThisStage(SimTK::Stage::Acceleration);
   const State& sf = integ->getState();
