@@ -77,9 +77,20 @@ struct LandingSetup {
   ChuteSettings chute;
   EndConditions end;
   double pilot_pressure_Pa = 10e6;  ///< the pilot's metered pressure, the ceiling the anti-skid may only reduce [Pa]
+  /// The pilot's application (scenario key brakes.rise_time_s): the metered pressure rises linearly from 0 at
+  /// brake application to pilot_pressure_Pa over this time; 0 is a step (spec 10 starts) [s], >= 0
+  double pilot_rise_time_s = 0.0;
   double output_sample_time_s = 0.01;  ///< time-series rows every this [s]
   ReducedModelOptions reduced;
   MultibodyOptions multibody;
+
+  /// The pilot's metered pressure `since_application_s` after brake application (< 0: before it) [Pa]:
+  /// P_pilot min(1, t / rise_time), a step when rise_time is 0. Both models get it through RunRecorder.
+  [[nodiscard]] double pilotPressureAt(double since_application_s) const {
+    if (!(pilot_rise_time_s > 0.0)) return pilot_pressure_Pa;
+    const double ramp = since_application_s / pilot_rise_time_s;
+    return pilot_pressure_Pa * (ramp <= 0.0 ? 0.0 : (ramp >= 1.0 ? 1.0 : ramp));
+  }
 };
 
 }  // namespace lgsim

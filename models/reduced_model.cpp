@@ -205,7 +205,6 @@ RunRecord runReduced(const LandingSetup& sc, BrakePort& brakes, Stepper& stepper
 
   const double h = brakes.samplePeriod();
   const double dt_out = sc.output_sample_time_s;
-  const double pilot = sc.pilot_pressure_Pa;
   CommandDelayLine valve(ac.brake.delay_s, 0.0);
   double held_command = 0.0;
   // A command that reaches the valve within this of an event (a controller sample: the delay is usually a whole
@@ -255,7 +254,7 @@ RunRecord runReduced(const LandingSetup& sc, BrakePort& brakes, Stepper& stepper
   // depends on (t, s) and the chute only, so it serves the controller sample, the output row and the
   // integrator's first stage (whose pressure rate is recomputed for the command then at the valve).
   ReducedEvaluation e_now = evaluate(0.0, s);
-  brakes.reset(truthAt(0.0, s, e_now), pilot, /*wheels_rolling=*/true);
+  recorder.resetPort(brakes, truthAt(0.0, s, e_now), sc, /*wheels_rolling=*/true);
 
   long tick = 0;
   long out_index = 0;
@@ -266,7 +265,7 @@ RunRecord runReduced(const LandingSetup& sc, BrakePort& brakes, Stepper& stepper
   while (true) {
     const double t_tick = tick * h;
     if (t >= t_tick - eps) {
-      held_command = recorder.samplePort(brakes, truthAt(t, s, e_now), pilot, s.x_m, s.v_mps, e_now.Fz_nose_N);
+      held_command = recorder.samplePort(brakes, truthAt(t, s, e_now), sc, s.x_m, s.v_mps, e_now.Fz_nose_N);
       valve.issue(t, held_command);
       ++tick;
     }

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "models/brake_port.hpp"
+#include "models/landing_setup.hpp"
 #include "models/run_record.hpp"
 
 namespace lgsim {
@@ -27,11 +28,22 @@ class RunRecorder {
  public:
   explicit RunRecorder(RunRecord& record) : rec_(record) {}
 
+  /// The pilot's pressure the port gets at a sample at t (LandingSetup::pilotPressureAt): the ramp starts at the
+  /// brake application, the first sample at which the port is armed (t = 0 on the ground, after spin-up at
+  /// touchdown); until then, and at that sample, it is the ramp's start (0 for a ramp, the full value for a step).
+  [[nodiscard]] double pilotPressure(const LandingSetup& setup, double t_s) const {
+    return setup.pilotPressureAt(was_armed_ ? t_s - rec_.t_brake_s : 0.0);
+  }
+  /// The port's reset before the first sample, with the pilot's pressure at its start.
+  void resetPort(BrakePort& port, const PlantTruth& truth, const LandingSetup& setup, bool wheels_rolling) {
+    port.reset(truth, pilotPressure(setup, truth.t_s), wheels_rolling);
+  }
+
   /// One sample of the brake port at `truth` (the model's true state) with the aircraft at (x, v), the CG's
   /// distance and speed: returns the command to hold; records the control sample and the brake application.
-  double samplePort(BrakePort& port, const PlantTruth& truth, double pilot_pressure_Pa, double x_m, double v_mps,
+  double samplePort(BrakePort& port, const PlantTruth& truth, const LandingSetup& setup, double x_m, double v_mps,
                     double Fz_nose_N) {
-    const double command = port.sample(truth, pilot_pressure_Pa);
+    const double command = port.sample(truth, pilotPressure(setup, truth.t_s));
     ControlSample c{truth.t_s, x_m, v_mps, truth.slip, truth.main_load_per_wheel_N, Fz_nose_N, port.isBraking(v_mps),
                     truth.wheel_x_m};
     rec_.control.push_back(c);

@@ -8,6 +8,7 @@ add_library(lgsim_scenarios STATIC
   io/controller_section.cpp
   io/scenario_file.cpp
   io/sweep_vary.cpp
+  io/validation_tolerances_file.cpp
   run/invariants.cpp
   run/metrics.cpp
   run/output_folder.cpp
@@ -15,6 +16,8 @@ add_library(lgsim_scenarios STATIC
   run/runner.cpp
   run/sweep.cpp
   run/tuning_objective.cpp
+  run/validation.cpp
+  run/loads.cpp
 )
 lgsim_layer(lgsim_scenarios)
 target_link_libraries(lgsim_scenarios PUBLIC lgsim_control yaml-cpp nlohmann_json::nlohmann_json)

@@ -127,7 +127,8 @@ Peaks integrateWithSimbody(const DropSetup& d, double accuracy, double sample_s)
   // The force subsystem owns the elements. The tire rolls nowhere (no horizontal motion): only its
   // radial force acts, as in the 2-DOF equations.
   SimTK::Force::Custom(forces, new mb::OleoStrutElement(matter, strut, d.oleo));
-  SimTK::Force::Custom(forces, new mb::TireElement(matter, strut, d.tire, d.sigma_m, true, runway));
+  const mb::RunwayFrame frame;  // the runway from X = 0 (the wheel does not roll)
+  SimTK::Force::Custom(forces, new mb::TireElement(matter, strut, d.tire, d.sigma_m, true, runway, frame));
   SimTK::Force::Custom(forces, new LiftEqualsWeight(sprung, d.sprung_kg * d.g));
   system.realizeTopology();
 

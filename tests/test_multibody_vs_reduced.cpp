@@ -116,5 +116,33 @@ TEST(VsReducedMixedRunway, GapIsExplainedByThePitchAttitudeUnderBraking) {
   EXPECT_LE(m.metrics.stop_distance_m, r_attitude.metrics.stop_distance_m);
 }
 
+// Spec 10 "Runway position": a segment's from_m is the distance the main contact has travelled since the start,
+// in both models. The multibody model used to look up the hub's absolute X, which starts a = 0.6 m behind the
+// CG's start, so it met every switch 0.6 m (about 15 ms at 40 m/s) later than the reduced model. Output rows every
+// millisecond: the first row on the second segment, at the CG's distance rolled (the contact moves against the CG
+// only by the pitch, hc theta of a few centimetres), must be at the same travel in both models.
+TEST(VsReducedRunwayPosition, SegmentSwitchSeenAtTheSameWheelTravel) {
+  const double from_m = 50.0;
+  auto make = [&](const std::string& model) {
+    Scenario sc = test::landing(Runway({test::segment(0.0, "dry"), test::segment(from_m, "wet")}, false), model);
+    sc.brakes.controller = test::constantPressure(1.5);
+    sc.setup.output_sample_time_s = 0.001;
+    sc.setup.end.time_max_s = 1.2;  // the switch is at about 0.7 s
+    return sc;
+  };
+  auto travelAtSwitch = [](const RunRecord& rec) {
+    for (const OutputRow& row : rec.rows)
+      if (row.runway == "wet") return row.x_m;
+    return -1.0;
+  };
+  Scenario reduced = make("reduced");
+  reduced.setup.reduced.tire_relaxation = true;
+  const double x_reduced = travelAtSwitch(runScenario(reduced).record);
+  const double x_multibody = travelAtSwitch(runScenario(make("multibody")).record);
+  ASSERT_GT(x_reduced, from_m);
+  ASSERT_LT(x_reduced, from_m + 0.1);  // one row at most (about 6 cm)
+  EXPECT_NEAR(x_multibody, x_reduced, 0.15);
+}
+
 }  // namespace
 }  // namespace lgsim

@@ -36,6 +36,7 @@ TireContact TireElement::calcContact(const State& s) const {
   const Vec3& v_GH = wheel_.getBodyOriginVelocity(s);
   const Vec3& w_GW = wheel_.getBodyAngularVelocity(s);
   c.hub_x_m = p_GH[0];
+  c.runway_x_m = frame_.at(c.hub_x_m);
   c.hub_height_m = p_GH[1];
   c.hub_speed_mps = v_GH[0];
   c.omega_radps = -w_GW[2];  // rolling forwards turns the wheel clockwise about +Z
@@ -43,7 +44,7 @@ TireContact TireElement::calcContact(const State& s) const {
   c.radial = calcTireRadialForce(radial_, c.hub_height_m, v_GH[1]);
   c.slip = kinematicSlip(c.hub_speed_mps, c.omega_radps, c.loaded_radius_m);
   c.force_slip = relaxation_ ? getRelaxedSlip(s) : c.slip;
-  c.mu = runway_.segmentAt(c.hub_x_m, s.getTime()).tire.mu(c.force_slip);
+  c.mu = runway_.segmentAt(c.runway_x_m, s.getTime()).tire.mu(c.force_slip);
   c.longitudinal_N = -c.mu * c.radial.load_N;
   c.drive_torque_Nm = -c.longitudinal_N * c.loaded_radius_m;
   // The contact's material point is R below the hub: v_GC.x = v_GH.x + (w x p_HC).x = v - omega R.

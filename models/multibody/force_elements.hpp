@@ -53,9 +53,18 @@ class OleoStrutElement final : public SimTK::Force::Custom::Implementation {
   mutable SimTK::ZIndex work_ix_;  // topology cache: dissipated work [J]
 };
 
+/// Where a runway segment's `from_m` is measured from (spec 10, "Runway position"): the distance the main
+/// contact has travelled since the start, i.e. a ground X minus the main hub's X at t = 0, which sits a aft of
+/// the CG (not at X = 0). LandingSystem owns it; the model sets the origin from its initial state.
+struct RunwayFrame {
+  double origin_x_m = 0.0;  ///< ground X of the main contact at t = 0 [m]
+  [[nodiscard]] double at(double ground_x_m) const { return ground_x_m - origin_x_m; }
+};
+
 /// What the tire element computes at a state (for read-outs and the controller's truth).
 struct TireContact {
-  double hub_x_m = 0.0;          ///< p_GH.x: hub (and contact) position along the runway [m]
+  double hub_x_m = 0.0;          ///< p_GH.x: hub (and contact) position in ground [m]
+  double runway_x_m = 0.0;       ///< where the runway is looked up: RunwayFrame::at(hub_x_m) [m]
   double hub_height_m = 0.0;     ///< h: hub height above the runway [m]
   double loaded_radius_m = 0.0;  ///< R = min(h, R0): rolling radius for the slip (spec 10) [m]
   double hub_speed_mps = 0.0;    ///< v_GH.x [m/s]
@@ -78,10 +87,12 @@ class TireElement final : public SimTK::Force::Custom::Implementation {
   /// (gear_dynamics/wheel_spin_submodel.hpp); this element then applies the radial force and
   /// Fx = -mu_held Fz at the hub, mu_held a discrete variable the model sets at each macro step (the
   /// sub-model's load-weighted mean friction over it), and leaves the slip state constant.
+  /// `frame` (kept by reference) places the runway's segments in ground (RunwayFrame).
   TireElement(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::MobilizedBody& wheel, TireParams radial,
-              double relaxation_length_m, bool relaxation, const Runway& runway, bool multirate = false)
+              double relaxation_length_m, bool relaxation, const Runway& runway, const RunwayFrame& frame,
+              bool multirate = false)
       : matter_(matter), wheel_(wheel), radial_(radial), sigma_(relaxation_length_m), relaxation_(relaxation),
-        runway_(runway), multirate_(multirate) {
+        runway_(runway), frame_(frame), multirate_(multirate) {
     radial_.validate();
   }
 
@@ -114,6 +125,7 @@ class TireElement final : public SimTK::Force::Custom::Implementation {
   double sigma_;
   bool relaxation_;
   const Runway& runway_;
+  const RunwayFrame& frame_;
   bool multirate_;
   mutable SimTK::ZIndex kappa_ix_;  // relaxed slip [-]
   mutable SimTK::DiscreteVariableIndex mu_ix_;  // multirate: held friction coefficient [-]

@@ -82,7 +82,7 @@ LandingSystem::LandingSystem(const AircraftParams& ac, const Runway& runway, con
     L.oleo_ix = SimTK::Force::Custom(forces_, oleo).getForceIndex();  // the force subsystem owns the element
     L.oleo = oleo;
     auto* tire = new TireElement(matter_, L.wheel, L.tire_params, L.tire_params.relaxation_length_m, options.tire_relaxation, runway,
-                                 options.multirate);
+                                 runway_frame_, options.multirate);
     L.tire_ix = SimTK::Force::Custom(forces_, tire).getForceIndex();
     L.tire = tire;
     BrakeActuatorParams brake = ac.brake;
@@ -112,6 +112,11 @@ LegReadout LandingSystem::readLeg(const State& s, Leg leg) const {
   r.brake_torque_Nm = L.brake->calcBrakeTorque(s);
   r.pressure_Pa = L.brake->getPressure(s);
   return r;
+}
+
+void LandingSystem::setRunwayOrigin(const State& s) {
+  system_.realize(s, SimTK::Stage::Position);
+  runway_frame_.origin_x_m = legs_[int(Leg::Main)].wheel.getBodyOriginLocation(s)[0];
 }
 
 double LandingSystem::calcMechanicalEnergy(const State& s) const { return system_.calcEnergy(s); }

@@ -85,6 +85,12 @@ class LandingSystem {
   [[nodiscard]] const SimTK::Force& brakeForce(Leg leg) const { return forces_.getForce(legs_[int(leg)].brake_ix); }
   [[nodiscard]] const SimTK::Force& airframeForce() const { return forces_.getForce(airframe_ix_); }
 
+  /// Spec 10 "Runway position": from now on a segment's from_m is measured from the main contact's position
+  /// in `s` (the run's initial state), for both tires and for runwayX.
+  void setRunwayOrigin(const SimTK::State& s);
+  /// The runway position of a ground X (RunwayFrame): what the runway is looked up at.
+  [[nodiscard]] double runwayX(double ground_x_m) const { return runway_frame_.at(ground_x_m); }
+
   /// Kinetic plus potential energy (gravity, gas springs, end stops, tire springs) [J]; Stage::Position+.
   [[nodiscard]] double calcMechanicalEnergy(const SimTK::State& s) const;
   /// Energy taken out by every dissipative element since t = 0 [J].
@@ -127,6 +133,7 @@ class LandingSystem {
   void setWheelsRollingFree(SimTK::State& s) const;
 
   const AircraftParams& ac_;
+  RunwayFrame runway_frame_;  // read by the tire elements (declared before the system that owns them)
   SimTK::MultibodySystem system_;
   SimTK::SimbodyMatterSubsystem matter_;
   SimTK::GeneralForceSubsystem forces_;

@@ -84,7 +84,7 @@ struct RunContext {
   [[nodiscard]] PlantTruth truthAt(const State& s, const mb::LegReadout& main) const {
     PlantTruth t;
     t.t_s = s.getTime();
-    t.wheel_x_m = main.tire.hub_x_m;
+    t.wheel_x_m = main.tire.runway_x_m;
     t.speed_mps = main.tire.hub_speed_mps;
     t.wheel_omega_radps = main.tire.omega_radps;
     t.rolling_radius_m = main.tire.loaded_radius_m;
@@ -139,9 +139,9 @@ struct RunContext {
     }
     const mb::LegReadout main = sys.readLeg(s, Leg::Main);
     const PlantTruth truth = truthAt(s, main);
-    if (last_tick_t < 0.0) brakes.reset(truth, sc.pilot_pressure_Pa, /*wheels_rolling=*/!sc.initial.touchdown);
+    if (last_tick_t < 0.0) recorder.resetPort(brakes, truth, sc, /*wheels_rolling=*/!sc.initial.touchdown);
     held_command_Pa =
-        recorder.samplePort(brakes, truth, sc.pilot_pressure_Pa, x, v, sys.tire(Leg::Nose).calcContact(s).radial.load_N);
+        recorder.samplePort(brakes, truth, sc, x, v, sys.tire(Leg::Nose).calcContact(s).radial.load_N);
     valve.issue(t, held_command_Pa);
     sys.brake(Leg::Main).setValveCommand(s, valve.delayedAt(t + tolerance()));
 
@@ -176,7 +176,7 @@ struct RunContext {
     row.brake_pressure_Pa = main.pressure_Pa;
     row.brake_torque_Nm = main.brake_torque_Nm / n;
     row.command_pressure_Pa = held_command_Pa;
-    row.runway = sc.runway.segmentAt(main.tire.hub_x_m, t).condition;
+    row.runway = sc.runway.segmentAt(main.tire.runway_x_m, t).condition;
     row.extra = {main.stroke_m,
                  nose.stroke_m,
                  main.strut.total_N,
@@ -331,8 +331,8 @@ class MultirateRun {
           }
           // The sample: the sub-model's wheels with the extrapolated airframe (spec 6, 10).
           const PlantTruth truth = truthAt(A, t, tau);
-          if (tick + i == 0) brakes_.reset(truth, sc_.pilot_pressure_Pa, /*wheels_rolling=*/!sc_.initial.touchdown);
-          held_command_Pa_ = recorder_.samplePort(brakes_, truth, sc_.pilot_pressure_Pa, x_cg, v_cg, loadAt(A, Leg::Nose, tau));
+          if (tick + i == 0) recorder_.resetPort(brakes_, truth, sc_, /*wheels_rolling=*/!sc_.initial.touchdown);
+          held_command_Pa_ = recorder_.samplePort(brakes_, truth, sc_, x_cg, v_cg, loadAt(A, Leg::Nose, tau));
           valve_.issue(t, held_command_Pa_);
           if (!brakes_.isArmed())
             spin_up_drag_peak_N_ =
@@ -525,13 +525,13 @@ class MultirateRun {
     return sc_.multibody.tire_relaxation ? wheel_[int(leg)].kappa : kinematicSlipAt(leg, tau);
   }
   [[nodiscard]] double frictionAt(Leg leg, double slip, double tau) const {
-    return sc_.runway.segmentAt(hubXAt(leg, tau), t0_ + tau).tire.mu(slip);
+    return sc_.runway.segmentAt(sys_.runwayX(hubXAt(leg, tau)), t0_ + tau).tire.mu(slip);
   }
 
   PlantTruth truthAt(const Snapshot& A, double t, double tau) const {
     PlantTruth tr;
     tr.t_s = t;
-    tr.wheel_x_m = hubXAt(Leg::Main, tau);
+    tr.wheel_x_m = sys_.runwayX(hubXAt(Leg::Main, tau));
     tr.speed_mps = hubSpeedAt(Leg::Main, tau);
     tr.wheel_omega_radps = groundOmega(Leg::Main, tau);
     tr.rolling_radius_m = inputs_[0].radius_m;
@@ -590,7 +590,7 @@ class MultirateRun {
     const double omega_g = ti.main.omega_radps - pitch_rate;
     const double slip = kinematicSlip(hub_v, omega_g, R);
     const double force_slip = sc_.multibody.tire_relaxation ? ti.main.kappa : slip;
-    const RunwaySegment& seg = sc_.runway.segmentAt(hub_x, s.getTime());
+    const RunwaySegment& seg = sc_.runway.segmentAt(sys_.runwayX(hub_x), s.getTime());
     const double mu = seg.tire.mu(force_slip);
     const WheelSubmodelParams& p = params_[0];
     const double Tb = brakeTorqueOnWheel(ti.main.omega_radps, mu * main_radial.load_N * R, p.bearing_damping_Nms,
@@ -684,6 +684,7 @@ RunRecord MultibodyModel::run(const LandingSetup& sc, BrakePort& brakes) const {
                 ? sys.makeTouchdownState(sc.initial.speed_mps, sc.initial.sink_rate_mps,
                                          sc.initial.pitch_deg * SimTK::Pi / 180.0, sc.initial.height_m)
                 : sys.makeTrimmedState(sc.initial.speed_mps);
+  sys.setRunwayOrigin(s);  // spec 10: from_m is the main contact's travel since the start
   sys.system().realize(s, SimTK::Stage::Velocity);
   ctx.x0_m = sys.matter().calcSystemMassCenterLocationInGround(s)[0];
 
@@ -732,6 +733,7 @@ RunRecord MultibodyModel::runMultirate(const LandingSetup& sc, BrakePort& brakes
                 ? sys.makeTouchdownState(sc.initial.speed_mps, sc.initial.sink_rate_mps,
                                          sc.initial.pitch_deg * SimTK::Pi / 180.0, sc.initial.height_m)
                 : sys.makeTrimmedState(sc.initial.speed_mps);
+  sys.setRunwayOrigin(s);  // spec 10: from_m is the main contact's travel since the start
   MultirateRun(sc, sys, brakes, rec).run(s);
   return rec;
 }

@@ -188,6 +188,8 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   YamlMap brakes = top.map("brakes", true);
   const double pmax_MPa = aircraft.brake.pressure_max_Pa * 1e-6;
   setup.pilot_pressure_Pa = brakes.number("pilot_pressure_MPa", pmax_MPa, 0.0, pmax_MPa) * 1e6;
+  // The pilot's application: a linear rise over this time from brake application (0: a step, spec 10).
+  setup.pilot_rise_time_s = brakes.number("rise_time_s", 0.0, 0.0, 10.0);
   // A valve that differs from the aircraft file's (the plant only; the controllers keep the nominal one).
   brake_system.nominal_valve = aircraft.brake;
   aircraft.brake.delay_s = brakes.number("valve_delay_s", aircraft.brake.delay_s, 0.0, 0.1);
