@@ -4,7 +4,10 @@
 //   lgsim sweep SCENARIO --vary key=dist ... --samples N --out DIR   (Monte Carlo; lgsim sweep --help)
 //   lgsim plot DIR            (the figures, PNG and SVG, and DIR/report.html of any output folder)
 //   lgsim compare SCENARIO... [--controllers adrc,pbm,...] [--model reduced|multibody] [--out DIR] [--set ...]
-// Exit codes: 0 success, 2 bad input (one line naming file, line and key), 1 failure during a run.
+//   lgsim validate [SCENARIO...] [--controller C,...] [--tolerances FILE] --out DIR   (multibody vs reduced)
+//   lgsim loads SCENARIO [--vary key=v1,v2,...] --out DIR   (gear loads against Eqs. 2-3 and 14 CFR 25.493)
+// Exit codes: 0 success, 2 bad input (one line naming file, line and key), 1 failure during a run; validate: 3 when
+// a comparison fails.
 #include <CLI/CLI.hpp>
 
 #include <cstdlib>
@@ -14,6 +17,8 @@
 #include <vector>
 
 #include "cli/compare.hpp"
+#include "cli/loads.hpp"
+#include "cli/validate.hpp"
 #include "models/landing_model.hpp"
 #include "cli/process_group.hpp"
 #include "cli/sweep.hpp"
@@ -139,6 +144,11 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   compare_cmd->add_flag("--plot", compare.plot, "also draw the overlay figures and DIR/report.html");
 
+  lgsim::cli::ValidateOptions validate;
+  CLI::App* validate_cmd = lgsim::cli::addValidateCommand(app, validate);
+  lgsim::cli::LoadsOptions loads;
+  CLI::App* loads_cmd = lgsim::cli::addLoadsCommand(app, loads);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -161,6 +171,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*compare_cmd) return lgsim::cli::commandCompare(compare);
+    if (*validate_cmd) return lgsim::cli::runValidateCommand(validate);
+    if (*loads_cmd) return lgsim::cli::runLoadsCommand(loads);
   } catch (const lgsim::InputError& e) {
     return failed(kExitBadInput, std::string("lgsim: error: ") + e.what());
   } catch (const lgsim::SimulationError& e) {

@@ -1,0 +1,128 @@
+#include "cli/validate.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "controller/controller_config.hpp"
+#include "gear_dynamics/errors.hpp"
+#include "scenarios/io/scenario_file.hpp"
+#include "scenarios/io/validation_tolerances_file.hpp"
+#include "scenarios/run/output_folder.hpp"
+#include "scenarios/run/run_output.hpp"
+#include "scenarios/run/validation.hpp"
+
+namespace lgsim::cli {
+namespace {
+
+const char* const kValidateHelp = R"(
+Runs each scenario on the reduced model (with the relaxation-length tire, the multibody model's tire law) and on
+the multibody model with the same controller, and compares stop distance, stop time, the speed history, the mean
+and peak main and nose loads and the slip history within the tolerances of the tolerances file, each with its
+physical reason. Beside each comparison: the reduced model re-run with the multibody run's measured loaded radius
+and braking attitude, and whether that closes the gap. constant_pressure runs at 1.5 MPa unless --set
+controller.pressure_MPa says otherwise (below the ice friction torque: no lock on any runway).
+Default scenarios: the shipped dry, wet, ice, paper_mixed_runway and ice_to_dry.
+Outputs: DIR/validation.csv, DIR/validation.md (README "Validating the multibody model").
+Exit codes: 0 every comparison passes; 3 a comparison fails (validation.md marks it FAIL); 1 a run failed;
+2 bad input (one line naming the file, the line and the key).)";
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');) {
+    item.erase(0, item.find_first_not_of(" \t"));
+    item.erase(item.find_last_not_of(" \t") + 1);
+    if (!item.empty()) items.push_back(item);
+  }
+  return items;
+}
+
+std::vector<std::string> defaultScenarios() {
+  std::vector<std::string> files;
+  for (const char* s : {"dry", "wet", "ice", "paper_mixed_runway", "ice_to_dry"})
+    files.push_back(std::string(LGSIM_SOURCE_DIR) + "/scenarios/" + s + ".yaml");
+  return files;
+}
+
+}  // namespace
+
+CLI::App* addValidateCommand(CLI::App& app, ValidateOptions& o) {
+  CLI::App* c = app.add_subcommand("validate", "compare the multibody model with the reduced model (pass/fail)");
+  c->footer(kValidateHelp);
+  c->add_option("scenarios", o.scenarios, "scenario files (default: the shipped braking set)");
+  c->add_option("--controller", o.controllers, "comma-separated controller types, each run on both models")
+      ->capture_default_str();
+  c->add_option("--tolerances", o.tolerances, "tolerances file (default: scenarios/validation_tolerances.yaml)");
+  c->add_option("--set", o.overrides, "override a key of every run: key.path=value (repeatable)")
+      ->take_all()
+      ->allow_extra_args(false);
+  c->add_option("--out", o.out_dir, "output folder for validation.csv and validation.md")->capture_default_str();
+  return c;
+}
+
+int runValidateCommand(const ValidateOptions& o) {
+  const ValidationTolerances tolerances =
+      loadValidationTolerances(o.tolerances.empty() ? shippedValidationTolerancesFile() : o.tolerances);
+  const std::vector<std::string> controllers = splitList(o.controllers);
+  if (controllers.empty()) throw InputError("--controller: give at least one controller type");
+  const auto& known = controllerTypes();
+  for (const auto& c : controllers)
+    if (std::find(known.begin(), known.end(), c) == known.end())
+      throw InputError("--controller: unknown controller type '" + c + "'");
+  const bool pressure_set = std::any_of(o.overrides.begin(), o.overrides.end(), [](const std::string& s) {
+    return s.rfind("controller.pressure_MPa=", 0) == 0;
+  });
+  const std::vector<std::string> files = o.scenarios.empty() ? defaultScenarios() : o.scenarios;
+
+  // Load (and so check) every run before anything runs.
+  struct Job {
+    std::string controller;
+    Scenario reduced, multibody;
+  };
+  std::vector<Job> jobs;
+  for (const auto& file : files) {
+    for (const auto& c : controllers) {
+      std::vector<std::string> base = {"reduced_model.tire_relaxation=true", "controller.type=" + c};
+      if (c == "constant_pressure" && !pressure_set) base.push_back("controller.pressure_MPa=1.5");
+      base.insert(base.end(), o.overrides.begin(), o.overrides.end());
+      std::vector<std::string> red = base, mb = base;
+      red.push_back("model=reduced");
+      mb.push_back("model=multibody");
+      jobs.push_back({c, loadScenarioFile(file, red), loadScenarioFile(file, mb)});
+    }
+  }
+  OutputFolder folder(o.out_dir);
+  std::vector<ValidationCase> cases;
+  int run_failures = 0, failing = 0;
+  for (const Job& j : jobs) {
+    cases.push_back(validateCase(j.controller, j.reduced, j.multibody, tolerances));
+    const ValidationCase& c = cases.back();
+    if (!c.error.empty()) {
+      std::cerr << "lgsim: run failed: " << c.scenario << " with " << c.controller << ": " << c.error << "\n";
+      ++run_failures;
+    }
+    std::string fails;
+    for (const ValidationRow& r : c.rows)
+      if (!r.pass) fails += (fails.empty() ? "" : ", ") + r.comparison;
+    if (!c.passed()) ++failing;
+    std::cout << std::left << std::setw(22) << c.scenario << std::setw(19) << c.controller
+              << (c.error.empty() ? (fails.empty() ? "pass" : "FAIL: " + fails) : "run failed") << "\n";
+  }
+  writeFileAtomically(folder.staging() / "validation.csv", validationCsv(cases));
+  writeFileAtomically(folder.staging() / "validation.md", validationMarkdown(cases));
+  folder.commit();
+  std::cout << "results: " << (folder.target() / "validation.csv").string() << ", "
+            << (folder.target() / "validation.md").string() << "\n";
+  if (run_failures > 0) return 1;
+  if (failing > 0) {
+    std::cerr << "lgsim validate: " << failing << " of " << cases.size()
+              << " cases have a failing comparison (see validation.md); exit code 3\n";
+    return kExitValidationFailed;
+  }
+  return 0;
+}
+
+}  // namespace lgsim::cli
