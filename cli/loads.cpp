@@ -63,12 +63,15 @@ void printSummary(const LoadsSummary& s) {
   std::cout << "  peak nose load              " << fixed(s.nose_load_peak_N / 1e3, 2) << " kN at "
             << fixed(s.nose_load_peak_time_s, 2) << " s (" << fixed(s.nose_load_peak_ratio_static, 3)
             << " x static)\n"
-            << "  dynamic factor              " << fixed(s.dynamic_factor, 3) << " (quasi-static at the peak "
-            << fixed(s.nose_quasi_static_at_peak_N / 1e3, 2) << " kN)\n"
+            << "  dynamic factor              " << fixed(s.dynamic_factor, 3) << " (Eq. 3 at the peak "
+            << fixed(s.nose_eq3_at_peak_N / 1e3, 2) << " kN; at the instant's deceleration "
+            << fixed(s.dynamic_factor_deceleration, 3) << ", " << fixed(s.nose_quasi_static_at_peak_N / 1e3, 2)
+            << " kN)\n"
             << "  main gear minimum load      " << fixed(s.main_load_min_N / 1e3, 2) << " kN per wheel\n"
             << "  pitch damping ratio         " << (s.pitch.identified ? fixed(s.pitch.zeta, 3) : "not identified")
             << ", period " << fixed(s.pitch.period_s, 2) << " s; f formula " << fixed(s.pitch.f_formula, 3)
-            << ", simulated " << fixed(s.pitch.f_simulated, 3) << "\n"
+            << ", simulated " << fixed(s.pitch.f_simulated, 3) << " (pitch), " << fixed(s.pitch.f_nose_simulated, 3)
+            << " (nose load)\n"
             << "  14 CFR 25.493(e) V_N        " << fixed(s.far25_493_nose_load_N / 1e3, 2) << " kN (f = 2: "
             << fixed(s.far25_493_nose_load_f2_N / 1e3, 2) << " kN)\n";
 }
@@ -128,8 +131,8 @@ int runLoadsCommand(const LoadsOptions& o) {
   md << "|";
   for (const Axis& a : axes) md << " " << a.key << " |";
   md << " peak nose load [kN] | peak / static | dynamic factor | time of peak [s] | main min [kN] | zeta | "
-        "f (zeta) | f simulated | 25.493 V_N [kN] |\n|";
-  for (std::size_t j = 0; j < axes.size() + 9; ++j) md << "---:|";
+        "f (zeta) | f pitch | f nose | 25.493 V_N [kN] |\n|";
+  for (std::size_t j = 0; j < axes.size() + 10; ++j) md << "---:|";
   md << "\n";
   for (std::size_t k = 0; k < scenarios.size(); ++k) {
     const LoadsStudy s = runLoadsStudy(scenarios[k]);
@@ -146,7 +149,8 @@ int runLoadsCommand(const LoadsOptions& o) {
     md << " " << fixed(m.nose_load_peak_N / 1e3, 1) << " | " << fixed(m.nose_load_peak_ratio_static, 2) << " | "
        << fixed(m.dynamic_factor, 3) << " | " << fixed(m.nose_load_peak_time_s, 2) << " | "
        << fixed(m.main_load_min_N / 1e3, 1) << " | " << fixed(m.pitch.zeta, 3) << " | " << fixed(m.pitch.f_formula, 3)
-       << " | " << fixed(m.pitch.f_simulated, 3) << " | " << fixed(m.far25_493_nose_load_N / 1e3, 1) << " |\n";
+       << " | " << fixed(m.pitch.f_simulated, 3) << " | " << fixed(m.pitch.f_nose_simulated, 3) << " | "
+       << fixed(m.far25_493_nose_load_N / 1e3, 1) << " |\n";
     std::cout << "point " << k << ":";
     for (const auto& ov : points[k]) std::cout << " " << ov;
     std::cout << "\n";

@@ -15,8 +15,8 @@ main_load_mean:
   relative_tolerance: 0.03
   reason: "braking attitude: the contacts move hc theta aft against the CG, so Eq. 2's main share b/(a + b + mu hc) is a few percent off"
 main_load_peak:
-  relative_tolerance: 0.15
-  reason: "strut and pitch dynamics: the quasi-static Eq. 2 has no heave or pitch oscillation, the struts overshoot at brake application and at each friction change"
+  relative_tolerance: 0.03
+  reason: "strut and pitch dynamics: the quasi-static Eq. 2 has no heave or pitch oscillation; the main gear's peak is at the start, before the pitch mode unloads it, so only the attitude's share remains"
 nose_load_mean:
   relative_tolerance: 0.05
   reason: "braking attitude: the nose contact moves hc theta aft, toward the CG, taking a larger share than Eq. 3's"
@@ -24,7 +24,7 @@ nose_load_peak:
   relative_tolerance: 0.9
   reason: "strut and pitch dynamics: a sudden brake application drives the lightly damped pitch mode (about 1 Hz), the nose load overshoots Eq. 3's quasi-static value by up to 70 % (lgsim loads: dynamic factor)"
 slip_rms:
-  tolerance: 0.05
+  tolerance: 0.02
   reason: "tire relaxation and spin-up: the multibody wheel's slip sees the heave and pitch of the hub and the load oscillation at brake application and at friction changes"
 bracketing:
   relative_tolerance: 0.01

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <string>
 
+#include "gear_dynamics/errors.hpp"
+#include "models/ground_loads.hpp"
 #include "scenarios/io/scenario_file.hpp"
 #include "scenarios/run/loads.hpp"
 #include "scenarios/run/runner.hpp"

@@ -5,9 +5,12 @@
 // mixed runway's gap, and must close it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <regex>
 #include <string>
 
+#include "gear_dynamics/errors.hpp"
 #include "scenarios/io/validation_tolerances_file.hpp"
 #include "scenarios/run/validation.hpp"
 #include "tests/support/files.hpp"

@@ -72,6 +72,10 @@ std::vector<LoadsRow> computeLoadsRows(const Scenario& sc, const RunRecord& rec)
     const double theta_down = -l.pitch_deg * M_PI / 180.0, h = l.cg_height_m;
     l.nose_quasi_static_attitude_N =
         quasiStaticFromBrakingForce(ac, f, braking, a + h * theta_down, b - h * theta_down, h).nose_N;
+    l.mu = r.mu;
+    const GearLoads eq = quasiStaticGearLoads(ac, f, r.mu);
+    l.nose_eq3_N = eq.nose_N;
+    l.main_eq2_N = eq.main_per_wheel_N;
     l.nose_static_N = ac.weight_N() * a / (a + b);
     l.main_static_N = ac.weight_N() * b / (a + b) / ac.braked_wheels;
     out.push_back(l);
@@ -81,52 +85,34 @@ std::vector<LoadsRow> computeLoadsRows(const Scenario& sc, const RunRecord& rec)
 
 PitchModeIdentification identifyPitchDamping(const std::vector<LoadsRow>& rows, double t_brake_s) {
   PitchModeIdentification id;
-  // e = Fzf - Fzf_qs(attitude): the free pitch oscillation about the instant's equilibrium. Its extrema between
-  // zero crossings, after the first crossing (the rise from the unbraked load is the step, not yet the free motion).
-  std::vector<double> amplitude, when;
-  int sign = 0;
-  bool crossed = false;
-  double best = 0.0, best_t = 0.0;
-  for (const LoadsRow& r : rows) {
-    if (r.t_s < t_brake_s) continue;
-    const double e = r.nose_load_N - r.nose_quasi_static_attitude_N;
-    const int s = e > 0.0 ? 1 : (e < 0.0 ? -1 : 0);
-    if (s == 0) continue;
-    if (sign != 0 && s != sign) {
-      if (crossed) {
-        amplitude.push_back(best);
-        when.push_back(best_t);
-      }
-      crossed = true;
-      best = 0.0;
+  // The extrema of the pitch after brake application (where its difference changes sign).
+  std::vector<double> value, when;
+  double theta0 = 0.0;
+  bool have0 = false;
+  for (std::size_t i = 1; i + 1 < rows.size() && value.size() < 3; ++i) {
+    if (rows[i].t_s < t_brake_s) continue;
+    if (!have0) {
+      theta0 = rows[i - 1].t_s >= t_brake_s ? rows[i - 1].pitch_deg : rows[i].pitch_deg;
+      have0 = true;
     }
-    sign = s;
-    if (crossed && std::abs(e) > best) {
-      best = std::abs(e);
-      best_t = r.t_s;
+    const double d0 = rows[i].pitch_deg - rows[i - 1].pitch_deg, d1 = rows[i + 1].pitch_deg - rows[i].pitch_deg;
+    if (d0 * d1 < 0.0) {
+      value.push_back(rows[i].pitch_deg);
+      when.push_back(rows[i].t_s);
     }
-    if (amplitude.size() >= 6) break;
   }
-  // Stop where the oscillation has died into the slow drift of the deceleration (2 % of the first extremum).
-  std::size_t n = 0;
-  while (n < amplitude.size() && amplitude[n] > 0.02 * amplitude.front()) ++n;
-  id.extrema = static_cast<int>(n);
-  if (n < 2) return id;
-  // Least squares of ln|e_k| = c - k delta_half.
-  double sk = 0, sy = 0, skk = 0, sky = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double y = std::log(amplitude[k]);
-    sk += k;
-    sy += y;
-    skk += double(k) * k;
-    sky += k * y;
-  }
-  const double slope = (n * sky - sk * sy) / (n * skk - sk * sk);
-  const double delta_half = std::max(-slope, 0.0);
+  if (value.size() < 3) return id;
+  const double t1 = value[0], t2 = value[1], t3 = value[2];
+  const double r = (t3 - t2) / (t1 - t2);
+  if (!(r > 0.0 && r < 1.0)) return id;
+  const double delta = -std::log(r);
   id.identified = true;
-  id.zeta = delta_half / std::sqrt(M_PI * M_PI + delta_half * delta_half);
-  id.period_s = 2.0 * (when[n - 1] - when[0]) / double(n - 1);
-  id.f_formula = 1.0 + std::exp(-M_PI * id.zeta / std::sqrt(1.0 - id.zeta * id.zeta));
+  id.zeta = delta / std::sqrt(M_PI * M_PI + delta * delta);
+  id.period_s = when[2] - when[0];
+  id.f_formula = 1.0 + std::exp(-M_PI * id.zeta / std::sqrt(1.0 - id.zeta * id.zeta));  // = 1 + r
+  // Aitken's extrapolation of a geometric sequence of extrema gives the settled pitch.
+  const double settled = (t1 * t3 - t2 * t2) / (t1 + t3 - 2.0 * t2);
+  if (settled != theta0) id.f_simulated = (t1 - theta0) / (settled - theta0);
   return id;
 }
 
@@ -146,16 +132,19 @@ LoadsSummary summarizeLoads(const Scenario& sc, const RunRecord& rec, const std:
       s.nose_load_peak_N = r.nose_load_N;
       s.nose_load_peak_time_s = r.t_s - rec.t_brake_s;
       s.nose_quasi_static_at_peak_N = r.nose_quasi_static_N;
+      s.nose_eq3_at_peak_N = r.nose_eq3_N;
     }
     s.main_load_min_N = first ? r.main_load_N : std::min(s.main_load_min_N, r.main_load_N);
     first = false;
   }
   const AircraftParams& ac = sc.setup.aircraft;
   s.nose_load_peak_ratio_static = s.nose_load_peak_N / (ac.weight_N() * ac.staticNoseShare());
-  s.dynamic_factor = s.nose_quasi_static_at_peak_N > 0.0 ? s.nose_load_peak_N / s.nose_quasi_static_at_peak_N : 0.0;
+  s.dynamic_factor = s.nose_eq3_at_peak_N > 0.0 ? s.nose_load_peak_N / s.nose_eq3_at_peak_N : 0.0;
+  s.dynamic_factor_deceleration =
+      s.nose_quasi_static_at_peak_N > 0.0 ? s.nose_load_peak_N / s.nose_quasi_static_at_peak_N : 0.0;
 
   s.pitch = identifyPitchDamping(ident_rows, ident_t_brake_s);
-  // The simulated f: the braking increment's overshoot in the step run.
+  // The nose load's braking increment's overshoot in the step run (against Eq. 3 at the peak's instant).
   double before = 0.0, peak = 0.0, steady = 0.0;
   bool have_before = false;
   for (const LoadsRow& r : ident_rows) {
@@ -166,10 +155,10 @@ LoadsSummary summarizeLoads(const Scenario& sc, const RunRecord& rec, const std:
     }
     if (r.nose_load_N > peak) {
       peak = r.nose_load_N;
-      steady = r.nose_quasi_static_attitude_N;
+      steady = r.nose_eq3_N;
     }
   }
-  if (have_before && steady != before) s.pitch.f_simulated = (peak - before) / (steady - before);
+  if (have_before && steady != before) s.pitch.f_nose_simulated = (peak - before) / (steady - before);
   s.far25_493_nose_load_N = far25_493NoseLoad(ac, s.pitch.identified ? s.pitch.f_formula : 2.0);
   s.far25_493_nose_load_f2_N = far25_493NoseLoad(ac, 2.0);
   return s;
@@ -196,12 +185,13 @@ LoadsStudy runLoadsStudy(const Scenario& scenario) {
 
 std::string loadsCsv(const std::vector<LoadsRow>& rows) {
   std::ostringstream o;
-  o << "t_s,v_mps,deceleration_mps2,pitch_deg,cg_height_m,nose_load_N,nose_quasi_static_N,"
-       "nose_quasi_static_attitude_N,nose_static_N,main_load_N,main_quasi_static_N,main_static_N\n";
+  o << "t_s,v_mps,deceleration_mps2,mu,pitch_deg,cg_height_m,nose_load_N,nose_eq3_N,nose_quasi_static_N,"
+       "nose_quasi_static_attitude_N,nose_static_N,main_load_N,main_eq2_N,main_quasi_static_N,main_static_N\n";
   for (const LoadsRow& r : rows)
-    o << full(r.t_s) << "," << full(r.v_mps) << "," << full(r.deceleration_mps2) << "," << full(r.pitch_deg) << ","
-      << full(r.cg_height_m) << "," << full(r.nose_load_N) << "," << full(r.nose_quasi_static_N) << ","
-      << full(r.nose_quasi_static_attitude_N) << "," << full(r.nose_static_N) << "," << full(r.main_load_N) << ","
+    o << full(r.t_s) << "," << full(r.v_mps) << "," << full(r.deceleration_mps2) << "," << full(r.mu) << ","
+      << full(r.pitch_deg) << "," << full(r.cg_height_m) << "," << full(r.nose_load_N) << "," << full(r.nose_eq3_N)
+      << "," << full(r.nose_quasi_static_N) << "," << full(r.nose_quasi_static_attitude_N) << ","
+      << full(r.nose_static_N) << "," << full(r.main_load_N) << "," << full(r.main_eq2_N) << ","
       << full(r.main_quasi_static_N) << "," << full(r.main_static_N) << "\n";
   return o.str();
 }
@@ -210,23 +200,27 @@ const std::vector<std::string>& loadsSummaryColumns() {
   static const std::vector<std::string> c = {"nose_load_peak_N",
                                              "nose_load_peak_ratio_static",
                                              "dynamic_factor",
+                                             "dynamic_factor_deceleration",
                                              "nose_load_peak_time_s",
+                                             "nose_eq3_at_peak_N",
                                              "nose_quasi_static_at_peak_N",
                                              "main_load_min_N",
                                              "pitch_damping_ratio",
                                              "pitch_period_s",
                                              "dynamic_response_factor_formula",
                                              "dynamic_response_factor_simulated",
+                                             "dynamic_response_factor_nose",
                                              "far25_493_nose_load_N",
                                              "far25_493_nose_load_f2_N"};
   return c;
 }
 
 std::vector<std::string> loadsSummaryCells(const LoadsSummary& s) {
-  return {full(s.nose_load_peak_N),        full(s.nose_load_peak_ratio_static), full(s.dynamic_factor),
-          full(s.nose_load_peak_time_s),   full(s.nose_quasi_static_at_peak_N), full(s.main_load_min_N),
-          full(s.pitch.zeta),              full(s.pitch.period_s),              full(s.pitch.f_formula),
-          full(s.pitch.f_simulated),       full(s.far25_493_nose_load_N),       full(s.far25_493_nose_load_f2_N)};
+  return {full(s.nose_load_peak_N),      full(s.nose_load_peak_ratio_static), full(s.dynamic_factor),
+          full(s.dynamic_factor_deceleration), full(s.nose_load_peak_time_s), full(s.nose_eq3_at_peak_N),
+          full(s.nose_quasi_static_at_peak_N), full(s.main_load_min_N),  full(s.pitch.zeta),
+          full(s.pitch.period_s),        full(s.pitch.f_formula),            full(s.pitch.f_simulated),
+          full(s.pitch.f_nose_simulated), full(s.far25_493_nose_load_N),     full(s.far25_493_nose_load_f2_N)};
 }
 
 std::string loadsSummaryJson(const LoadsSummary& s) {
@@ -234,15 +228,17 @@ std::string loadsSummaryJson(const LoadsSummary& s) {
   j["nose_load_peak_N"] = s.nose_load_peak_N;
   j["nose_load_peak_ratio_static"] = s.nose_load_peak_ratio_static;
   j["dynamic_factor"] = s.dynamic_factor;
+  j["dynamic_factor_deceleration"] = s.dynamic_factor_deceleration;
+  j["nose_eq3_at_peak_N"] = s.nose_eq3_at_peak_N;
   j["nose_load_peak_time_s"] = s.nose_load_peak_time_s;
   j["nose_quasi_static_at_peak_N"] = s.nose_quasi_static_at_peak_N;
   j["main_load_min_N"] = s.main_load_min_N;
   j["pitch_identified"] = s.pitch.identified;
   j["pitch_damping_ratio"] = s.pitch.zeta;
   j["pitch_period_s"] = s.pitch.period_s;
-  j["pitch_extrema"] = s.pitch.extrema;
   j["dynamic_response_factor_formula"] = s.pitch.f_formula;
   j["dynamic_response_factor_simulated"] = s.pitch.f_simulated;
+  j["dynamic_response_factor_nose"] = s.pitch.f_nose_simulated;
   j["far25_493_nose_load_N"] = s.far25_493_nose_load_N;
   j["far25_493_nose_load_f2_N"] = s.far25_493_nose_load_f2_N;
   return j.dump(2) + "\n";

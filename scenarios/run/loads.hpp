@@ -26,29 +26,36 @@ struct LoadsRow {
   double main_quasi_static_N = 0.0;  ///< per braked wheel
   /// The same at the instant's attitude: a + hc' theta, b - hc' theta, hc' (theta nose down, hc' the CG height).
   double nose_quasi_static_attitude_N = 0.0;
+  double mu = 0.0;                   ///< friction coefficient at the braked wheel
+  /// Eqs. 2-3 as the reduced model uses them, at this instant's speed and friction coefficient mu (nominal a, b, hc).
+  double nose_eq3_N = 0.0;
+  double main_eq2_N = 0.0;           ///< per braked wheel
   double nose_static_N = 0.0;        ///< W a / (a + b): standing, no lift, no braking
   double main_static_N = 0.0;        ///< W b / (a + b) / n
 };
 
 /// The pitch mode identified from a sudden brake application (see identifyPitchDamping).
 struct PitchModeIdentification {
-  bool identified = false;      ///< at least two extrema of the nose load's deviation were found
+  bool identified = false;      ///< the pitch's first three extrema after brake application were found
   double zeta = 0.0;            ///< damping ratio from the logarithmic decrement
-  double period_s = 0.0;        ///< damped period (twice the mean time between extrema)
-  int extrema = 0;              ///< extrema used
+  double period_s = 0.0;        ///< damped period (from the first to the third extremum)
   double f_formula = 0.0;       ///< 1 + exp(-pi zeta / sqrt(1 - zeta^2)) (14 CFR 25.493(e))
-  /// The simulated dynamic response factor: (peak - before) / (quasi-static at the peak - before), "before" the
-  /// nose load at brake application: the overshoot of the braking increment the rule's f multiplies.
+  /// The simulated overshoot of the pitch step: (theta_1 - theta_0) / (theta_inf - theta_0), theta_0 at brake
+  /// application, theta_1 the first extremum, theta_inf the settled pitch (Aitken's extrapolation of the extrema).
   double f_simulated = 0.0;
+  /// The same for the nose load's braking increment: (peak - Fzf(t_brake)) / (Eq. 3 at the peak - Fzf(t_brake)).
+  double f_nose_simulated = 0.0;
 };
 
 /// The per-run figures of loads_summary (README "Load transfer").
 struct LoadsSummary {
   double nose_load_peak_N = 0.0;
   double nose_load_peak_ratio_static = 0.0;  ///< peak / (W a / (a + b))
-  double dynamic_factor = 0.0;               ///< peak / nose_quasi_static_N at the peak's instant
+  double dynamic_factor = 0.0;               ///< peak / nose_eq3_N at the peak's instant
+  double dynamic_factor_deceleration = 0.0;  ///< peak / nose_quasi_static_N at the peak's instant
   double nose_load_peak_time_s = 0.0;        ///< from brake application
   double main_load_min_N = 0.0;              ///< per braked wheel, from brake application on
+  double nose_eq3_at_peak_N = 0.0;
   double nose_quasi_static_at_peak_N = 0.0;
   PitchModeIdentification pitch;             ///< from the run with brakes.rise_time_s = 0
   double far25_493_nose_load_N = 0.0;        ///< V_N with mu = 0.8 and f = pitch.f_formula
@@ -58,10 +65,10 @@ struct LoadsSummary {
 /// The loads of every output row of a multibody run of `scenario`.
 [[nodiscard]] std::vector<LoadsRow> computeLoadsRows(const Scenario& scenario, const RunRecord& record);
 
-/// The pitch-mode damping from the nose load's deviation from its quasi-static value at the measured attitude after
-/// brake application: the extrema between its zero crossings, ln|e_k| against k fitted by least squares (the
-/// logarithmic decrement per half period is minus the slope), zeta = delta / sqrt(4 pi^2 + delta^2), delta the
-/// decrement per period.
+/// The pitch mode's damping from the pitch response after brake application (docs/model.md 6.4.1): its first three
+/// extrema theta_1..3 give the ratio of successive half-cycle amplitudes r = (theta_3 - theta_2) / (theta_1 -
+/// theta_2) (peak to peak, so that the slow drift of the settled pitch does not enter), the decrement per half
+/// period delta = -ln r, zeta = delta / sqrt(pi^2 + delta^2), so that f = 1 + r.
 [[nodiscard]] PitchModeIdentification identifyPitchDamping(const std::vector<LoadsRow>& rows, double t_brake_s);
 
 /// 14 CFR 25.493(e): V_N = W / (A + B) [B + f mu A E / (A + B + mu E)], A the CG to nose-wheel distance (our b),

@@ -20,16 +20,19 @@ bool endsWith(const std::string& s, const std::string& tail) {
 
 /// The files an lgsim command writes into an output folder (and nothing else may be there to replace it):
 /// its data files, the renderer's figures (*.png, *.svg) and report.html, and in a compare folder the runs'
-/// sub-folders "<scenario>__<controller>" holding only such files.
+/// sub-folders "<scenario>__<controller>" and a loads --vary folder's "point_<k>", holding only such files.
 bool isOwnOutput(const fs::directory_entry& entry, int depth = 0) {
   static const std::set<std::string> names = {"timeseries.csv", "summary.json", "plots.png",       "compare.csv",
                                               "compare.md",     "best_gains.yaml", "convergence.csv",
                                               "algorithm_comparison.csv", "report.html", "drawing.json",
-                                              "samples.csv", "statistics.json"};
+                                              "samples.csv", "statistics.json", "validation.csv",
+                                              "validation.md", "loads.csv", "loads_summary.json",
+                                              "loads_vary.csv", "loads_vary.md"};
   const std::string name = entry.path().filename().string();
   std::error_code ec;
   if (entry.is_directory(ec)) {
-    if (depth > 0 || name.find("__") == std::string::npos || name.front() == '.') return false;
+    const bool run_folder = name.find("__") != std::string::npos || name.rfind("point_", 0) == 0;
+    if (depth > 0 || !run_folder || name.front() == '.') return false;
     for (const auto& e : fs::directory_iterator(entry.path(), ec))
       if (!isOwnOutput(e, depth + 1)) return false;
     return true;
