@@ -13,6 +13,7 @@
 #include <string>
 
 #include "scenarios/run/runner.hpp"
+#include "scenarios/run/validation.hpp"
 #include "scenarios/scenario.hpp"
 #include "tests/support/setups.hpp"
 
@@ -79,39 +80,21 @@ INSTANTIATE_TEST_SUITE_P(Runways, VsReduced,
 // This test checks that explanation: the reduced model with the multibody's measured dry-braking attitude
 // (a + hc' theta, b - hc' theta, hc') must stop no shorter than the multibody model (the pitch relaxes on the
 // slippery segments, so the attitude held all the way over-corrects), and the nominal reduced model no longer.
+// `lgsim validate` reports the same re-run for every case (its bracketing column).
 TEST(VsReducedMixedRunway, GapIsExplainedByThePitchAttitudeUnderBraking) {
-  const RunResult m = runScenario(landingOn("mixed", "multibody"));  // the oracle
+  const Scenario multibody = landingOn("mixed", "multibody");  // the oracle
+  const RunResult m = runScenario(multibody);
   ASSERT_TRUE(m.metrics.stopped);
-  // Mean pitch and CG height over the dry segment after the first second.
-  double pitch_sum = 0.0, height_sum = 0.0;
-  int n = 0;
-  const auto& cols = m.record.extra_columns;
-  const auto col = [&](const std::string& name) {
-    return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin());
-  };
-  const std::size_t i_pitch = col("pitch_deg"), i_height = col("cg_height_m");
-  ASSERT_LT(i_pitch, cols.size());
-  ASSERT_LT(i_height, cols.size());
-  for (const OutputRow& row : m.record.rows) {
-    if (row.t_s >= 1.0 && row.runway == "dry") {
-      pitch_sum += row.extra[i_pitch];
-      height_sum += row.extra[i_height];
-      ++n;
-    }
-  }
-  ASSERT_GT(n, 100);
-  const double theta = -pitch_sum / n * M_PI / 180.0;  // nose down, positive [rad]
-  const double hc = height_sum / n;
-  EXPECT_GT(theta, 0.0);
+  // Mean pitch, CG height and loaded radius over the dry segment after the first second (lgsim validate's
+  // measurement, scenarios/run/validation.hpp).
+  const BrakingAttitude attitude = measureBrakingAttitude(multibody, m.record);
+  ASSERT_GT(attitude.rows, 100);
+  EXPECT_GT(attitude.pitch_down_rad, 0.0);
 
   Scenario nominal = landingOn("mixed", "reduced");  // the oracle
   nominal.setup.reduced.tire_relaxation = true;
-  Scenario attitude = nominal;
-  attitude.setup.aircraft.geometry.main_gear_aft_m += hc * theta;
-  attitude.setup.aircraft.geometry.nose_gear_ahead_m -= hc * theta;
-  attitude.setup.aircraft.geometry.cg_height_m = hc;
   const RunResult r_nominal = runScenario(nominal);
-  const RunResult r_attitude = runScenario(attitude);
+  const RunResult r_attitude = runScenario(withMeasuredAttitude(nominal, attitude));
   EXPECT_GE(m.metrics.stop_distance_m, r_nominal.metrics.stop_distance_m);
   EXPECT_LE(m.metrics.stop_distance_m, r_attitude.metrics.stop_distance_m);
 }
