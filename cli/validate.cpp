@@ -55,7 +55,7 @@ CLI::App* addValidateCommand(CLI::App& app, ValidateOptions& o) {
   c->add_option("scenarios", o.scenarios, "scenario files (default: the shipped braking set)");
   c->add_option("--controller", o.controllers, "comma-separated controller types, each run on both models")
       ->capture_default_str();
-  c->add_option("--tolerances", o.tolerances, "tolerances file (default: scenarios/validation_tolerances.yaml)");
+  c->add_option("--tolerances", o.tolerances, "tolerances file (default: scenarios/validation/tolerances.yaml)");
   c->add_option("--set", o.overrides, "override a key of every run: key.path=value (repeatable)")
       ->take_all()
       ->allow_extra_args(false);

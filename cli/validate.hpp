@@ -14,7 +14,7 @@ namespace lgsim::cli {
 struct ValidateOptions {
   std::vector<std::string> scenarios;  ///< empty: the shipped braking set (defaultValidationScenarios)
   std::string controllers = "oracle,constant_pressure";
-  std::string tolerances;              ///< empty: the shipped scenarios/validation_tolerances.yaml
+  std::string tolerances;              ///< empty: the shipped scenarios/validation/tolerances.yaml
   std::vector<std::string> overrides;  ///< --set, applied to every run after validate's own
   std::string out_dir = "results/validate";
 };

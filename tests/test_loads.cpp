@@ -118,9 +118,9 @@ TEST(LoadsCommand, SweptPointsEqualSingleRuns) {
   const std::string scenario = kSource + "/scenarios/dry.yaml";
   const std::string common = " --set end.time_max_s=3 --set controller.type=oracle";
   const test::CliOutcome swept = test::runLgsim("loads " + scenario + common +
-                                                " --vary brakes.pilot_pressure_MPa=8,10 --out " + (dir / "s").string());
+                                                " --vary aircraft_overrides.cg_height_offset_m=0.2,0 --out " + (dir / "s").string());
   ASSERT_EQ(swept.exit_code, 0) << swept.output;
-  const test::CliOutcome single = test::runLgsim("loads " + scenario + common + " --set brakes.pilot_pressure_MPa=8" +
+  const test::CliOutcome single = test::runLgsim("loads " + scenario + common + " --set aircraft_overrides.cg_height_offset_m=0.2" +
                                                  " --out " + (dir / "one").string());
   ASSERT_EQ(single.exit_code, 0) << single.output;
   EXPECT_EQ(test::readText(dir / "s" / "point_0" / "loads_summary.json"),
@@ -132,9 +132,9 @@ TEST(LoadsCommand, SweptPointsEqualSingleRuns) {
   std::getline(lines, header);
   std::getline(lines, row0);
   std::getline(lines, row1);
-  EXPECT_EQ(header.rfind("brakes.pilot_pressure_MPa,nose_load_peak_N,", 0), 0u) << header;
-  EXPECT_EQ(row0.rfind("8,", 0), 0u);
-  EXPECT_EQ(row1.rfind("10,", 0), 0u);
+  EXPECT_EQ(header.rfind("aircraft_overrides.cg_height_offset_m,nose_load_peak_N,", 0), 0u) << header;
+  EXPECT_EQ(row0.rfind("0.2,", 0), 0u);
+  EXPECT_EQ(row1.rfind("0,", 0), 0u);
   EXPECT_NE(row0.substr(row0.find(',')), row1.substr(row1.find(',')));  // the two points differ
 }
 

@@ -72,8 +72,8 @@ INSTANTIATE_TEST_SUITE_P(Runways, VsReduced,
                            return std::string(info.param.runway) + "_" + info.param.controller;
                          });
 
-// The mixed runway with the oracle misses the 2 % of issue 3 (measured: multibody 618.4 m, reduced 603.9 m,
-// +2.4 %). The cause is the braking attitude, which the reduced model's fixed geometry leaves out: on dry the
+// The mixed runway with the oracle misses the 2 % of issue 3 (measured: multibody 619.5 m, reduced 603.9 m,
+// +2.6 %). The cause is the braking attitude, which the reduced model's fixed geometry leaves out: on dry the
 // fuselage pitches about 2.3 deg nose down and rides at hc' = 1.64 m (trimmed with lift), so the contacts move
 // hc' theta forward relative to the CG and the main share b/(a + b + mu hc) drops by about 2 %; the speed this
 // leaves at the dry-to-wet switch is then shed at the wet and ice decelerations, which multiply the distance.

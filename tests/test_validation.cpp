@@ -32,14 +32,16 @@ TEST(ValidateCommand, DefaultSetPassesWithTheShippedTolerances) {
   const std::string csv = test::readText(dir / "v" / "validation.csv");
   const std::size_t lines = std::count(csv.begin(), csv.end(), '\n');
   EXPECT_EQ(lines, 1 + 10 * validationComparisons().size());
-  EXPECT_EQ(csv.find(",false,"), std::string::npos) << csv;  // no failing pass cell (and no failed run)
+  // No failing `pass` cell (it follows tolerance_kind) and no failed run.
+  EXPECT_FALSE(std::regex_search(csv, std::regex(",(relative|absolute),false,"))) << csv;
+  EXPECT_FALSE(std::regex_search(csv, std::regex(",,,,,,,false,"))) << csv;
   EXPECT_NE(test::readText(dir / "v" / "validation.md").find("Every comparison passes"), std::string::npos);
 }
 
 // The dry runway's stop distance differs by about 1.5 % (braking attitude, loaded radius): a 0.1 % tolerance fails.
 TEST(ValidateCommand, ToleranceTighterThanAKnownGapFailsWithExitThreeAndNamesIt) {
   test::TempDir dir;
-  std::string text = test::readText(kSource + "/scenarios/validation_tolerances.yaml");
+  std::string text = test::readText(kSource + "/scenarios/validation/tolerances.yaml");
   text = std::regex_replace(text, std::regex("(stop_distance:\n  relative_tolerance: )[0-9.]+"), "$010.001");
   const std::string file = dir.write("tight.yaml", text);
   const test::CliOutcome o =
@@ -52,7 +54,7 @@ TEST(ValidateCommand, ToleranceTighterThanAKnownGapFailsWithExitThreeAndNamesIt)
 
 TEST(ValidateTolerancesFile, UnknownKeyIsBadInputNamingFileLineAndKey) {
   test::TempDir dir;
-  std::string text = test::readText(kSource + "/scenarios/validation_tolerances.yaml");
+  std::string text = test::readText(kSource + "/scenarios/validation/tolerances.yaml");
   text = std::regex_replace(text, std::regex("stop_time:\n"), "stop_time:\n  relative_tolerence: 0.1\n");
   const std::string file = dir.write("typo.yaml", text);
   EXPECT_THROW((void)loadValidationTolerances(file), InputError);

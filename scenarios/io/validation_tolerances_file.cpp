@@ -28,7 +28,7 @@ ValidationTolerances loadValidationTolerances(const std::string& file) {
 }
 
 std::string shippedValidationTolerancesFile() {
-  return std::string(LGSIM_SOURCE_DIR) + "/scenarios/validation_tolerances.yaml";
+  return std::string(LGSIM_SOURCE_DIR) + "/scenarios/validation/tolerances.yaml";
 }
 
 }  // namespace lgsim

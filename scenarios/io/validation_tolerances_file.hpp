@@ -1,4 +1,4 @@
-// The tolerances file of `lgsim validate` (scenarios/validation_tolerances.yaml; README "Validating the multibody
+// The tolerances file of `lgsim validate` (scenarios/validation/tolerances.yaml; README "Validating the multibody
 // model"): one section per comparison (ValidationComparison::key), each with its tolerance and the physical reason
 // that allows it. Read strictly like every input file: a missing or unknown key, or a value out of range, is an
 // InputError naming the file, the line and the key.
@@ -14,7 +14,7 @@ namespace lgsim {
 /// `tolerance` for a quantity without unit, in [0, 1e6]) for an absolute one; `reason` (required, not empty).
 [[nodiscard]] ValidationTolerances loadValidationTolerances(const std::string& file);
 
-/// The shipped file (LGSIM_SOURCE_DIR/scenarios/validation_tolerances.yaml).
+/// The shipped file (LGSIM_SOURCE_DIR/scenarios/validation/tolerances.yaml).
 [[nodiscard]] std::string shippedValidationTolerancesFile();
 
 }  // namespace lgsim

@@ -1,5 +1,5 @@
 // `lgsim validate` (issue 11): the multibody model against the reduced model on the same scenario and
-// controller. Each comparison has a tolerance with its physical reason (scenarios/validation_tolerances.yaml,
+// controller. Each comparison has a tolerance with its physical reason (scenarios/validation/tolerances.yaml,
 // read by scenarios/io/validation_tolerances_file), and beside it the reduced model re-run with the multibody
 // run's measured loaded radius and braking attitude: the effects the reduced model's fixed geometry leaves out
 // (docs/model.md, "Models agree where they should" in the README). Where that re-run moves the reduced model onto
