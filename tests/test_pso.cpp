@@ -566,6 +566,57 @@ TEST(PsoRun, AHookThatThrowsStopsTheRun) {
                std::runtime_error);
 }
 
+// Checkpoint and resume (issue 13 item 6): a run stopped after any move and continued from its checkpoint ends
+// exactly where the uninterrupted run ends. A checkpoint that left out any part of the state (the velocities,
+// the personal bests, the random stream's position, the natural selection's fitness values) would change the
+// later moves and with them the result.
+TEST(PsoRun, AResumedRunGivesTheUninterruptedResultBitForBit) {
+  for (PsoAlgorithm a : kBothAlgorithms) {
+    const PsoSettings s = settingsFor(a, 9, 8, 11);
+    const PsoResult whole = runPso(rastrigin, rastriginBounds(), s);
+    for (int stop_after : {1, 4, 7}) {
+      PsoCheckpoint saved;
+      PsoHooks stop;
+      stop.checkpoint = [&](const PsoCheckpoint& c) {
+        saved = c;
+        return c.next_iteration < stop_after;
+      };
+      const PsoResult part = runPso(rastrigin, rastriginBounds(), s, stop);
+      ASSERT_FALSE(part.completed);
+      ASSERT_EQ(saved.next_iteration, stop_after);
+      EXPECT_EQ(part.history.size(), static_cast<std::size_t>(stop_after));
+      PsoSettings on_two = s;
+      on_two.threads = 2;  // the thread count may change on resume
+      const PsoResult resumed = resumePso(rastrigin, rastriginBounds(), on_two, saved);
+      EXPECT_TRUE(resumed.completed);
+      EXPECT_TRUE(resumed.sameOutcome(whole)) << toString(a) << " stopped after " << stop_after;
+      EXPECT_EQ(resumed.best_position, whole.best_position);
+      EXPECT_GE(resumed.wall_time_s, saved.elapsed_s);  // the clock continues
+    }
+  }
+}
+
+TEST(PsoRun, ACheckpointThatDoesNotFitIsRejected) {
+  const PsoSettings s = settingsFor(PsoAlgorithm::Improved, 6, 5, 2);
+  PsoCheckpoint saved;
+  PsoHooks stop;
+  stop.checkpoint = [&](const PsoCheckpoint& c) {
+    saved = c;
+    return false;
+  };
+  (void)runPso(rastrigin, rastriginBounds(), s, stop);
+  PsoSettings bigger = s;
+  bigger.particles = 7;
+  EXPECT_THROW((void)resumePso(rastrigin, rastriginBounds(), bigger, saved), std::invalid_argument);
+  PsoCheckpoint bad_state = saved;
+  bad_state.random_state = "not a state";
+  EXPECT_THROW((void)resumePso(rastrigin, rastriginBounds(), s, bad_state), std::invalid_argument);
+  EXPECT_THROW((void)resumePso(rastrigin, cube(4, -1.0, 1.0, 0.5), s, saved), std::invalid_argument);
+  PsoSettings shorter = s;
+  shorter.iterations = 1;
+  EXPECT_THROW((void)resumePso(rastrigin, rastriginBounds(), shorter, saved), std::invalid_argument);
+}
+
 TEST(PsoRun, InvalidInputsAreRejectedBeforeAnyEvaluation) {
   int calls = 0;
   const PsoObjective counting = [&](const std::vector<double>& x) {

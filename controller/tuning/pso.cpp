@@ -6,6 +6,7 @@
 #include <exception>
 #include <limits>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -84,6 +85,21 @@ namespace {
 class UniformStream {
  public:
   explicit UniformStream(std::uint64_t seed) : engine_(seed) {}
+  /// The engine's state in the text form the standard defines for it (exact: reading it back continues the stream).
+  [[nodiscard]] std::string state() const {
+    std::ostringstream s;
+    s << engine_;
+    return s.str();
+  }
+  /// Continues the stream from state(); false when the text is not such a state.
+  bool restore(const std::string& text) {
+    std::istringstream s(text);
+    std::mt19937_64 e;
+    s >> e;
+    if (s.fail()) return false;
+    engine_ = e;
+    return true;
+  }
   /// In [0, 1): the top 53 bits of one draw.
   double next01() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
   /// In [lo, hi] (clamped against rounding).
@@ -119,15 +135,33 @@ void evaluatePsoPositions(ThreadPool& pool, const PsoObjective& objective,
   });
 }
 
-PsoResult runPso(const PsoObjective& objective, const PsoBounds& bounds, const PsoSettings& settings,
-                 const PsoHooks& hooks) {
+namespace {
+
+void requireCheckpointFits(const PsoCheckpoint& c, const PsoSettings& settings, const PsoBounds& bounds) {
+  const auto fail = [](const std::string& what) { throw std::invalid_argument("PSO checkpoint: " + what); };
+  if (c.next_iteration < 1 || c.next_iteration >= settings.iterations)
+    fail("next iteration " + std::to_string(c.next_iteration) + " is not in [1, " + std::to_string(settings.iterations - 1) + "]");
+  if (c.swarm.size() != static_cast<std::size_t>(settings.particles))
+    fail(std::to_string(c.swarm.size()) + " particles for a swarm of " + std::to_string(settings.particles));
+  for (const PsoParticle& p : c.swarm) {
+    if (p.position.size() != bounds.size() || p.velocity.size() != bounds.size() || p.best_position.size() != bounds.size())
+      fail("a particle does not have " + std::to_string(bounds.size()) + " coordinates");
+  }
+  if (c.result.history.size() != static_cast<std::size_t>(c.next_iteration))
+    fail("the history does not hold one row per iteration done");
+  if (c.result.best_position.size() != bounds.size()) fail("the global best does not have the bounds' dimension");
+}
+
+PsoResult runPsoFrom(const PsoObjective& objective, const PsoBounds& bounds, const PsoSettings& settings,
+                     const PsoHooks& hooks, const PsoCheckpoint* from) {
   settings.validate();
   bounds.validate();
   if (!objective && !hooks.evaluate_batch) throw std::invalid_argument("runPso: objective is empty");
 
   using Clock = std::chrono::steady_clock;
   const Clock::time_point start = Clock::now();
-  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  const double elapsed_before = from != nullptr ? from->elapsed_s : 0.0;  // a resumed run's clock continues
+  const auto elapsed = [&] { return elapsed_before + std::chrono::duration<double>(Clock::now() - start).count(); };
 
   const std::size_t n_particles = static_cast<std::size_t>(settings.particles);
   const std::size_t n_dims = bounds.size();
@@ -143,7 +177,7 @@ PsoResult runPso(const PsoObjective& objective, const PsoBounds& bounds, const P
   UniformStream random(settings.seed);
 
   // Initial swarm: positions uniform in the bounds, velocities uniform in +-v_max (spec 10).
-  std::vector<PsoParticle> swarm(n_particles);
+  std::vector<PsoParticle> swarm(from != nullptr ? 0 : n_particles);
   for (PsoParticle& p : swarm) {
     p.position.resize(n_dims);
     p.velocity.resize(n_dims);
@@ -159,6 +193,18 @@ PsoResult runPso(const PsoObjective& objective, const PsoBounds& bounds, const P
   result.threads_used = pool.threadCount();
   result.best_fitness = std::numeric_limits<double>::infinity();
   result.history.reserve(static_cast<std::size_t>(n_iterations));
+  int first_iteration = 0;
+  if (from != nullptr) {
+    // Where the interrupted run was: the moved swarm, the random stream, the result so far.
+    requireCheckpointFits(*from, settings, bounds);
+    if (!random.restore(from->random_state)) throw std::invalid_argument("PSO checkpoint: the random state does not read back");
+    swarm = from->swarm;
+    const std::size_t threads_used = result.threads_used;
+    result = from->result;
+    result.threads_used = threads_used;
+    result.completed = true;
+    first_iteration = from->next_iteration;
+  }
 
   std::vector<PsoEvaluation> evaluations(n_particles);
   std::vector<std::vector<double>> positions(n_particles);
@@ -188,7 +234,7 @@ PsoResult runPso(const PsoObjective& objective, const PsoBounds& bounds, const P
   std::vector<double> r1(n_dims);
   std::vector<double> r2(n_dims);
 
-  for (int t = 0; t < n_iterations; ++t) {
+  for (int t = first_iteration; t < n_iterations; ++t) {
     evaluateSwarm();
 
     // Serial reduction in particle order.
@@ -251,10 +297,30 @@ PsoResult runPso(const PsoObjective& objective, const PsoBounds& bounds, const P
     if (hooks.inspect) {
       hooks.inspect(PsoSwarmView{t, swarm, inertia, c1, c2, f_min, f_avg, result.best_position});
     }
+    if (hooks.checkpoint) {
+      PsoCheckpoint c{t + 1, swarm, random.state(), result, elapsed()};
+      c.result.wall_time_s = c.elapsed_s;
+      if (!hooks.checkpoint(c)) {
+        result.completed = false;
+        break;
+      }
+    }
   }
 
   result.wall_time_s = elapsed();
   return result;
+}
+
+}  // namespace
+
+PsoResult runPso(const PsoObjective& objective, const PsoBounds& bounds, const PsoSettings& settings,
+                 const PsoHooks& hooks) {
+  return runPsoFrom(objective, bounds, settings, hooks, nullptr);
+}
+
+PsoResult resumePso(const PsoObjective& objective, const PsoBounds& bounds, const PsoSettings& settings,
+                    const PsoCheckpoint& checkpoint, const PsoHooks& hooks) {
+  return runPsoFrom(objective, bounds, settings, hooks, &checkpoint);
 }
 
 }  // namespace lgsim

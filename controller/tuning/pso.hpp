@@ -122,6 +122,7 @@ struct PsoResult {
   double wall_time_s = 0.0;            ///< duration of the run [s]
   std::size_t threads_used = 1;        ///< threads that evaluated the objective
   std::vector<PsoIterationRecord> history;  ///< one row per iteration
+  bool completed = true;                    ///< false when PsoHooks::checkpoint stopped the run early
 
   /// Equality of everything but the wall times and the thread count (for reproducibility checks).
   [[nodiscard]] bool sameOutcome(const PsoResult& other) const;
@@ -140,6 +141,17 @@ struct PsoSwarmView {
   std::span<const double> global_best_position;
 };
 
+/// Everything a run needs to continue exactly where it was after a move (issue 13 item 6): resumed from it, runPso
+/// gives bit for bit the result of the uninterrupted run, since the swarm is the only state besides the random
+/// stream and the result so far. Taken after the move that follows iteration next_iteration - 1.
+struct PsoCheckpoint {
+  int next_iteration = 0;              ///< t of the next evaluation, in [1, T - 1]
+  std::vector<PsoParticle> swarm;      ///< after the move (positions to evaluate next, velocities, personal bests)
+  std::string random_state;            ///< the std::mt19937_64's state as its operator<< writes it
+  PsoResult result;                    ///< so far: global best, evaluations, failures, history of t < next_iteration
+  double elapsed_s = 0.0;              ///< wall time of the run so far (the resumed run's wall times continue it)
+};
+
 /// Optional callbacks, called on the calling thread. An exception thrown by one aborts the run and
 /// propagates out of runPso (a way to stop a run early).
 struct PsoHooks {
@@ -150,10 +162,20 @@ struct PsoHooks {
   /// When set, evaluates each iteration's swarm instead of runPso's own thread pool (PsoSettings::threads is
   /// then not used; PsoResult::threads_used is 1). The objective passed to runPso is then not called by it.
   PsoBatchEvaluator evaluate_batch;
+  /// After each move (not after the last iteration, which has none): the state to continue from. Returning false
+  /// stops the run there: runPso returns the result so far with PsoResult::completed false.
+  std::function<bool(const PsoCheckpoint&)> checkpoint;
 };
 
 /// Runs one optimisation. Validates the settings and the bounds first (std::invalid_argument).
 [[nodiscard]] PsoResult runPso(const PsoObjective& objective, const PsoBounds& bounds, const PsoSettings& settings,
                                const PsoHooks& hooks = {});
+
+/// Continues a run from a checkpoint taken by PsoHooks::checkpoint with the same objective, bounds and settings
+/// (the thread count may differ): the result is the uninterrupted run's, bit for bit, wall times aside. Throws
+/// std::invalid_argument when the checkpoint does not fit the settings and bounds (swarm size, dimensions,
+/// iteration, random state).
+[[nodiscard]] PsoResult resumePso(const PsoObjective& objective, const PsoBounds& bounds, const PsoSettings& settings,
+                                  const PsoCheckpoint& checkpoint, const PsoHooks& hooks = {});
 
 }  // namespace lgsim
