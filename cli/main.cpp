@@ -4,7 +4,8 @@
 //   lgsim sweep SCENARIO --vary key=dist ... --samples N --out DIR   (Monte Carlo; lgsim sweep --help)
 //   lgsim plot DIR            (the figures, PNG and SVG, and DIR/report.html of any output folder)
 //   lgsim compare SCENARIO... [--controllers adrc,pbm,...] [--model reduced|multibody] [--out DIR] [--set ...]
-// Exit codes: 0 success, 2 bad input (one line naming file, line and key), 1 failure during a run.
+// Exit codes: 0 success, 2 bad input (one line naming file, line and key), 1 failure during a run; tune and sweep
+// stopped by SIGINT or SIGTERM after saving their checkpoint: 130 and 143 (128 + the signal).
 #include <CLI/CLI.hpp>
 
 #include <cstdlib>
@@ -13,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/checkpoint.hpp"
 #include "cli/compare.hpp"
 #include "models/landing_model.hpp"
 #include "cli/process_group.hpp"
@@ -113,9 +115,11 @@ int main(int argc, char** argv) {
                     "show the multibody model in Simbody's visualizer while it runs (needs a display)");
 
   lgsim::cli::TuneOptions tune;
+  tune.command_line = lgsim::cli::shellCommandLine(argc, argv);
   CLI::App* tune_cmd = lgsim::cli::addTuneCommand(app, tune);
 
   lgsim::cli::SweepOptions sweep;
+  sweep.command_line = tune.command_line;
   CLI::App* sweep_cmd = lgsim::cli::addSweepCommand(app, sweep);
 
   std::string plot_dir;

@@ -9,6 +9,8 @@
 #include <optional>
 #include <sstream>
 
+#include "cli/checkpoint.hpp"
+#include "cli/interrupt.hpp"
 #include "cli/process_group.hpp"
 #include "gear_dynamics/errors.hpp"
 #include "scenarios/io/scenario_file.hpp"
@@ -38,9 +40,19 @@ const char* kSweepHelp =
     "  the nose wheel; mass 12-15 t; CG height +-0.1 m (aircraft_overrides); every runway segment's peak D x\n"
     "  0.85-1.15 with dry, wet, ice and the distance-laid mixed runway in equal shares; initial speed 62-82 m/s.\n"
     "Outputs: DIR/samples.csv (one row per sample, in sample order), DIR/statistics.json; prints P5/P50/P95 and\n"
-    "probabilities. Reproducible by --seed with any --threads and any number of mpirun processes.";
+    "probabilities. Reproducible by --seed with any --threads and any number of mpirun processes.\n"
+    "Checkpoints: the rows done are saved in DIR.partial/ after each batch of samples; on SIGINT or SIGTERM the sweep\n"
+    "stops after the current batch (exit 130 or 143) and prints the command that continues it (--resume DIR, same\n"
+    "options; one process only, not under mpirun).";
 
 bool stderrIsTerminal() { return ::isatty(STDERR_FILENO) != 0; }
+
+/// The checkpoint file of batch b (from 0).
+std::string batchFileName(std::size_t b) {
+  std::ostringstream s;
+  s << "batch-" << std::setw(6) << std::setfill('0') << b << ".json";
+  return s.str();
+}
 
 }  // namespace
 
@@ -58,11 +70,19 @@ CLI::App* addSweepCommand(CLI::App& app, SweepOptions& o) {
   c->add_option("--set", o.overrides, "override a key of every sample: key.path=value (repeatable)")
       ->take_all()
       ->allow_extra_args(false);
-  c->add_option("--out", o.out_dir, "output folder")->required();
+  c->add_option("--out", o.out_dir, "output folder (required, unless --resume names it)");
+  c->add_option("--resume", o.resume_dir,
+                "continue the interrupted sweep whose --out was DIR from DIR.partial/ (give its options again)");
   return c;
 }
 
-int runSweepCommand(const SweepOptions& o) {
+int runSweepCommand(const SweepOptions& given_options) {
+  SweepOptions o = given_options;
+  if (o.out_dir.empty() && o.resume_dir.empty()) throw InputError("lgsim sweep: --out DIR is required");
+  if (!o.out_dir.empty() && !o.resume_dir.empty() &&
+      std::filesystem::absolute(o.out_dir).lexically_normal() != std::filesystem::absolute(o.resume_dir).lexically_normal())
+    throw InputError("--resume " + o.resume_dir + ": a sweep continues into its own output folder, not --out " + o.out_dir);
+  if (o.out_dir.empty()) o.out_dir = o.resume_dir;
   const ProcessGroup& group = ProcessGroup::get();
   SweepSettings settings;
   for (const auto& text : o.vary) settings.vary.push_back(parseSweepVariable(text));
@@ -106,26 +126,110 @@ int runSweepCommand(const SweepOptions& o) {
     for (const auto& value : ends) check({v.key + "=" + value}, "--vary " + v.key + "=" + d.text() + " at " + value);
   }
 
+  // Checkpoints (one process only): DIR.partial/checkpoint.json records the options and how many batch files hold
+  // rows; each batch-N.json holds one batch's outcomes, written once, so a checkpoint costs the batch, not the sweep.
+  if (!o.resume_dir.empty() && group.size() > 1)
+    throw InputError("--resume: not under mpirun (checkpoints are written by single-process sweeps; resume with one process)");
+  const bool checkpointing = group.size() == 1;
+  const CheckpointFolder checkpoint(o.out_dir);
+  const nlohmann::json recorded_options = {
+      {"scenario", {{"path", std::filesystem::absolute(o.scenario).lexically_normal().string()},
+                    {"fingerprint", fileFingerprint(o.scenario)}}},
+      {"vary", o.vary},
+      {"set", o.overrides},
+      {"robustness", o.robustness},
+      {"samples", o.samples},
+      {"seed", o.seed}};
+  std::vector<std::optional<SweepOutcome>> done(plan.samples.size());
+  std::size_t batches_written = 0;
+  double elapsed_before = 0.0;
+  if (!o.resume_dir.empty()) {
+    const nlohmann::json j = checkpoint.read(CheckpointFolder::kMainFile);
+    const std::string file = (checkpoint.path() / CheckpointFolder::kMainFile).string();
+    if (j.value("command", "") != "sweep") throw InputError(file + ": not the checkpoint of an lgsim sweep");
+    requireSameOptions(j.at("options"), recorded_options, file);
+    try {
+      batches_written = j.at("batches").get<std::size_t>();
+      elapsed_before = j.at("elapsed_s").get<double>();
+      for (std::size_t b = 0; b < batches_written; ++b) {
+        for (const auto& item : checkpoint.read(batchFileName(b)).at("rows")) {
+          done.at(item.at("i").get<std::size_t>()) = SweepOutcome::fromJson(item.at("o"));
+        }
+      }
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(file + ": not a sweep checkpoint (" + e.what() + ")");
+    } catch (const std::out_of_range& e) {
+      throw InputError(file + ": not a sweep checkpoint (" + e.what() + ")");
+    }
+  } else if (checkpointing && checkpoint.exists()) {
+    throw InputError(checkpoint.path().string() + " holds the checkpoint of an interrupted sweep: continue it with --resume " +
+                     o.out_dir + " (same options), or delete that folder to start afresh");
+  }
+
   std::optional<OutputFolder> folder;
   if (group.isRoot()) folder.emplace(o.out_dir);  // checked now; replaced whole when the sweep has finished
 
-  // This process's share: samples rank, rank + K, ... (the cost of a sample varies; interleaving evens it out).
+  // This process's share: samples rank, rank + K, ... (the cost of a sample varies; interleaving evens it out),
+  // less those a resumed sweep has done.
   std::vector<std::size_t> mine;
   for (std::size_t i = static_cast<std::size_t>(group.rank()); i < plan.samples.size(); i += group.size()) mine.push_back(i);
+  std::vector<std::size_t> todo;
+  for (std::size_t i : mine)
+    if (!done[i]) todo.push_back(i);
 
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
+  const auto elapsed = [&] { return elapsed_before + std::chrono::duration<double>(Clock::now() - start).count(); };
   const bool show = group.isRoot() && stderrIsTerminal();
-  const auto progress = [&](std::size_t done, std::size_t total) {
+  const std::size_t done_before = mine.size() - todo.size();
+  std::size_t done_in_earlier_batches = done_before;
+  const auto progress = [&](std::size_t done_in_batch, std::size_t) {
     if (!show) return;
-    const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-    const double left = elapsed / static_cast<double>(done) * static_cast<double>(total - done);
-    std::cerr << "\r  sample " << done << "/" << total << (group.size() > 1 ? " (this process)" : "") << "  elapsed "
-              << std::fixed << std::setprecision(0) << elapsed << " s  left ~" << left << " s   " << std::defaultfloat
-              << std::flush;
-    if (done == total) std::cerr << "\n";
+    const std::size_t done_now = done_in_earlier_batches + done_in_batch;
+    const double session = std::chrono::duration<double>(Clock::now() - start).count();
+    const double left = session / static_cast<double>(done_now - done_before) * static_cast<double>(mine.size() - done_now);
+    std::cerr << "\r  sample " << done_now << "/" << mine.size() << (group.size() > 1 ? " (this process)" : "")
+              << "  elapsed " << std::fixed << std::setprecision(0) << elapsed() << " s  left ~" << left << " s   "
+              << std::defaultfloat << std::flush;
+    if (done_now == mine.size()) std::cerr << "\n";
   };
-  const std::vector<SweepOutcome> my_outcomes = evaluateSweep(plan, mine, loader, group.threadsPerProcess(o.threads), progress);
+
+  // Batches of samples, a checkpoint after each: big enough to keep the threads busy, at most about 1000 of them.
+  const int threads = group.threadsPerProcess(o.threads);
+  const std::size_t batch_size =
+      std::max<std::size_t>(32 * static_cast<std::size_t>(std::max(1, threads)), plan.samples.size() / 1000);
+  if (checkpointing) installStopRequestHandlers();
+  for (std::size_t first = 0; first < todo.size(); first += batch_size) {
+    const std::vector<std::size_t> batch(todo.begin() + static_cast<std::ptrdiff_t>(first),
+                                         todo.begin() + static_cast<std::ptrdiff_t>(std::min(todo.size(), first + batch_size)));
+    const std::vector<SweepOutcome> outcomes = evaluateSweep(plan, batch, loader, threads, progress);
+    done_in_earlier_batches += batch.size();
+    nlohmann::json rows = nlohmann::json::array();
+    for (std::size_t k = 0; k < batch.size(); ++k) {
+      done[batch[k]] = outcomes[k];
+      rows.push_back({{"i", batch[k]}, {"o", outcomes[k].toJson()}});
+    }
+    const bool last = first + batch_size >= todo.size();
+    if (!checkpointing || last) continue;  // the last batch's rows go straight into the outputs
+    // The batch's rows first, then the main file that counts them: a checkpoint is always a whole one.
+    checkpoint.write(batchFileName(batches_written), nlohmann::json{{"rows", rows}}.dump() + "\n");
+    ++batches_written;
+    checkpoint.write(CheckpointFolder::kMainFile,
+                     nlohmann::json{{"command", "sweep"}, {"version", 1}, {"options", recorded_options},
+                                    {"batches", batches_written}, {"elapsed_s", elapsed()}}
+                             .dump(2) +
+                         "\n");
+    if (const int signal = stopRequested(); signal != 0) {
+      if (show) std::cerr << "\n";
+      std::cerr << "lgsim sweep: stopped by " << signalName(signal) << " after " << done_in_earlier_batches << " of "
+                << mine.size() << " samples; checkpoint in " << checkpoint.path().string() << "\n  to continue: "
+                << (o.command_line.empty() ? std::string("lgsim sweep ... (the same options)") : o.command_line)
+                << (o.resume_dir.empty() ? " --resume " + o.out_dir : std::string()) << "\n";
+      return exitCodeForSignal(signal);
+    }
+  }
+  std::vector<SweepOutcome> my_outcomes;
+  for (std::size_t i : mine) my_outcomes.push_back(*done[i]);
 
   // Gather every rank's outcomes on rank 0, in sample order.
   nlohmann::json mine_json = nlohmann::json::array();
@@ -143,7 +247,7 @@ int runSweepCommand(const SweepOptions& o) {
   }
   for (std::size_t i = 0; i < filled.size(); ++i)
     if (!filled[i]) throw std::runtime_error("lgsim sweep: sample " + std::to_string(i) + " was not evaluated");
-  const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+  const double wall = elapsed();
 
   const SweepStatistics stats = computeSweepStatistics(outcomes);
   nlohmann::json about;
@@ -159,6 +263,7 @@ int runSweepCommand(const SweepOptions& o) {
   writeFileAtomically(folder->staging() / "samples.csv", sweepSamplesCsv(plan, outcomes));
   writeFileAtomically(folder->staging() / "statistics.json", sweepStatisticsJson(stats, about).dump(2) + "\n");
   folder->commit();
+  if (checkpointing) checkpoint.remove();  // the results are complete: nothing left to continue
 
   std::cout << "sweep of " << o.scenario << ": " << plan.samples.size() << " samples in " << std::fixed
             << std::setprecision(1) << wall << " s" << std::defaultfloat << "\n"

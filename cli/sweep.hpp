@@ -17,6 +17,8 @@ struct SweepOptions {
   int threads = 0;
   unsigned long long seed = 1;
   std::string out_dir;
+  std::string resume_dir;    // --resume DIR: continue the interrupted sweep whose --out was DIR
+  std::string command_line;  // the whole command as typed (for the "to continue" line)
 };
 
 /// Adds the subcommand to the app; returns it.

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -10,7 +11,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli/checkpoint.hpp"
+#include "cli/interrupt.hpp"
 #include "cli/process_group.hpp"
+#include "cli/pso_checkpoint_json.hpp"
 #include "controller/tuning/thread_pool.hpp"
 #include "scenarios/io/adrc_gains_file.hpp"
 #include "controller/tuning/pso.hpp"
@@ -24,51 +28,114 @@
 
 namespace lgsim::cli {
 
+namespace {
+
+/// The options a preset sets (and the command line can override).
+const std::vector<std::string> kPresetOptions = {"--particles", "--iterations", "--fitness", "--combine", "--bounds",
+                                                 "--skid-penalty", "--lock-penalty", "--recovery-penalty",
+                                                 "--both-tire-laws"};
+
+/// `--preset default`'s low-speed overrides: tuning down to 4 m/s, where the relaxation-length tire's lag sigma/v
+/// is largest, keeps the gains stable to the end of the roll (README "The shipped ADRC defaults").
+const std::vector<std::string> kDefaultPresetOverrides = {"anti_skid.off_speed_mps=4", "end.speed_mps=4"};
+
+const char* kTuneHelp =
+    "Presets (an option given on the command line overrides its preset's value):\n"
+    "  default  the set-up of the shipped gains (controller/gains/adrc_default.yaml): --bounds wide (canonical\n"
+    "           compensation) --fitness iae --combine sum --skid-penalty 1 --lock-penalty 10 --recovery-penalty 10\n"
+    "           --both-tire-laws --particles 30 --iterations 30, every scenario with --set anti_skid.off_speed_mps=4\n"
+    "           --set end.speed_mps=4 (before the command's own --set)\n"
+    "  paper    the paper's literal set-up (Table 3, Eq. 28): --bounds table3 (printed compensation) --fitness itae\n"
+    "           --combine sum, no penalties, one tire law, --particles 50 --iterations 50, the scenarios as written\n"
+    "           (its best controllers brake timidly: efficiency about 0.5 on dry)\n"
+    "Checkpoints: after each iteration the swarm is saved in DIR.partial/; on SIGINT or SIGTERM the run stops after\n"
+    "the current iteration (exit 130 or 143) and prints the command that continues it (--resume DIR, same options;\n"
+    "one process only, not under mpirun, not with --compare-algorithms).";
+
+}  // namespace
+
 CLI::App* addTuneCommand(CLI::App& app, TuneOptions& o) {
   CLI::App* c = app.add_subcommand("tune", "tune the ADRC gains (k1, k2, beta01, beta02, beta03) by particle swarm");
+  c->footer(kTuneHelp);
   c->add_option("scenario", o.scenario, "scenario file of the landing roll to tune on")->required();
   c->add_option("--scenarios", o.more_scenarios, "more scenarios for a robust fitness")->take_all();
+  c->add_option("--preset", o.preset, "default (the shipped gains' set-up) | paper (Table 3, printed, ITAE; see below)")
+      ->check(CLI::IsMember({"default", "paper"}));
   c->add_option("--algorithm", o.algorithm, "improved (the paper's) | standard")
       ->check(CLI::IsMember({"improved", "standard"}));
   c->add_flag("--plot", o.plot, "also draw the convergence figures (PNG, SVG) and DIR/report.html");
-  c->add_option("--particles", o.particles, "swarm size")->check(CLI::Range(2, 10000));
-  c->add_option("--iterations", o.iterations, "iterations (swarm evaluations)")->check(CLI::Range(1, 10000));
+  c->add_option("--particles", o.particles, "swarm size (paper preset: 50)")->check(CLI::Range(2, 10000));
+  c->add_option("--iterations", o.iterations, "iterations, each one evaluation of the swarm (paper preset: 50)")
+      ->check(CLI::Range(1, 10000));
   c->add_option("--seed", o.seed, "random seed >= 0 (the result depends on it only, not on --threads)")
       ->check(CLI::NonNegativeNumber);
   c->add_option("--threads", o.threads, "threads evaluating particles (0: all cores)")->check(CLI::Range(0, 1024));
   c->add_option("--model", o.model, "reduced | multibody (default: the scenario's)")
       ->check(CLI::IsMember({"reduced", "multibody"}));
-  c->add_option("--set", o.overrides, "override a key of every scenario: key.path=value (repeatable)")
+  c->add_option("--set", o.overrides, "override a key of every scenario: key.path=value (repeatable; after the preset's)")
       ->take_all()
       ->allow_extra_args(false);
-  c->add_flag("--both-tire-laws", o.both_tire_laws,
+  c->add_flag("--both-tire-laws,!--one-tire-law", o.both_tire_laws,
               "evaluate each reduced-model scenario with instantaneous slip and with the relaxation-length tire "
-              "(robustness to the tire transient, which the multibody model has)");
+              "(robustness to the tire transient, which the multibody model has; the default); --one-tire-law: the scenario's "
+              "only (paper preset)");
   c->add_option("--valve-variant", o.valve_variants,
                 "DELAY_S:LAG_S, e.g. 0.007:0.020: each scenario also with a plant valve that differs from the "
                 "controller's model (repeatable)")
       ->take_all();
-  c->add_option("--fitness", o.fitness, "itae (Eq. 28, the paper's) | iae | inefficiency (1 - braking efficiency)")
+  c->add_option("--fitness", o.fitness,
+                "itae (Eq. 28, the paper's; paper preset) | iae | inefficiency (1 - braking efficiency)")
       ->check(CLI::IsMember({"itae", "iae", "inefficiency"}));
   c->add_option("--combine", o.combine, "sum | worst over the scenarios")->check(CLI::IsMember({"sum", "worst"}));
-  c->add_option("--bounds", o.bounds, "table3 (the paper's Table 3, linear) | wide (log10 of the gains over several decades)")
+  c->add_option("--bounds", o.bounds,
+                "wide (log10 of the gains over several decades) | table3 (the paper's Table 3, linear; paper preset)")
       ->check(CLI::IsMember({"table3", "wide"}));
   c->add_option("--compensation", o.compensation,
-                "printed (u = u0 - z3/b0, default with table3) | canonical (u = (u0 - z3)/b0, default with wide)")
+                "printed (u = u0 - z3/b0) | canonical (u = (u0 - z3)/b0); default: canonical with wide bounds, "
+                "printed with table3")
       ->check(CLI::IsMember({"printed", "canonical"}));
-  c->add_option("--skid-penalty", o.skid_penalty, "fitness added per deep skid")->check(CLI::NonNegativeNumber);
-  c->add_option("--lock-penalty", o.lock_penalty, "fitness added for a wheel lock")->check(CLI::NonNegativeNumber);
+  c->add_option("--skid-penalty", o.skid_penalty, "fitness added per deep skid (paper preset: 0)")
+      ->check(CLI::NonNegativeNumber);
+  c->add_option("--lock-penalty", o.lock_penalty, "fitness added for a wheel lock (paper preset: 0)")
+      ->check(CLI::NonNegativeNumber);
   c->add_option("--recovery-penalty", o.recovery_penalty,
-                "fitness added per second of recovery after a high-to-low switch beyond 0.3 s")
+                "fitness added per second of recovery after a high-to-low switch beyond 0.3 s (paper preset: 0)")
       ->check(CLI::NonNegativeNumber);
   c->add_option("--base-gains", o.base_gains, "gains file whose other ADRC parameters are kept");
-  c->add_option("--out", o.out_dir, "output folder")->required();
+  c->add_option("--out", o.out_dir, "output folder (required, unless --resume names it)");
+  c->add_option("--resume", o.resume_dir,
+                "continue the interrupted run whose --out was DIR from DIR.partial/ (give its options again)");
   c->add_flag("--compare-algorithms", o.compare_algorithms, "run both algorithms over --seeds seeds (Figure 8)");
   c->add_option("--seeds", o.seeds, "seeds for --compare-algorithms (1..seeds)")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str()
       ->each([&o](const std::string&) { o.seeds_given = true; });
+  c->parse_complete_callback([c, &o] {
+    for (const std::string& name : kPresetOptions)
+      if (c->count(name) > 0) o.given.push_back(name);
+  });
   return c;
+}
+
+void applyTunePreset(TuneOptions& o) {
+  const auto given = [&o](const std::string& name) {
+    return std::find(o.given.begin(), o.given.end(), name) != o.given.end();
+  };
+  if (o.preset == "default") {
+    o.preset_overrides = kDefaultPresetOverrides;
+    return;
+  }
+  if (o.preset != "paper") throw InputError("--preset " + o.preset + ": expected default or paper");
+  o.preset_overrides.clear();
+  if (!given("--particles")) o.particles = 50;
+  if (!given("--iterations")) o.iterations = 50;
+  if (!given("--fitness")) o.fitness = "itae";
+  if (!given("--combine")) o.combine = "sum";
+  if (!given("--bounds")) o.bounds = "table3";
+  if (!given("--skid-penalty")) o.skid_penalty = 0.0;
+  if (!given("--lock-penalty")) o.lock_penalty = 0.0;
+  if (!given("--recovery-penalty")) o.recovery_penalty = 0.0;
+  if (!given("--both-tire-laws")) o.both_tire_laws = false;
 }
 
 namespace {
@@ -96,6 +163,7 @@ std::vector<Scenario> loadScenarios(const TuneOptions& o, const std::string& def
   std::vector<std::string> files = {o.scenario};
   files.insert(files.end(), o.more_scenarios.begin(), o.more_scenarios.end());
   std::vector<std::string> overrides = {"controller.type=adrc"};
+  overrides.insert(overrides.end(), o.preset_overrides.begin(), o.preset_overrides.end());
   if (!o.base_gains.empty()) {
     if (!std::filesystem::is_regular_file(o.base_gains)) throw InputError(o.base_gains + ": cannot open file");
     overrides.push_back("controller.gains_file=" + std::filesystem::absolute(o.base_gains).string());
@@ -209,9 +277,45 @@ class DistributedEvaluator {
   bool stopped_ = false;
 };
 
+/// What decides a tuning's result, as a checkpoint records it (everything but --threads, --plot and --out). The
+/// input files by absolute path and fingerprint, so that an edited scenario is not resumed as if it were the same.
+nlohmann::json checkpointOptions(const TuneOptions& o, const std::string& compensation) {
+  nlohmann::json files = nlohmann::json::array();
+  std::vector<std::string> all = {o.scenario};
+  all.insert(all.end(), o.more_scenarios.begin(), o.more_scenarios.end());
+  for (const auto& f : all)
+    files.push_back({{"path", std::filesystem::absolute(f).lexically_normal().string()}, {"fingerprint", fileFingerprint(f)}});
+  std::vector<std::string> set = o.preset_overrides;
+  set.insert(set.end(), o.overrides.begin(), o.overrides.end());
+  return {{"scenarios", files},
+          {"algorithm", o.algorithm},
+          {"particles", o.particles},
+          {"iterations", o.iterations},
+          {"seed", o.seed},
+          {"model", o.model},
+          {"set", set},
+          {"both_tire_laws", o.both_tire_laws},
+          {"valve_variants", o.valve_variants},
+          {"fitness", o.fitness},
+          {"combine", o.combine},
+          {"bounds", o.bounds},
+          {"compensation", compensation},
+          {"skid_penalty", o.skid_penalty},
+          {"lock_penalty", o.lock_penalty},
+          {"recovery_penalty", o.recovery_penalty},
+          {"base_gains", o.base_gains.empty() ? std::string() : fileFingerprint(o.base_gains)}};
+}
+
 }  // namespace
 
-int runTuneCommand(const TuneOptions& o) {
+int runTuneCommand(const TuneOptions& given_options) {
+  TuneOptions o = given_options;
+  applyTunePreset(o);
+  if (o.out_dir.empty() && o.resume_dir.empty()) throw InputError("lgsim tune: --out DIR is required");
+  if (!o.out_dir.empty() && !o.resume_dir.empty() &&
+      std::filesystem::absolute(o.out_dir).lexically_normal() != std::filesystem::absolute(o.resume_dir).lexically_normal())
+    throw InputError("--resume " + o.resume_dir + ": a run continues into its own output folder, not --out " + o.out_dir);
+  if (o.out_dir.empty()) o.out_dir = o.resume_dir;
   // An option that does nothing in this mode is a mistake, not something to ignore.
   if (o.seeds_given && !o.compare_algorithms) throw InputError("--seeds: only applies with --compare-algorithms");
   for (const auto& kv : o.overrides) {
@@ -245,6 +349,25 @@ int runTuneCommand(const TuneOptions& o) {
 
   // Under mpirun: every rank has loaded the same scenarios; rank 0 runs the swarm, the others evaluate.
   const ProcessGroup& group = ProcessGroup::get();
+  // Checkpoints are one process's: under mpirun the swarm would have to be resumed by the same group of ranks.
+  if (!o.resume_dir.empty() && group.size() > 1)
+    throw InputError("--resume: not under mpirun (checkpoints are written by single-process runs; resume with one process)");
+  if (!o.resume_dir.empty() && o.compare_algorithms)
+    throw InputError("--resume: a --compare-algorithms run is not checkpointed");
+  const bool checkpointing = group.size() == 1 && !o.compare_algorithms;
+  const CheckpointFolder checkpoint(o.out_dir);
+  const nlohmann::json recorded_options = checkpointOptions(o, compensation);
+  std::optional<PsoCheckpoint> resume_from;
+  if (!o.resume_dir.empty()) {
+    const nlohmann::json j = checkpoint.read(CheckpointFolder::kMainFile);
+    const std::string file = (checkpoint.path() / CheckpointFolder::kMainFile).string();
+    if (j.value("command", "") != "tune") throw InputError(file + ": not the checkpoint of an lgsim tune run");
+    requireSameOptions(j.at("options"), recorded_options, file);
+    resume_from = psoCheckpointFromJson(j.at("state"), file);
+  } else if (checkpointing && checkpoint.exists()) {
+    throw InputError(checkpoint.path().string() + " holds the checkpoint of an interrupted run: continue it with --resume " +
+                     o.out_dir + " (same options), or delete that folder to start afresh");
+  }
   std::optional<DistributedEvaluator> distributed;
   std::optional<TuningBatchEvaluator> local;
   PsoHooks batch_hooks;
@@ -313,12 +436,31 @@ int runTuneCommand(const TuneOptions& o) {
 
   PsoHooks hooks = batch_hooks;
   hooks.progress = [&](const PsoIterationRecord& h) { progressLine(h, o.iterations); };
-  const PsoResult r = runPso(fn, bounds, ps, hooks);
+  if (checkpointing) {
+    // After each move: the whole swarm to DIR.partial (atomically); a stop request ends the run there.
+    installStopRequestHandlers();
+    hooks.checkpoint = [&](const PsoCheckpoint& c) {
+      const nlohmann::json j = {{"command", "tune"}, {"version", 1}, {"options", recorded_options},
+                                {"state", psoCheckpointToJson(c)}};
+      checkpoint.write(CheckpointFolder::kMainFile, j.dump() + "\n");
+      return stopRequested() == 0;
+    };
+  }
+  const PsoResult r = resume_from ? resumePso(fn, bounds, ps, *resume_from, hooks) : runPso(fn, bounds, ps, hooks);
   stopOtherRanks();
+  if (!r.completed) {
+    const int signal = stopRequested();
+    if (::isatty(STDERR_FILENO)) std::cerr << "\n";
+    std::cerr << "lgsim tune: stopped by " << signalName(signal) << " after iteration " << r.history.size() << " of "
+              << o.iterations << "; checkpoint in " << checkpoint.path().string() << "\n  to continue: "
+              << (o.command_line.empty() ? std::string("lgsim tune ... (the same options)") : o.command_line)
+              << (given_options.resume_dir.empty() ? " --resume " + o.out_dir : std::string()) << "\n";
+    return exitCodeForSignal(signal);
+  }
 
   const AdrcParams best = objective.paramsFor(r.best_position);
   std::ostringstream how;
-  how << "tuned by: lgsim tune " << o.scenario;
+  how << "tuned by: lgsim tune " << o.scenario << " --preset " << o.preset;
   if (!o.more_scenarios.empty()) {
     how << " --scenarios";
     for (const auto& f : o.more_scenarios) how << " " << f;
@@ -327,10 +469,10 @@ int runTuneCommand(const TuneOptions& o) {
       << " --seed " << o.seed << " --fitness " << o.fitness << " --combine " << o.combine << " --bounds " << o.bounds
       << " --compensation " << compensation << " --skid-penalty " << o.skid_penalty << " --lock-penalty "
       << o.lock_penalty;
-  if (o.recovery_penalty > 0.0) how << " --recovery-penalty " << o.recovery_penalty;
+  how << " --recovery-penalty " << o.recovery_penalty;
   if (!o.model.empty()) how << " --model " << o.model;
   for (const auto& kv : o.overrides) how << " --set " << kv;
-  if (o.both_tire_laws) how << " --both-tire-laws";
+  how << (o.both_tire_laws ? " --both-tire-laws" : " --one-tire-law");
   for (const auto& v : o.valve_variants) how << " --valve-variant " << v;
   if (!o.base_gains.empty()) how << " --base-gains " << o.base_gains;
   how << " (best fitness " << r.best_fitness << ")";
@@ -371,6 +513,7 @@ int runTuneCommand(const TuneOptions& o) {
   writeFileAtomically(staging / "summary.json", j.dump(2) + "\n");
   if (o.plot) renderFolder(staging);
   folder.commit();
+  if (checkpointing) checkpoint.remove();  // the results are complete: nothing left to continue
 
   std::cout << "best fitness " << r.best_fitness << " after " << r.evaluations << " evaluations ("
             << r.failed_evaluations << " failed) in " << std::fixed << std::setprecision(1) << r.wall_time_s << " s\n"

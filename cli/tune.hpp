@@ -8,32 +8,44 @@
 
 namespace lgsim::cli {
 
+/// The options' defaults are those of `--preset default`, the set-up that produced the shipped gains
+/// (controller/gains/adrc_default.yaml; README "Tuning the ADRC"); `--preset paper` replaces every one that is not
+/// given on the command line by the paper's literal set-up (Table 3 bounds, printed compensation, ITAE, 50 x 50).
 struct TuneOptions {
   std::string scenario;
   std::vector<std::string> more_scenarios;
+  std::string preset = "default";
   std::string algorithm = "improved";
-  int particles = 50;
-  int iterations = 50;
+  int particles = 30;
+  int iterations = 30;
   unsigned long long seed = 1;
   int threads = 0;
   std::string model;  // empty: each scenario's own
-  std::vector<std::string> overrides;  // --set, applied to every scenario
-  bool both_tire_laws = false;
-  std::vector<std::string> valve_variants;  // "delay_s:lag_s": each scenario also with this plant valve         // each reduced-model scenario with instantaneous and relaxed slip
-  std::string fitness = "itae";
+  std::vector<std::string> overrides;  // --set, applied to every scenario (after the preset's)
+  std::vector<std::string> preset_overrides;  // the preset's --set, before the user's (filled by applyTunePreset)
+  bool both_tire_laws = true;  // each reduced-model scenario with instantaneous and relaxed slip
+  std::vector<std::string> valve_variants;  // "delay_s:lag_s": each scenario also with this plant valve
+  std::string fitness = "iae";
   std::string combine = "sum";
-  std::string bounds = "table3";
+  std::string bounds = "wide";
   std::string compensation;  // empty: printed for table3 bounds, canonical for wide
-  double skid_penalty = 0.0;
-  double lock_penalty = 0.0;
-  double recovery_penalty = 0.0;
+  double skid_penalty = 1.0;
+  double lock_penalty = 10.0;
+  double recovery_penalty = 10.0;
   std::string base_gains;
   std::string out_dir;
+  std::string resume_dir;  // --resume DIR: continue the interrupted run whose --out was DIR
   bool compare_algorithms = false;
   int seeds = 10;
   bool seeds_given = false;  // --seeds on the command line (it only applies with --compare-algorithms)
   bool plot = false;  // --plot: convergence figures and DIR/report.html
+  std::vector<std::string> given;  // the options given on the command line ("--bounds", ...), which a preset keeps
+  std::string command_line;  // the whole command as typed (for the "to continue" line)
 };
+
+/// The preset's values for every option not in options.given ("default" keeps the defaults above and adds its
+/// low-speed --set overrides; "paper" sets the paper's). InputError for an unknown preset.
+void applyTunePreset(TuneOptions& options);
 
 /// Adds the subcommand to the app; returns it.
 CLI::App* addTuneCommand(CLI::App& app, TuneOptions& options);

@@ -185,7 +185,7 @@ TEST_F(InputReliability, TuneOptionsThatDoNothingAreErrorsAndHelpShowsTheDefault
   EXPECT_EQ(runLgsim(common + " --set controller.type=pid").exit_code, 2);  // tune tunes the ADRC
   const Outcome help = runLgsim("tune --help");
   EXPECT_EQ(help.exit_code, 0);
-  EXPECT_NE(help.output.find("=50"), std::string::npos) << help.output;      // --particles default
+  EXPECT_NE(help.output.find("=30"), std::string::npos) << help.output;      // --particles default (preset default)
   EXPECT_NE(help.output.find("=improved"), std::string::npos) << help.output;
 }
 

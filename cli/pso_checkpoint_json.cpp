@@ -1,0 +1,64 @@
+#include "cli/pso_checkpoint_json.hpp"
+
+#include "gear_dynamics/errors.hpp"
+
+namespace lgsim::cli {
+
+nlohmann::json psoCheckpointToJson(const PsoCheckpoint& c) {
+  nlohmann::json swarm = nlohmann::json::array();
+  for (const PsoParticle& p : c.swarm)
+    swarm.push_back({{"position", p.position}, {"velocity", p.velocity}, {"fitness", p.fitness},
+                     {"best_position", p.best_position}, {"best_fitness", p.best_fitness}});
+  nlohmann::json history = nlohmann::json::array();
+  for (const PsoIterationRecord& h : c.result.history)
+    history.push_back({{"iteration", h.iteration}, {"swarm_best", h.swarm_best}, {"swarm_mean", h.swarm_mean},
+                       {"swarm_worst", h.swarm_worst}, {"global_best", h.global_best}, {"wall_time_s", h.wall_time_s},
+                       {"failed_evaluations", h.failed_evaluations}});
+  const PsoResult& r = c.result;
+  return {{"next_iteration", c.next_iteration},
+          {"swarm", swarm},
+          {"random_state", c.random_state},
+          {"elapsed_s", c.elapsed_s},
+          {"best_position", r.best_position},
+          {"best_fitness", r.best_fitness},
+          {"evaluations", r.evaluations},
+          {"failed_evaluations", r.failed_evaluations},
+          {"first_failure", r.first_failure},
+          {"history", history}};
+}
+
+PsoCheckpoint psoCheckpointFromJson(const nlohmann::json& j, const std::string& file) {
+  try {
+    PsoCheckpoint c;
+    c.next_iteration = j.at("next_iteration").get<int>();
+    for (const auto& p : j.at("swarm")) {
+      c.swarm.push_back(PsoParticle{p.at("position").get<std::vector<double>>(), p.at("velocity").get<std::vector<double>>(),
+                                    p.at("fitness").get<double>(), p.at("best_position").get<std::vector<double>>(),
+                                    p.at("best_fitness").get<double>()});
+    }
+    c.random_state = j.at("random_state").get<std::string>();
+    c.elapsed_s = j.at("elapsed_s").get<double>();
+    PsoResult& r = c.result;
+    r.best_position = j.at("best_position").get<std::vector<double>>();
+    r.best_fitness = j.at("best_fitness").get<double>();
+    r.evaluations = j.at("evaluations").get<std::size_t>();
+    r.failed_evaluations = j.at("failed_evaluations").get<std::size_t>();
+    r.first_failure = j.at("first_failure").get<std::string>();
+    for (const auto& h : j.at("history")) {
+      PsoIterationRecord rec;
+      rec.iteration = h.at("iteration").get<int>();
+      rec.swarm_best = h.at("swarm_best").get<double>();
+      rec.swarm_mean = h.at("swarm_mean").get<double>();
+      rec.swarm_worst = h.at("swarm_worst").get<double>();
+      rec.global_best = h.at("global_best").get<double>();
+      rec.wall_time_s = h.at("wall_time_s").get<double>();
+      rec.failed_evaluations = h.at("failed_evaluations").get<std::size_t>();
+      r.history.push_back(rec);
+    }
+    return c;
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file + ": not a tuning checkpoint (" + e.what() + ")");
+  }
+}
+
+}  // namespace lgsim::cli

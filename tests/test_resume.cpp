@@ -1,0 +1,180 @@
+// No lost work (issue 13 item 6): `lgsim tune` and `lgsim sweep` save a checkpoint after each iteration or batch,
+// stop cleanly on SIGINT or SIGTERM (exit 130 or 143, the checkpoint on disk, no output folder that looks complete)
+// and `--resume DIR` continues to exactly the result of the uninterrupted run: the same best_gains.yaml,
+// convergence.csv and summary.json (wall times aside) for the tuner, the same samples.csv and statistics.json for
+// the sweep. The interrupted process is the real executable receiving a real signal once its first checkpoint is
+// on disk; a checkpoint that missed part of the state (the swarm's velocities or personal bests, the random
+// stream, a batch of rows) would give other bytes.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <regex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "support/files.hpp"
+
+namespace lgsim {
+namespace {
+
+namespace fs = std::filesystem;
+using test::readText;
+using test::runLgsim;
+using test::scenarioYaml;
+using test::TempDir;
+
+/// `text` with the numbers after the JSON keys `keys` replaced by a placeholder.
+std::string withoutKeys(std::string text, const std::vector<std::string>& keys) {
+  for (const std::string& k : keys) {
+    const std::regex value("(\"" + k + "\": *)[-+0-9.eE]+");
+    EXPECT_TRUE(std::regex_search(text, value)) << "no key " << k << " in\n" << text;
+    text = std::regex_replace(text, value, "$1X");
+  }
+  return text;
+}
+
+/// convergence.csv without its last column (wall_time_s).
+std::string withoutLastColumn(const std::string& csv) {
+  std::string out;
+  std::size_t pos = 0;
+  while (pos < csv.size()) {
+    std::size_t eol = csv.find('\n', pos);
+    if (eol == std::string::npos) eol = csv.size();
+    const std::string line = csv.substr(pos, eol - pos);
+    out += line.substr(0, line.rfind(',')) + "\n";
+    pos = eol + 1;
+  }
+  return out;
+}
+
+struct Interrupted {
+  int exit_code = -1;  // -1: ended by the signal itself (no handler), -2: ended before the checkpoint appeared
+  std::string output;
+};
+
+/// Starts `lgsim ARGS`, waits until `checkpoint` exists, sends `signal` and waits for the process to end.
+Interrupted interruptOnceCheckpointed(const std::string& args, const fs::path& checkpoint, int signal,
+                                      const fs::path& log) {
+  const std::string cmd = "exec " + std::string(LGSIM_EXE) + " " + args + " >" + log.string() + " 2>&1";
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  Interrupted r;
+  int status = 0;
+  bool ended = false;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+  while (!fs::exists(checkpoint) && std::chrono::steady_clock::now() < deadline) {
+    if (::waitpid(pid, &status, WNOHANG) == pid) {
+      ended = true;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  if (!ended) {
+    ::kill(pid, signal);
+    ::waitpid(pid, &status, 0);
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  } else {
+    r.exit_code = -2;
+  }
+  r.output = readText(log);
+  return r;
+}
+
+TEST(Resume, AnInterruptedTuneResumesToTheUninterruptedResult) {
+  TempDir dir("resume_tune");
+  const std::string file =
+      dir.write("tune.yaml", scenarioYaml("resume_tune", "runway: {segments: [{from_m: 0, condition: wet}]}\n"
+                                                         "controller: {type: adrc}\n"));
+  const std::string args = "tune " + file + " --particles 4 --iterations 8 --seed 3 --model reduced";
+  const auto whole = runLgsim(args + " --threads 1 --out " + (dir / "a").string());
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+
+  const fs::path b = dir / "b";
+  const fs::path checkpoint = dir / "b.partial" / "checkpoint.json";
+  const Interrupted stopped =
+      interruptOnceCheckpointed(args + " --threads 1 --out " + b.string(), checkpoint, SIGINT, dir / "b.log");
+  ASSERT_EQ(stopped.exit_code, 130) << stopped.output;
+  EXPECT_NE(stopped.output.find("--resume " + b.string()), std::string::npos) << stopped.output;
+  EXPECT_TRUE(fs::exists(checkpoint));
+  EXPECT_FALSE(fs::exists(b)) << "an interrupted run left something that looks like a result";
+  for (const auto& e : fs::directory_iterator(dir.path()))  // the staging folder went away with the run
+    EXPECT_EQ(e.path().filename().string().find(".b.partial-"), std::string::npos) << e.path();
+
+  // Options that differ from the checkpoint's are bad input, naming the option; a fresh run into the folder of
+  // an interrupted one is refused (it would throw the checkpoint away).
+  const auto other_seed = runLgsim(args + " --seed 4 --resume " + b.string());
+  EXPECT_EQ(other_seed.exit_code, 2) << other_seed.output;
+  EXPECT_NE(other_seed.output.find("seed"), std::string::npos) << other_seed.output;
+  const auto fresh = runLgsim(args + " --out " + b.string());
+  EXPECT_EQ(fresh.exit_code, 2) << fresh.output;
+  EXPECT_NE(fresh.output.find("--resume"), std::string::npos) << fresh.output;
+
+  // Resumed on two threads (the thread count never changes the result).
+  const auto resumed = runLgsim(args + " --threads 2 --resume " + b.string());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_FALSE(fs::exists(dir / "b.partial")) << "the checkpoint outlived the complete result";
+  EXPECT_EQ(readText(dir / "a" / "best_gains.yaml"), readText(b / "best_gains.yaml"));
+  const std::string conv = readText(dir / "a" / "convergence.csv");
+  EXPECT_EQ(std::count(conv.begin(), conv.end(), '\n'), 9) << conv;  // header and eight iterations
+  EXPECT_EQ(withoutLastColumn(conv), withoutLastColumn(readText(b / "convergence.csv")));
+  const std::vector<std::string> keys = {"wall_time_s", "threads"};
+  EXPECT_EQ(withoutKeys(readText(dir / "a" / "summary.json"), keys), withoutKeys(readText(b / "summary.json"), keys));
+}
+
+TEST(Resume, AnInterruptedSweepResumesToTheUninterruptedResult) {
+  TempDir dir("resume_sweep");
+  const std::string file =
+      dir.write("sweep.yaml", scenarioYaml("resume_sweep", "runway: {segments: [{from_m: 0, condition: wet}]}\n"
+                                                           "controller: {type: adrc}\n"));
+  // 256 samples in batches of 32 (one thread): eight batches, so that two interruptions find work left.
+  const std::string args = "sweep " + file + " --vary 'initial.speed_mps=uniform(50,80)' --vary "
+                           "'brakes.valve_lag_s=uniform(0.01,0.03)' --samples 256 --seed 2 --threads 1";
+  const auto whole = runLgsim(args + " --out " + (dir / "a").string());
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+
+  const fs::path b = dir / "b";
+  const fs::path main_file = dir / "b.partial" / "checkpoint.json";
+  const Interrupted first = interruptOnceCheckpointed(args + " --out " + b.string(), main_file, SIGINT, dir / "b1.log");
+  ASSERT_EQ(first.exit_code, 130) << first.output;
+  EXPECT_NE(first.output.find("--resume " + b.string()), std::string::npos) << first.output;
+  EXPECT_FALSE(fs::exists(b));
+  // The resumed sweep interrupted again, by SIGTERM once its own first batch is saved, then resumed to the end.
+  std::size_t saved = 0;
+  for (const auto& e : fs::directory_iterator(dir / "b.partial"))
+    saved += e.path().filename().string().rfind("batch-", 0) == 0 ? 1 : 0;
+  ASSERT_GE(saved, 1u);
+  ASSERT_LE(saved, 6u) << "too little left to interrupt twice";
+  char name[32];
+  std::snprintf(name, sizeof name, "batch-%06zu.json", saved);
+  const fs::path second_batch = dir / "b.partial" / name;
+  const Interrupted second =
+      interruptOnceCheckpointed(args + " --resume " + b.string(), second_batch, SIGTERM, dir / "b2.log");
+  ASSERT_EQ(second.exit_code, 143) << second.output;
+  EXPECT_FALSE(fs::exists(b));
+
+  const auto other_samples = runLgsim(args + " --samples 300 --resume " + b.string());
+  EXPECT_EQ(other_samples.exit_code, 2) << other_samples.output;
+  EXPECT_NE(other_samples.output.find("samples"), std::string::npos) << other_samples.output;
+
+  const auto resumed = runLgsim(args + " --resume " + b.string());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_FALSE(fs::exists(dir / "b.partial"));
+  const std::string csv = readText(dir / "a" / "samples.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 257);  // header and every sample
+  EXPECT_EQ(csv, readText(b / "samples.csv"));
+  const std::vector<std::string> keys = {"wall_time_s"};
+  EXPECT_EQ(withoutKeys(readText(dir / "a" / "statistics.json"), keys),
+            withoutKeys(readText(b / "statistics.json"), keys));
+}
+
+}  // namespace
+}  // namespace lgsim
