@@ -6,8 +6,9 @@
 //   lgsim compare SCENARIO... [--controllers adrc,pbm,...] [--model reduced|multibody] [--out DIR] [--set ...]
 //   lgsim validate [SCENARIO...] [--controller C,...] [--tolerances FILE] --out DIR   (multibody vs reduced)
 //   lgsim loads SCENARIO [--vary key=v1,v2,...] --out DIR   (gear loads against Eqs. 2-3 and 14 CFR 25.493)
-// Exit codes: 0 success, 2 bad input (one line naming file, line and key), 1 failure during a run; validate: 3 when
-// a comparison fails.
+// Exit codes: 0 success, 2 bad input (one line naming file, line and key), 1 failure during a run; validate: 3 when a
+// comparison fails; tune and sweep
+// stopped by SIGINT or SIGTERM after saving their checkpoint: 130 and 143 (128 + the signal).
 #include <CLI/CLI.hpp>
 
 #include <cstdlib>
@@ -16,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/checkpoint.hpp"
 #include "cli/compare.hpp"
 #include "cli/loads.hpp"
 #include "cli/validate.hpp"
@@ -118,9 +120,11 @@ int main(int argc, char** argv) {
                     "show the multibody model in Simbody's visualizer while it runs (needs a display)");
 
   lgsim::cli::TuneOptions tune;
+  tune.command_line = lgsim::cli::shellCommandLine(argc, argv);
   CLI::App* tune_cmd = lgsim::cli::addTuneCommand(app, tune);
 
   lgsim::cli::SweepOptions sweep;
+  sweep.command_line = tune.command_line;
   CLI::App* sweep_cmd = lgsim::cli::addSweepCommand(app, sweep);
 
   std::string plot_dir;
