@@ -2,6 +2,7 @@
 //   lgsim run SCENARIO [--out DIR] [--set key.path=value ...]
 //   lgsim tune SCENARIO --out DIR [...]   (PSO tuning of the ADRC; lgsim tune --help)
 //   lgsim sweep SCENARIO --vary key=dist ... --samples N --out DIR   (Monte Carlo; lgsim sweep --help)
+//   lgsim robustness [SCENARIO] --controller-file C.yaml ... --samples N --out DIR   (spec 11; --help)
 //   lgsim plot DIR            (the figures, PNG and SVG, and DIR/report.html of any output folder)
 //   lgsim compare SCENARIO... [--controllers adrc,pbm,...] [--model reduced|multibody] [--out DIR] [--set ...]
 // Exit codes: 0 success, 2 bad input (one line naming file, line and key), 1 failure during a run.
@@ -16,12 +17,14 @@
 #include "cli/compare.hpp"
 #include "models/landing_model.hpp"
 #include "cli/process_group.hpp"
+#include "cli/robustness.hpp"
 #include "cli/sweep.hpp"
 #include "cli/tune.hpp"
 #include "render/figures.hpp"
 #include "scenarios/run/output_folder.hpp"
 #include "scenarios/run/run_output.hpp"
 #include "scenarios/run/runner.hpp"
+#include "scenarios/io/controller_file.hpp"
 #include "scenarios/io/scenario_file.hpp"
 #include "gear_dynamics/errors.hpp"
 
@@ -35,6 +38,7 @@ struct RunOptions {
   std::string out_dir;
   std::vector<std::string> overrides;
   std::string gains_file;
+  std::string controller_file;
   bool plot = false;
   bool visualize = false;
 };
@@ -57,6 +61,11 @@ int commandRun(const RunOptions& o) {
     if (!std::filesystem::exists(o.gains_file)) throw lgsim::InputError(o.gains_file + ": cannot open file");
     overrides.insert(overrides.begin(), "controller.gains_file=" + std::filesystem::absolute(o.gains_file).string());
     overrides.insert(overrides.begin(), "controller.type=adrc");
+  }
+  if (!o.controller_file.empty()) {
+    // --controller-file F: the controller of F (lgsim tune's best_controller.yaml, or any gains file), before --set.
+    const std::vector<std::string> c = lgsim::controllerFileOverrides(o.controller_file);
+    overrides.insert(overrides.begin(), c.begin(), c.end());
   }
   lgsim::Scenario sc = lgsim::loadScenarioFile(o.scenario, overrides);
   if (o.visualize) {
@@ -108,6 +117,8 @@ int main(int argc, char** argv) {
       ->take_all()
       ->allow_extra_args(false);
   run_cmd->add_option("--gains", run.gains_file, "run the ADRC with this gains file (lgsim tune's best_gains.yaml)");
+  run_cmd->add_option("--controller-file", run.controller_file,
+                      "run this controller file (type: pbm, ...; lgsim tune's best_controller.yaml) before --set");
   run_cmd->add_flag("--plot", run.plot, "also draw the figures (PNG, SVG) and DIR/report.html");
   run_cmd->add_flag("--visualize", run.visualize,
                     "show the multibody model in Simbody's visualizer while it runs (needs a display)");
@@ -117,6 +128,9 @@ int main(int argc, char** argv) {
 
   lgsim::cli::SweepOptions sweep;
   CLI::App* sweep_cmd = lgsim::cli::addSweepCommand(app, sweep);
+
+  lgsim::cli::RobustnessOptions robustness;
+  CLI::App* robustness_cmd = lgsim::cli::addRobustnessCommand(app, robustness);
 
   std::string plot_dir;
   CLI::App* plot_cmd =
@@ -151,6 +165,7 @@ int main(int argc, char** argv) {
     if (*run_cmd) return commandRun(run);
     if (*tune_cmd) return lgsim::cli::runTuneCommand(tune);
     if (*sweep_cmd) return lgsim::cli::runSweepCommand(sweep);
+    if (*robustness_cmd) return lgsim::cli::runRobustnessCommand(robustness);
     if (*plot_cmd) {
       lgsim::FigureOptions fo;
       fo.table_dir = plot_tables;

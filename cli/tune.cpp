@@ -11,8 +11,10 @@
 #include <sstream>
 
 #include "cli/process_group.hpp"
+#include "cli/robustness.hpp"
 #include "controller/tuning/thread_pool.hpp"
 #include "scenarios/io/adrc_gains_file.hpp"
+#include "scenarios/io/controller_file.hpp"
 #include "controller/tuning/pso.hpp"
 #include "controller/tuning/pso_comparison.hpp"
 #include "render/figures.hpp"
@@ -20,6 +22,7 @@
 #include "scenarios/run/run_output.hpp"
 #include "scenarios/io/scenario_file.hpp"
 #include "gear_dynamics/errors.hpp"
+#include "scenarios/run/tunable_controller.hpp"
 #include "scenarios/run/tuning_objective.hpp"
 
 namespace lgsim::cli {
@@ -52,7 +55,17 @@ CLI::App* addTuneCommand(CLI::App& app, TuneOptions& o) {
       ->check(CLI::IsMember({"itae", "iae", "inefficiency"}));
   c->add_option("--combine", o.combine, "sum | worst over the scenarios")->check(CLI::IsMember({"sum", "worst"}));
   c->add_option("--bounds", o.bounds, "table3 (the paper's Table 3, linear) | wide (log10 of the gains over several decades)")
-      ->check(CLI::IsMember({"table3", "wide"}));
+      ->check(CLI::IsMember({"table3", "wide"}))
+      ->each([&o](const std::string&) { o.bounds_given = true; });
+  c->add_option("--controller", o.controller,
+                "adrc | pbm | pid | linear_adrc: the tuned vector and its log10 box (README, tuning the baselines)")
+      ->check(CLI::IsMember(tunableControllerNames()));
+  c->add_option("--robust-samples", o.robust_samples,
+                "K: each candidate also on robustness samples 0..K-1 of spec 11 (the same for every candidate)")
+      ->check(CLI::Range(0, 100000));
+  c->add_option("--robust-seed", o.robust_seed, "seed of the robustness samples")->check(CLI::NonNegativeNumber);
+  c->add_option("--robust-combine", o.robust_combine, "mean | worst over the K plants, added to the nominal fitness")
+      ->check(CLI::IsMember({"mean", "worst"}));
   c->add_option("--compensation", o.compensation,
                 "printed (u = u0 - z3/b0, default with table3) | canonical (u = (u0 - z3)/b0, default with wide)")
       ->check(CLI::IsMember({"printed", "canonical"}));
@@ -95,13 +108,14 @@ std::pair<double, double> parseValveVariant(const std::string& text) {
 std::vector<Scenario> loadScenarios(const TuneOptions& o, const std::string& default_compensation) {
   std::vector<std::string> files = {o.scenario};
   files.insert(files.end(), o.more_scenarios.begin(), o.more_scenarios.end());
-  std::vector<std::string> overrides = {"controller.type=adrc"};
+  const std::string type = tunableControllerType(o.controller);
+  std::vector<std::string> overrides = {"controller.type=" + type};
   if (!o.base_gains.empty()) {
     if (!std::filesystem::is_regular_file(o.base_gains)) throw InputError(o.base_gains + ": cannot open file");
     overrides.push_back("controller.gains_file=" + std::filesystem::absolute(o.base_gains).string());
   }
   // The compensation form the bounds are meant for, unless the user says otherwise (--compensation wins).
-  if (o.compensation.empty()) overrides.push_back("controller.compensation=" + default_compensation);
+  if (o.compensation.empty() && type == "adrc") overrides.push_back("controller.compensation=" + default_compensation);
   overrides.insert(overrides.end(), o.overrides.begin(), o.overrides.end());
   if (!o.compensation.empty()) overrides.push_back("controller.compensation=" + o.compensation);
   if (!o.model.empty()) overrides.push_back("model=" + o.model);
@@ -127,6 +141,8 @@ std::vector<Scenario> loadScenarios(const TuneOptions& o, const std::string& def
       out.push_back(std::move(v));
     }
   }
+  // The robustness term (issue 10): K fixed perturbed plants, last (TuningObjectiveSettings::robust_cases).
+  for (auto& sc : robustTuningScenarios(o.scenario, overrides, o.robust_samples, o.robust_seed)) out.push_back(std::move(sc));
   return out;
 }
 
@@ -214,9 +230,16 @@ class DistributedEvaluator {
 int runTuneCommand(const TuneOptions& o) {
   // An option that does nothing in this mode is a mistake, not something to ignore.
   if (o.seeds_given && !o.compare_algorithms) throw InputError("--seeds: only applies with --compare-algorithms");
+  const std::string type = tunableControllerType(o.controller);
   for (const auto& kv : o.overrides) {
-    if (kv.rfind("controller.type=", 0) == 0 && kv != "controller.type=adrc")
-      throw InputError("--set " + kv + ": lgsim tune tunes the ADRC's gains; the controller type is adrc");
+    if (kv.rfind("controller.type=", 0) == 0 && kv != "controller.type=" + type)
+      throw InputError("--set " + kv + ": lgsim tune tunes --controller " + o.controller + "; the controller type is " + type);
+  }
+  if (type != "adrc") {
+    // Only the ADRC has the paper's Table 3 box and a compensation form; a baseline is tuned in its log10 box.
+    if (o.bounds_given && o.bounds != "wide") throw InputError("--bounds " + o.bounds + ": only for --controller adrc");
+    if (!o.compensation.empty()) throw InputError("--compensation: only for --controller adrc");
+    if (!o.base_gains.empty()) throw InputError("--base-gains: only for --controller adrc (use --set controller.KEY=...)");
   }
   const std::string compensation = !o.compensation.empty() ? o.compensation : (o.bounds == "table3" ? "printed" : "canonical");
   const std::vector<Scenario> scenarios = loadScenarios(o, compensation);
@@ -231,9 +254,11 @@ int runTuneCommand(const TuneOptions& o) {
   ts.deep_skid_penalty = o.skid_penalty;
   ts.lock_penalty = o.lock_penalty;
   ts.recovery_penalty_per_s = o.recovery_penalty;
-  ts.log_scale = o.bounds == "wide";
+  ts.log_scale = o.bounds == "wide" || type != "adrc";
+  ts.robust_cases = o.robust_samples;
+  ts.robust_combine = o.robust_combine == "worst" ? TuningRobustCombine::Worst : TuningRobustCombine::Mean;
   const TuningObjective objective(scenarios, ts);
-  const PsoBounds bounds = adrcTuningBounds(o.bounds);
+  const PsoBounds bounds = type == "adrc" ? adrcTuningBounds(o.bounds) : tunableLogBounds(type);
 
   PsoSettings ps;
   (void)findPsoAlgorithm(o.algorithm, ps.algorithm);
@@ -316,7 +341,6 @@ int runTuneCommand(const TuneOptions& o) {
   const PsoResult r = runPso(fn, bounds, ps, hooks);
   stopOtherRanks();
 
-  const AdrcParams best = objective.paramsFor(r.best_position);
   std::ostringstream how;
   how << "tuned by: lgsim tune " << o.scenario;
   if (!o.more_scenarios.empty()) {
@@ -324,23 +348,32 @@ int runTuneCommand(const TuneOptions& o) {
     for (const auto& f : o.more_scenarios) how << " " << f;
   }
   how << " --algorithm " << o.algorithm << " --particles " << o.particles << " --iterations " << o.iterations
-      << " --seed " << o.seed << " --fitness " << o.fitness << " --combine " << o.combine << " --bounds " << o.bounds
-      << " --compensation " << compensation << " --skid-penalty " << o.skid_penalty << " --lock-penalty "
-      << o.lock_penalty;
+      << " --seed " << o.seed << " --fitness " << o.fitness << " --combine " << o.combine;
+  if (type == "adrc") how << " --bounds " << o.bounds << " --compensation " << compensation;
+  how << " --skid-penalty " << o.skid_penalty << " --lock-penalty " << o.lock_penalty;
   if (o.recovery_penalty > 0.0) how << " --recovery-penalty " << o.recovery_penalty;
   if (!o.model.empty()) how << " --model " << o.model;
   for (const auto& kv : o.overrides) how << " --set " << kv;
   if (o.both_tire_laws) how << " --both-tire-laws";
   for (const auto& v : o.valve_variants) how << " --valve-variant " << v;
   if (!o.base_gains.empty()) how << " --base-gains " << o.base_gains;
+  if (type != "adrc") how << " --controller " << o.controller;
+  if (o.robust_samples > 0)
+    how << " --robust-samples " << o.robust_samples << " --robust-seed " << o.robust_seed << " --robust-combine "
+        << o.robust_combine;
   how << " (best fitness " << r.best_fitness << ")";
   writeFileAtomically(staging / "convergence.csv", csvOfHistory(r));
-  writeAdrcGainsFile((staging / "best_gains.yaml").string(), best, how.str());
+  // The ADRC's result is a gains file (lgsim run --gains); a baseline's a controller file (--controller-file).
+  const std::string best_file = type == "adrc" ? "best_gains.yaml" : "best_controller.yaml";
+  writeControllerFile((staging / best_file).string(), objective.controllerAt(r.best_position), how.str());
 
   nlohmann::json j;
   j["best_fitness"] = r.best_fitness;
   const std::vector<double> g = objective.gainsAt(r.best_position);
-  j["best_gains"] = {{"k1", g[0]}, {"k2", g[1]}, {"beta01", g[2]}, {"beta02", g[3]}, {"beta03", g[4]}};
+  j["controller"] = type;
+  j["best_gains"] = nlohmann::json::object();
+  for (std::size_t k = 0; k < g.size(); ++k) j["best_gains"][tunableParameters(type)[k].key] = g[k];
+  j["robust_samples"] = o.robust_samples;
   j["best_position"] = r.best_position;
   j["log_scale"] = ts.log_scale;
   j["compensation"] = compensation;
@@ -374,16 +407,17 @@ int runTuneCommand(const TuneOptions& o) {
 
   std::cout << "best fitness " << r.best_fitness << " after " << r.evaluations << " evaluations ("
             << r.failed_evaluations << " failed) in " << std::fixed << std::setprecision(1) << r.wall_time_s << " s\n"
-            << std::defaultfloat << std::setprecision(6) << "  k1 " << g[0] << "  k2 " << g[1] << "  beta01 " << g[2]
-            << "  beta02 " << g[3] << "  beta03 " << g[4] << " ("
-            << compensation << " compensation)\n";
+            << std::defaultfloat << std::setprecision(6);
+  for (std::size_t k = 0; k < g.size(); ++k) std::cout << "  " << tunableParameters(type)[k].key << " " << g[k];
+  std::cout << (type == "adrc" ? " (" + compensation + " compensation)" : std::string()) << "\n";
   for (const auto& c : cases)
     std::cout << "  " << c["scenario"].get<std::string>() << ": efficiency " << c["braking_efficiency"].get<double>()
               << ", deep skids " << c["deep_skids"].get<int>() << ", locked " << (c["wheel_locked"].get<bool>() ? "yes" : "no")
               << "\n";
-  std::cout << "  results: " << (out / "best_gains.yaml").string() << ", " << (out / "convergence.csv").string() << ", "
+  std::cout << "  results: " << (out / best_file).string() << ", " << (out / "convergence.csv").string() << ", "
             << (out / "summary.json").string() << "\n"
-            << "  use: lgsim run SCENARIO --gains " << (out / "best_gains.yaml").string() << "\n";
+            << "  use: lgsim run SCENARIO " << (type == "adrc" ? "--gains " : "--controller-file ")
+            << (out / best_file).string() << "\n";
   if (o.plot) std::cout << "  report: " << (out / "report.html").string() << "\n";
   return 0;
 }

@@ -33,6 +33,12 @@ struct TuneOptions {
   int seeds = 10;
   bool seeds_given = false;  // --seeds on the command line (it only applies with --compare-algorithms)
   bool plot = false;  // --plot: convergence figures and DIR/report.html
+  // Issue 10: which controller is tuned, and the robustness term over fixed perturbed plants of spec 11.
+  std::string controller = "adrc";  // adrc | pbm | pid | linear_adrc (scenarios/run/tunable_controller.hpp)
+  bool bounds_given = false;        // --bounds on the command line (only the ADRC has table3)
+  std::size_t robust_samples = 0;   // K: each candidate also on robustness samples 0..K-1
+  unsigned long long robust_seed = 1;
+  std::string robust_combine = "mean";  // mean | worst over the K plants, added to the nominal fitness
 };
 
 /// Adds the subcommand to the app; returns it.

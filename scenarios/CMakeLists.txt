@@ -6,6 +6,7 @@ add_library(lgsim_scenarios STATIC
   io/aircraft_file.cpp
   io/adrc_gains_file.cpp
   io/controller_section.cpp
+  io/controller_file.cpp
   io/scenario_file.cpp
   io/sweep_vary.cpp
   run/invariants.cpp
@@ -13,7 +14,10 @@ add_library(lgsim_scenarios STATIC
   run/output_folder.cpp
   run/run_output.cpp
   run/runner.cpp
+  run/robustness_set.cpp
+  run/robustness.cpp
   run/sweep.cpp
+  run/tunable_controller.cpp
   run/tuning_objective.cpp
 )
 lgsim_layer(lgsim_scenarios)

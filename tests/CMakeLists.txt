@@ -47,6 +47,7 @@ add_test(NAME layering COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_layers.s
 # Replays of the fuzz targets' regression corpus (tests/fuzz/).
 add_subdirectory(fuzz)
 lgsim_test(test_sweep)
+lgsim_test(test_robustness)
 lgsim_test(test_tuning_batch)
 
 # With MPI: mpirun -np 2 gives the single-process outputs of a small sweep and a small tuning run.

@@ -12,7 +12,7 @@
 
 #include "controller/tuning/thread_pool.hpp"
 #include "gear_dynamics/errors.hpp"
-#include "gear_dynamics/pacejka.hpp"
+#include "scenarios/run/robustness_set.hpp"
 #include "scenarios/run/runner.hpp"
 
 namespace lgsim {
@@ -103,66 +103,15 @@ std::string drawSweepValue(const SweepDistribution& d, SweepRandom& random) {
   return "";
 }
 
-// --- the robustness set (docs/model.md 12.1) ---
+// --- the robustness set (spec 11; scenarios/run/robustness_set.hpp) ---
 
 namespace {
 
-struct RobustnessLayout {
-  const char* name;
-  std::vector<std::pair<double, const char*>> segments;  // from_m, condition
-};
-
-const std::vector<RobustnessLayout>& robustnessLayouts() {
-  // The distance-laid mixed runway is scenarios/paper_mixed_runway.yaml's.
-  static const std::vector<RobustnessLayout> layouts = {
-      {"dry", {{0.0, "dry"}}},
-      {"wet", {{0.0, "wet"}}},
-      {"ice", {{0.0, "ice"}}},
-      {"mixed", {{0.0, "dry"}, {300.0, "wet"}, {450.0, "ice"}}},
-  };
-  return layouts;
-}
-
-constexpr std::size_t kMaxSegments = 3;
-
 /// Appends the robustness set's values and overrides to a sample (columns: robustnessColumns()).
-void drawRobustness(SweepSample& s, SweepRandom& r) {
-  const auto put = [&](const std::string& key, const std::string& value) {
-    s.values.push_back(value);
-    s.overrides.push_back(key + "=" + value);
-  };
-  put("brakes.valve_delay_s", sweepNumberText(r.uniform(0.003, 0.010)));
-  put("brakes.valve_lag_s", sweepNumberText(r.uniform(0.010, 0.030)));
-  put("brakes.valve_rate_limit_MPa_per_s", sweepNumberText(r.uniform(250.0, 500.0)));
-  put("brakes.torque_gain_scale", sweepNumberText(r.uniform(0.8, 1.2)));
-  // Wheel-speed sensor and the nose-wheel ground-speed reference; the noise seed differs per sample.
-  const std::string latency = sweepNumberText(r.uniform(0.0, 0.002));
-  const std::string sensor_seed = std::to_string(r.bits() % 2147483648ull);
-  s.values.push_back(latency);
-  s.values.push_back(sensor_seed);
-  s.overrides.push_back(
-      "sensors={ideal: false, ground_speed: nose_wheel, wheel_speed_noise_radps: 0.2, wheel_speed_quantum_radps: 0.05, "
-      "latency_s: " + latency + ", seed: " + sensor_seed + "}");
-  put("aircraft_overrides.mass_kg", sweepNumberText(r.uniform(12000.0, 15000.0)));
-  put("aircraft_overrides.cg_height_offset_m", sweepNumberText(r.uniform(-0.1, 0.1)));
-  // Runway: the layouts in equal shares (sample i gets layout i mod 4), each segment's peak D scaled.
-  const RobustnessLayout& layout = robustnessLayouts()[s.index % robustnessLayouts().size()];
-  s.values.push_back(layout.name);
-  std::string runway = "runway={segments: [";
-  for (std::size_t k = 0; k < kMaxSegments; ++k) {
-    const double scale = r.uniform(0.85, 1.15);  // always drawn, so the stream does not depend on the layout
-    if (k >= layout.segments.size()) {
-      s.values.emplace_back();
-      continue;
-    }
-    s.values.push_back(sweepNumberText(scale));
-    PacejkaCoefficients c;
-    (void)findNamedCondition(layout.segments[k].second, c);
-    runway += std::string(k ? ", " : "") + "{from_m: " + sweepNumberText(layout.segments[k].first) +
-              ", B: " + sweepNumberText(c.B) + ", C: " + sweepNumberText(c.C) + ", D: " + sweepNumberText(c.D * scale) + "}";
-  }
-  s.overrides.push_back(runway + "]}");
-  put("initial.speed_mps", sweepNumberText(r.uniform(62.0, 82.0)));
+void appendRobustness(SweepSample& s, SweepRandom& r) {
+  const RobustnessDraw d = drawRobustness(r, s.index);
+  for (auto& v : robustnessValues(d)) s.values.push_back(std::move(v));
+  for (auto& o : robustnessOverrides(d)) s.overrides.push_back(std::move(o));
 }
 
 }  // namespace
@@ -187,7 +136,7 @@ SweepPlan drawSweepPlan(const SweepSettings& settings) {
     SweepSample& s = plan.samples[i];
     s.index = i;
     SweepRandom random(settings.seed, i);
-    if (settings.robustness) drawRobustness(s, random);
+    if (settings.robustness) appendRobustness(s, random);
     for (const auto& v : settings.vary) {
       const std::string value = drawSweepValue(v.distribution, random);
       s.values.push_back(value);

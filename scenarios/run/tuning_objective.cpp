@@ -8,17 +8,28 @@
 #include "controller/tuning/pso_bounds.hpp"
 #include "models/landing_model.hpp"
 #include "scenarios/run/metrics.hpp"
+#include "scenarios/run/tunable_controller.hpp"
 
 namespace lgsim {
 
 TuningObjective::TuningObjective(std::vector<Scenario> scenarios, TuningObjectiveSettings settings)
     : scenarios_(std::move(scenarios)), settings_(settings) {
   if (scenarios_.empty()) throw std::invalid_argument("tuning needs at least one scenario");
+  if (settings_.robust_cases >= scenarios_.size())
+    throw std::invalid_argument("tuning needs at least one nominal scenario besides the perturbed plants");
+  const std::string& first = scenarios_.front().brakes.controller.type();
+  if (!isTunableControllerType(first))
+    throw std::invalid_argument("scenario '" + scenarios_.front().name + "': controller '" + first +
+                                "' cannot be tuned (adrc, ladrc, pbm, pid)");
   for (const Scenario& sc : scenarios_) {
-    if (!std::holds_alternative<AdrcParams>(sc.brakes.controller.params))
-      throw std::invalid_argument("scenario '" + sc.name + "': tuning needs an adrc controller, not '" +
+    if (sc.brakes.controller.type() != first)
+      throw std::invalid_argument("scenario '" + sc.name + "': tuning needs a " + first + " controller, not '" +
                                   sc.brakes.controller.type() + "'");
   }
+}
+
+ControllerParams TuningObjective::controllerAt(const std::vector<double>& position) const {
+  return withTunableValues(scenarios_.front().brakes.controller.params, gainsAt(position));
 }
 
 const AdrcParams& TuningObjective::base() const { return std::get<AdrcParams>(scenarios_.front().brakes.controller.params); }
@@ -38,8 +49,12 @@ double tuningFitness(const RunMetrics& m, const TuningObjectiveSettings& setting
 }
 
 std::vector<double> TuningObjective::gainsAt(const std::vector<double>& position) const {
-  if (position.size() != 5)
-    throw std::invalid_argument("the ADRC gains vector has 5 entries (k1, k2, beta01, beta02, beta03)");
+  const std::size_t n = tunableParameters(type()).size();
+  if (position.size() != n) {
+    if (type() == "adrc")
+      throw std::invalid_argument("the ADRC gains vector has 5 entries (k1, k2, beta01, beta02, beta03)");
+    throw std::invalid_argument("the " + type() + " vector has " + std::to_string(n) + " entries");
+  }
   std::vector<double> g = position;
   if (settings_.log_scale)
     for (double& x : g) x = std::pow(10.0, x);
@@ -54,9 +69,9 @@ AdrcParams TuningObjective::paramsFor(const std::vector<double>& position) const
 TuningCaseResult TuningObjective::evaluateCase(const std::vector<double>& gains, std::size_t scenario) const {
   const std::vector<double> g = gainsAt(gains);
   const Scenario& sc = scenarios_.at(scenario);
-  // The scenario's own brake system, with the candidate's gains in its ADRC.
+  // The scenario's own brake system, with the candidate's parameters in its controller.
   BrakeSystemSpec spec = sc.brakes;
-  spec.controller.params = std::get<AdrcParams>(sc.brakes.controller.params).withGains({g[0], g[1], g[2], g[3], g[4]});
+  spec.controller.params = withTunableValues(sc.brakes.controller.params, g);
   AntiSkidBrakeSystem brakes = assembleBrakeSystem(spec);
   const auto model = makeLandingModel(sc.model);
   const RunRecord rec = model->run(sc.setup, brakes);
@@ -78,10 +93,18 @@ std::vector<TuningCaseResult> TuningObjective::evaluate(const std::vector<double
 }
 
 double TuningObjective::combine(const std::vector<TuningCaseResult>& cases) const {
+  const std::size_t nominal = cases.size() - std::min(cases.size(), settings_.robust_cases);
   double total = 0.0;
-  for (const auto& c : cases)
-    total = settings_.combine == TuningCombine::Sum ? total + c.fitness : std::max(total, c.fitness);
-  return total;
+  for (std::size_t k = 0; k < nominal; ++k)
+    total = settings_.combine == TuningCombine::Sum ? total + cases[k].fitness : std::max(total, cases[k].fitness);
+  if (nominal == cases.size()) return total;
+  // The robustness term (issue 10): the same perturbed plants for every candidate, mean or worst over them.
+  double robust = 0.0;
+  for (std::size_t k = nominal; k < cases.size(); ++k)
+    robust = settings_.robust_combine == TuningRobustCombine::Mean ? robust + cases[k].fitness
+                                                                   : std::max(robust, cases[k].fitness);
+  if (settings_.robust_combine == TuningRobustCombine::Mean) robust /= static_cast<double>(cases.size() - nominal);
+  return total + robust;
 }
 
 double TuningObjective::operator()(const std::vector<double>& gains) const { return combine(evaluate(gains)); }

@@ -1,6 +1,8 @@
-// The fitness the PSO minimises when it tunes the ADRC (spec 7): one closed-loop landing roll per
-// scenario with the candidate gains (k1, k2, beta01, beta02, beta03), scored by ITAE (Eq. 28, the paper's
-// default), IAE or braking inefficiency, with optional penalties, summed or worst case over scenarios.
+// The fitness the PSO minimises when it tunes a controller (spec 7): one closed-loop landing roll per
+// scenario with the candidate's parameters (the ADRC's k1, k2, beta01, beta02, beta03, or a baseline's vector of
+// scenarios/run/tunable_controller.hpp), scored by ITAE (Eq. 28, the paper's default), IAE or braking
+// inefficiency, with optional penalties, summed or worst case over the nominal scenarios, plus (issue 10) a
+// robustness term: the mean or the worst over fixed perturbed plants of spec 11.
 #pragma once
 
 #include <string>
@@ -17,6 +19,7 @@ namespace lgsim {
 
 enum class TuningFitness { Itae, Iae, Inefficiency };
 enum class TuningCombine { Sum, Worst };
+enum class TuningRobustCombine { Mean, Worst };
 
 struct TuningObjectiveSettings {
   TuningFitness fitness = TuningFitness::Itae;
@@ -27,6 +30,10 @@ struct TuningObjectiveSettings {
   double recovery_penalty_per_s = 0.0;  ///< added per second of switch recovery beyond the target, >= 0
   double recovery_target_s = 0.3;       ///< switch recovery the controller should meet (issue 4) [s]
   bool log_scale = false;            ///< positions are log10 of the gains (the "wide" bounds)
+  /// The last `robust_cases` scenarios are perturbed plants (spec 11): their fitnesses are combined by
+  /// robust_combine and added to the combination of the others (the nominal scenarios).
+  std::size_t robust_cases = 0;
+  TuningRobustCombine robust_combine = TuningRobustCombine::Mean;
 };
 
 /// The fitness of one landing's metrics (without the time-limit penalty's dependence on anything else).
@@ -43,11 +50,12 @@ struct TuningCaseResult {
 };
 
 /// Each candidate runs on every scenario exactly as `lgsim run` would run that scenario with those gains: the
-/// scenario's own brake system (sensors, sample time, anti-skid settings, the ADRC's other parameters) built by
-/// the one assembler (controller/brake_system.hpp), with only the five gains replaced.
+/// scenario's own brake system (sensors, sample time, anti-skid settings, the controller's other parameters)
+/// built by the one assembler (controller/brake_system.hpp), with only the tuned parameters replaced.
 class TuningObjective {
  public:
-  /// Every scenario's controller must be an ADRC (throws std::invalid_argument otherwise).
+  /// Every scenario's controller must be of one tunable type (throws std::invalid_argument otherwise), and
+  /// settings.robust_cases at most the scenario count, leaving at least one nominal scenario.
   TuningObjective(std::vector<Scenario> scenarios, TuningObjectiveSettings settings);
 
   /// The fitness of a position: the gains (k1, k2, beta01, beta02, beta03), or their log10 with log_scale. Thread-safe: every call builds its
@@ -60,12 +68,16 @@ class TuningObjective {
   /// The fitness of a candidate's cases, in scenario order: what operator() returns for them.
   [[nodiscard]] double combine(const std::vector<TuningCaseResult>& cases) const;
 
-  /// The first scenario's ADRC: what a gains file of the result carries besides the five gains.
+  /// The controller.type being tuned.
+  [[nodiscard]] const std::string& type() const { return scenarios_.front().brakes.controller.type(); }
+  /// The first scenario's controller with the tuned parameters of a position.
+  [[nodiscard]] ControllerParams controllerAt(const std::vector<double>& position) const;
+  /// The first scenario's ADRC: what a gains file of the result carries besides the five gains (adrc only).
   [[nodiscard]] const AdrcParams& base() const;
   /// base() with the five gains of a position.
   [[nodiscard]] AdrcParams paramsFor(const std::vector<double>& position) const;
   [[nodiscard]] const std::vector<Scenario>& scenarios() const { return scenarios_; }
-  /// The five gains a position stands for.
+  /// The tuned parameters a position stands for (the five gains for the ADRC), in their own units.
   [[nodiscard]] std::vector<double> gainsAt(const std::vector<double>& position) const;
 
  private:

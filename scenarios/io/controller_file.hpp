@@ -1,0 +1,26 @@
+// A controller file: a YAML mapping of one controller's `controller:` keys (README "Writing a scenario",
+// controller keys by type), with `type` (absent: adrc, so an ADRC gains file such as lgsim tune's
+// best_gains.yaml is a controller file too). `lgsim tune --controller pbm|pid|linear_adrc` writes one
+// (best_controller.yaml); `lgsim run --controller-file F` and `lgsim robustness --controller-file F` read it.
+// It is applied as `--set controller.KEY=VALUE` overrides over the scenario's own controller section, so every
+// value is checked by the scenario loader like any other input.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "controller/controller_config.hpp"
+
+namespace lgsim {
+
+/// The file as overrides: controller.type=TYPE first, then one controller.KEY=VALUE per key in file order (a
+/// relative gains_file made absolute from the file's folder). Throws InputError naming the file, line and key
+/// for a missing file, a non-mapping, or a value that is not a scalar.
+[[nodiscard]] std::vector<std::string> controllerFileOverrides(const std::string& file);
+
+/// Writes a controller file (atomically) of every parameter of a pbm, pid, ladrc or adrc controller (adrc: the
+/// gains-file format, writeAdrcGainsFile), numbers to round-trip precision, an optional comment line at the
+/// top. Throws std::invalid_argument for another type.
+void writeControllerFile(const std::string& file, const ControllerParams& params, const std::string& comment = "");
+
+}  // namespace lgsim
