@@ -200,8 +200,8 @@ TEST(RobustnessCommand, SameRowsOnOneAndTwoThreadsTheTableIsTheCsvsAndARowsComma
     if (protection == "off") EXPECT_EQ(fired, 0u);  // the protection cannot fire when it is off
   }
 
-  // Row 5 (the second mixed-runway sample, protection on) as its own `lgsim run` command.
-  const auto& row = rows.at(5);
+  // Row 7 (sample 7, the second mixed-runway sample, protection on) as its own `lgsim run` command.
+  const auto& row = rows.at(7);
   EXPECT_EQ(row.at("runway"), "mixed");
   std::string cmd = row.at("command");
   ASSERT_EQ(cmd.rfind("lgsim run ", 0), 0u) << cmd;
