@@ -249,6 +249,33 @@ TEST(RobustnessStatistics, NotStoppedCountsAsZeroEfficiencyAndFailuresAreLeftOut
   EXPECT_EQ(s.deep_skid_avoidable.events, 0u);
 }
 
+TEST(RobustnessCsv, AFailedRunsRowHasEveryColumnAndItsErrorInTheErrorColumn) {
+  const std::vector<RobustnessCase> cases = {{"c", false}};
+  const std::vector<SweepSample> samples = drawRobustnessSamples(2, 2);
+  std::vector<RobustnessOutcome> v(2);
+  v[0].ok = true;
+  v[0].stopped = true;
+  v[0].braking_efficiency = 0.9;
+  v[1].error = "run failed: slip -1.01, outside [-1, 1.1]";
+  const std::string csv = robustnessCsv(cases, samples, v, {"lgsim run a", "lgsim run 'b, c'"});
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  const auto header = csvFields(line);
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(in, line)) rows.push_back(csvFields(line));
+  ASSERT_EQ(rows.size(), 2u);
+  const auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  for (const auto& r : rows) ASSERT_EQ(r.size(), header.size());
+  EXPECT_EQ(rows[0][column("error")], "");
+  EXPECT_EQ(rows[0][column("braking_efficiency")], "0.9");
+  EXPECT_EQ(rows[1][column("error")], v[1].error);
+  EXPECT_EQ(rows[1][column("protection_released_s")], "");
+  EXPECT_EQ(rows[1][column("command")], "lgsim run 'b, c'");
+}
+
 TEST(RobustnessOutcome, ReadsTheAvoidableKeysWhenPresentAndFallsBackWithout) {
   nlohmann::json j = {{"stopped", true},     {"braking_efficiency", 0.95}, {"peak_slip", 0.4}, {"deep_skid_count", 2},
                       {"wheel_locked", true}, {"protection_activations", 3}};

@@ -168,7 +168,7 @@ std::string robustnessCsv(const std::vector<RobustnessCase>& cases, const std::v
              (o.wheel_locked ? "true" : "false") + "," + optionalText(o.wheel_locks_avoidable) + "," +
              std::to_string(o.protection_activations) + "," + optionalText(o.protection_released_s) + ",";
       } else {
-        s += ",,,,,,,,,," + csvField(o.error);
+        s += ",,,,,,,,,,," + csvField(o.error);  // the 10 figures empty, then the error
       }
       s += "," + csvField(commands[c * n + i]) + "\n";
     }
