@@ -28,7 +28,7 @@
 namespace lgsim::cli {
 
 CLI::App* addTuneCommand(CLI::App& app, TuneOptions& o) {
-  CLI::App* c = app.add_subcommand("tune", "tune the ADRC gains (k1, k2, beta01, beta02, beta03) by particle swarm");
+  CLI::App* c = app.add_subcommand("tune", "tune a controller's gains by particle swarm (the ADRC's k1, k2, beta01, beta02, beta03 by default; --controller)");
   c->add_option("scenario", o.scenario, "scenario file of the landing roll to tune on")->required();
   c->add_option("--scenarios", o.more_scenarios, "more scenarios for a robust fitness")->take_all();
   c->add_option("--algorithm", o.algorithm, "improved (the paper's) | standard")
@@ -241,7 +241,9 @@ int runTuneCommand(const TuneOptions& o) {
     if (!o.compensation.empty()) throw InputError("--compensation: only for --controller adrc");
     if (!o.base_gains.empty()) throw InputError("--base-gains: only for --controller adrc (use --set controller.KEY=...)");
   }
-  const std::string compensation = !o.compensation.empty() ? o.compensation : (o.bounds == "table3" ? "printed" : "canonical");
+  const std::string compensation = type != "adrc"          ? std::string()  // only the ADRC has a compensation form
+                                   : !o.compensation.empty() ? o.compensation
+                                                             : (o.bounds == "table3" ? "printed" : "canonical");
   const std::vector<Scenario> scenarios = loadScenarios(o, compensation);
 
   for (const auto& [name, value] : {std::pair<const char*, double>{"--skid-penalty", o.skid_penalty},
