@@ -41,6 +41,12 @@ struct TuneOptions {
   bool plot = false;  // --plot: convergence figures and DIR/report.html
   std::vector<std::string> given;  // the options given on the command line ("--bounds", ...), which a preset keeps
   std::string command_line;  // the whole command as typed (for the "to continue" line)
+  // Issue 10: which controller is tuned, and the robustness term over fixed perturbed plants of spec 11.
+  std::string controller = "adrc";  // adrc | pbm | pid | linear_adrc (scenarios/run/tunable_controller.hpp)
+  bool bounds_given = false;        // --bounds on the command line (only the ADRC has table3)
+  std::size_t robust_samples = 0;   // K: each candidate also on robustness samples 0..K-1
+  unsigned long long robust_seed = 1;
+  std::string robust_combine = "mean";  // mean | worst over the K plants, added to the nominal fitness
 };
 
 /// The preset's values for every option not in options.given ("default" keeps the defaults above and adds its
