@@ -4,6 +4,7 @@
 //   lgsim sweep SCENARIO --vary key=dist ... --samples N --out DIR   (Monte Carlo; lgsim sweep --help)
 //   lgsim plot DIR            (the figures, PNG and SVG, and DIR/report.html of any output folder)
 //   lgsim compare SCENARIO... [--controllers adrc,pbm,...] [--model reduced|multibody] [--out DIR] [--set ...]
+//   lgsim stability GAINS [--scenario S]   (linearised closed-loop eigenvalues; exit 3 when unstable)
 // Exit codes: 0 success, 2 bad input (one line naming file, line and key), 1 failure during a run.
 #include <CLI/CLI.hpp>
 
@@ -16,6 +17,7 @@
 #include "cli/compare.hpp"
 #include "models/landing_model.hpp"
 #include "cli/process_group.hpp"
+#include "cli/stability.hpp"
 #include "cli/sweep.hpp"
 #include "cli/tune.hpp"
 #include "render/figures.hpp"
@@ -118,6 +120,9 @@ int main(int argc, char** argv) {
   lgsim::cli::SweepOptions sweep;
   CLI::App* sweep_cmd = lgsim::cli::addSweepCommand(app, sweep);
 
+  lgsim::cli::StabilityOptions stability;
+  CLI::App* stability_cmd = lgsim::cli::addStabilityCommand(app, stability);
+
   std::string plot_dir;
   CLI::App* plot_cmd =
       app.add_subcommand("plot", "draw the figures (PNG, SVG) and DIR/report.html of a run, compare or tune folder");
@@ -151,6 +156,7 @@ int main(int argc, char** argv) {
     if (*run_cmd) return commandRun(run);
     if (*tune_cmd) return lgsim::cli::runTuneCommand(tune);
     if (*sweep_cmd) return lgsim::cli::runSweepCommand(sweep);
+    if (*stability_cmd) return lgsim::cli::runStabilityCommand(stability);
     if (*plot_cmd) {
       lgsim::FigureOptions fo;
       fo.table_dir = plot_tables;

@@ -54,6 +54,7 @@ void AdrcController::reset(const ControllerInput& first) {
   eso_ = {};
   eso_.z1 = first.sensors.slip;
   output_.reset(first.t_s);
+  output_.primeMeasuredPressure(first.sensors.brake_pressure_Pa);
   eso_input_rate_ = 0.0;
   b0_ = inputGain(first.sensors.ground_speed_mps);
 }
@@ -63,6 +64,8 @@ double AdrcController::update(const ControllerInput& in) {
   const double y = in.sensors.slip;
   b0_ = inputGain(in.sensors.ground_speed_mps);
 
+  // Feed (c): the torque rate over the last sample as the pressure transducer saw it (spec 11).
+  if (p_.eso_feed == EsoFeed::MeasuredPressure) eso_input_rate_ = output_.measuredRate(in.sensors.brake_pressure_Pa, h);
   // ESO (Eq. 18), fed the torque rate that acted over the last sample.
   eso_.step(y, b0_ * eso_input_rate_, adrc::EsoGains{p_.beta01, p_.beta02, p_.beta03, p_.delta}, h);
   // TD (Eq. 17): the arranged transient toward lambda_ref.

@@ -26,7 +26,7 @@ enum class AdrcCompensation {
   Printed,    ///< the paper's Eq. 20, u = u0 - z3 / b0: k1, k2 act on the torque rate (k_paper = k_canonical / b0)
 };
 
-using AdrcEsoFeed = EsoFeed;  // spec 10: (a) saturated command rate, (b) valve-model copy (default)
+using AdrcEsoFeed = EsoFeed;  // spec 10: (a) saturated command rate, (b) valve-model copy (default); spec 11: (c) measured pressure
 
 /// ADRC parameters. Defaults: spec 10 (h0 = h, r0, delta, alpha1, alpha2, b0 scheduled, ESO fed by the valve
 /// copy). Gains (canonical form): the improved PSO on paper_mixed_runway, ice_to_dry and wet, each with

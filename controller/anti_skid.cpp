@@ -36,6 +36,7 @@ void AntiSkidBrakeSystem::reset(const PlantTruth& truth, double pilot_pressure_P
   armed_ = wheels_rolling;
   locked_release_ = false;
   protection_activations_ = 0;
+  protection_samples_ = 0;
   sensors_.reset();
   controller_->reset(makeInput(truth, pilot_pressure_Pa));
 }
@@ -64,7 +65,10 @@ double AntiSkidBrakeSystem::sample(const PlantTruth& truth, double pilot_pressur
   } else {
     locked_release_ = false;
   }
-  if (locked_release_) applied = 0.0;
+  if (locked_release_) {
+    applied = 0.0;
+    ++protection_samples_;
+  }
   if (v <= settings_.off_speed_mps) applied = pilot_pressure_Pa;  // anti-skid off: the pilot's pressure
   if (!armed_) applied = 0.0;                                      // touchdown protection
   controller_->onCommandApplied(applied);

@@ -43,6 +43,10 @@ class AntiSkidBrakeSystem final : public BrakePort {
   [[nodiscard]] std::vector<BrakePortCounter> counters() const override {
     return {{"protection_activations", protection_activations_}};
   }
+  /// `protection_released_s`: total time the locked-wheel protection held a release (samples held times h).
+  [[nodiscard]] std::vector<BrakePortDuration> durations() const override {
+    return {{"protection_released_s", static_cast<double>(protection_samples_) * context_.sample_time_s}};
+  }
 
   [[nodiscard]] const ControllerContext& context() const { return context_; }
   [[nodiscard]] const Controller& controller() const { return *controller_; }
@@ -61,6 +65,7 @@ class AntiSkidBrakeSystem final : public BrakePort {
   bool armed_ = true;
   bool locked_release_ = false;
   long protection_activations_ = 0;  // releases latched (rising edges of locked_release_)
+  long protection_samples_ = 0;      // samples at which the protection's release was the command
 };
 
 }  // namespace lgsim

@@ -18,6 +18,7 @@ struct WheelSensors {
   double wheel_omega_radps = 0.0;  ///< omega: braked-wheel spin rate [rad/s]
   double ground_speed_mps = 0.0;   ///< v: the reference (aircraft) speed [m/s]
   double slip = 0.0;               ///< lambda computed from the two above (spec 10 convention) [-]
+  double brake_pressure_Pa = 0.0;  ///< the brake pressure transducer's reading (lag, noise, quantum) [Pa]
 };
 
 /// Everything a controller sees at one sample: what its sensors measure, nothing of the plant's true state.

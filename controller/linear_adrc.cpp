@@ -37,11 +37,14 @@ void LinearAdrcController::reset(const ControllerInput& first) {
   eso_ = {};
   eso_.z1 = first.sensors.slip;
   output_.reset(first.t_s);
+  output_.primeMeasuredPressure(first.sensors.brake_pressure_Pa);
+  pressure_rate_ = 0.0;
 }
 
 double LinearAdrcController::update(const ControllerInput& in) {
   const double h = ctx_.sample_time_s;
   y_ = in.sensors.slip;
+  if (p_.eso_feed == EsoFeed::MeasuredPressure) pressure_rate_ = output_.measuredRate(in.sensors.brake_pressure_Pa, h);
   const double v = p_.b0_scheduled ? std::max(in.sensors.ground_speed_mps, kSlipSpeedFloor_mps) : p_.b0_speed_mps;
   b0_ = ctx_.wheel_radius_m / (ctx_.wheel_inertia_kgm2 * v);
   // The law acts on z(k), the estimate from the samples before this one; the ESO then steps with this
@@ -53,7 +56,9 @@ double LinearAdrcController::update(const ControllerInput& in) {
 
 void LinearAdrcController::onCommandApplied(double applied_Pa) {
   const double h = ctx_.sample_time_s;
-  const double rate = output_.applied(applied_Pa, h);
+  double rate = output_.applied(applied_Pa, h);
+  // Feed (c): what the transducer saw over the last sample (the best measured stand-in for the coming one).
+  if (p_.eso_feed == EsoFeed::MeasuredPressure) rate = pressure_rate_;
   eso_.step(y_, b0_ * rate, p_.observer_bandwidth_radps, h);
 }
 

@@ -50,6 +50,7 @@ class LinearAdrcController final : public Controller {
   TorqueRateOutput output_;
   double y_ = 0.0;   // the slip measured at this sample, for the ESO step after the command
   double b0_ = 0.0;
+  double pressure_rate_ = 0.0;  // feed (c): the measured torque rate over the last sample [N m/s]
 };
 
 }  // namespace lgsim

@@ -12,13 +12,43 @@ void SensorSettings::validate() const {
   requireInRange("wheel_speed_noise", "radps", wheel_speed_noise_radps, 0.0, 100.0);
   requireInRange("ground_speed_noise", "mps", ground_speed_noise_mps, 0.0, 100.0);
   requireInRange("latency", "s", latency_s, 0.0, 1.0);
+  requireInRange("pressure_lag", "s", pressure_lag_s, 0.0, 1.0);
+  requireInRange("pressure_noise", "Pa", pressure_noise_Pa, 0.0, 100e6);
+  requireInRange("pressure_quantum", "Pa", pressure_quantum_Pa, 0.0, 100e6);
 }
 
-SensorModel::SensorModel(SensorSettings settings) : settings_(settings), rng_(settings.seed) { settings_.validate(); }
+namespace {
+/// The transducer's noise stream is seeded apart from the wheel-speed sensors' (a fixed offset of the seed).
+std::uint64_t pressureSeed(std::uint64_t seed) { return seed ^ 0x9E3779B97F4A7C15ull; }
+}  // namespace
+
+SensorModel::SensorModel(SensorSettings settings)
+    : settings_(settings), rng_(settings.seed), pressure_rng_(pressureSeed(settings.seed)) {
+  settings_.validate();
+}
 
 void SensorModel::reset() {
   rng_.seed(settings_.seed);
+  pressure_rng_.seed(pressureSeed(settings_.seed));
   history_.clear();
+  pressure_started_ = false;
+}
+
+double SensorModel::pressure(const PlantTruth& truth) {
+  // First-order lag, exact for the true pressure held over the interval since the last reading (the samples
+  // are h apart, short against any lag worth modelling); it starts at the first reading.
+  if (!pressure_started_ || settings_.pressure_lag_s <= 0.0) {
+    pressure_state_Pa_ = truth.brake_pressure_Pa;
+  } else {
+    const double dt = std::max(truth.t_s - pressure_t_s_, 0.0);
+    pressure_state_Pa_ += (1.0 - std::exp(-dt / settings_.pressure_lag_s)) * (truth.brake_pressure_Pa - pressure_state_Pa_);
+  }
+  pressure_started_ = true;
+  pressure_t_s_ = truth.t_s;
+  double p = pressure_state_Pa_;
+  if (settings_.pressure_noise_Pa > 0.0) p += std::normal_distribution<double>(0.0, settings_.pressure_noise_Pa)(pressure_rng_);
+  if (settings_.pressure_quantum_Pa > 0.0) p = settings_.pressure_quantum_Pa * std::round(p / settings_.pressure_quantum_Pa);
+  return std::max(p, 0.0);
 }
 
 double SensorModel::wheelSpeed(double omega) {
@@ -31,6 +61,7 @@ double SensorModel::wheelSpeed(double omega) {
 
 WheelSensors SensorModel::measure(const PlantTruth& truth, double nominal_radius_m) {
   WheelSensors now;
+  now.brake_pressure_Pa = pressure(truth);
   if (settings_.ideal) {
     // Spec 10: ideal measurement gives the controller the tire element's own slip.
     now.wheel_omega_radps = truth.wheel_omega_radps;
@@ -52,7 +83,9 @@ WheelSensors SensorModel::measure(const PlantTruth& truth, double nominal_radius
   // The newest reading at least `latency` old; before there is one, the oldest.
   const double wanted = truth.t_s - settings_.latency_s + 1e-12;
   while (history_.size() > 1 && history_[1].first <= wanted) history_.pop_front();
-  return history_.front().second;
+  WheelSensors late = history_.front().second;
+  late.brake_pressure_Pa = now.brake_pressure_Pa;  // the latency is the wheel-speed channel's, not the transducer's
+  return late;
 }
 
 }  // namespace lgsim

@@ -25,6 +25,11 @@ struct SensorSettings {
   double ground_speed_noise_mps = 0.0;           ///< standard deviation of the reference-speed noise [m/s], >= 0
   double latency_s = 0.0;                        ///< measurement age when the controller reads it [s], >= 0
   std::uint64_t seed = 1;                        ///< noise seed: a run is reproducible from it
+  // The brake pressure transducer (spec 11: standard on anti-skid valves; read by the ESO feed (c)). It applies
+  // whether or not `ideal` is set: ideal measurement (spec 10) concerns the slip and the speeds.
+  double pressure_lag_s = 0.002;                 ///< first-order lag of the transducer [s], >= 0
+  double pressure_noise_Pa = 0.05e6;             ///< standard deviation of its noise [Pa], >= 0
+  double pressure_quantum_Pa = 0.01e6;           ///< its resolution [Pa], >= 0
   void validate() const;
 };
 
@@ -39,10 +44,16 @@ class SensorModel {
 
  private:
   [[nodiscard]] double wheelSpeed(double omega_radps);
+  [[nodiscard]] double pressure(const PlantTruth& truth);
 
   SensorSettings settings_;
   std::mt19937_64 rng_;
   std::deque<std::pair<double, WheelSensors>> history_;  // (time taken, reading), for the latency
+  // The transducer: its own noise stream (so that it leaves the wheel-speed noise as it was), its lag state.
+  std::mt19937_64 pressure_rng_;
+  double pressure_state_Pa_ = 0.0;
+  double pressure_t_s_ = 0.0;
+  bool pressure_started_ = false;
 };
 
 }  // namespace lgsim

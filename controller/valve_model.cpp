@@ -32,7 +32,25 @@ double ValveModelCopy::applyAndAdvance(double t_s, double command_Pa, double h_s
 
 namespace lgsim {
 
-const char* toString(EsoFeed f) { return f == EsoFeed::ValveModel ? "valve_model" : "saturated_rate"; }
+const char* toString(EsoFeed f) {
+  switch (f) {
+    case EsoFeed::ValveModel: return "valve_model";
+    case EsoFeed::MeasuredPressure: return "measured_pressure";
+    case EsoFeed::SaturatedRate: break;
+  }
+  return "saturated_rate";
+}
+
+void TorqueRateOutput::primeMeasuredPressure(double measured_pressure_Pa) {
+  measured_torque_Nm_ = brakeTorqueCapacity(brake_, measured_pressure_Pa);
+}
+
+double TorqueRateOutput::measuredRate(double measured_pressure_Pa, double h_s) {
+  const double torque = brakeTorqueCapacity(brake_, measured_pressure_Pa);
+  const double rate = (torque - measured_torque_Nm_) / h_s;
+  measured_torque_Nm_ = torque;
+  return rate;
+}
 
 TorqueRateOutput::TorqueRateOutput(BrakeActuatorParams brake, EsoFeed feed)
     : brake_(brake), feed_(feed), valve_copy_(brake) {}
@@ -42,6 +60,7 @@ void TorqueRateOutput::reset(double t_s) {
   torque_command_Nm_ = 0.0;
   torque_ceiling_Nm_ = 0.0;
   t_s_ = t_s;
+  measured_torque_Nm_ = 0.0;
 }
 
 double TorqueRateOutput::command(double t_s, double torque_rate_Nm_s, double pilot_pressure_Pa, double h_s) {
@@ -53,8 +72,9 @@ double TorqueRateOutput::command(double t_s, double torque_rate_Nm_s, double pil
 
 double TorqueRateOutput::applied(double applied_Pa, double h_s) {
   const double applied_torque = std::min(brakeTorqueCapacity(brake_, applied_Pa), torque_ceiling_Nm_);
-  const double rate = feed_ == EsoFeed::SaturatedRate ? (applied_torque - torque_command_Nm_) / h_s  // spec 10 (a)
-                                                      : valve_copy_.applyAndAdvance(t_s_, applied_Pa, h_s);  // (b)
+  // (c) reads its rate from the pressure sensor at the next sample (measuredRate); here it gets (a)'s, unused.
+  const double rate = feed_ == EsoFeed::ValveModel ? valve_copy_.applyAndAdvance(t_s_, applied_Pa, h_s)  // (b)
+                                                   : (applied_torque - torque_command_Nm_) / h_s;      // spec 10 (a)
   torque_command_Nm_ = applied_torque;
   return rate;
 }

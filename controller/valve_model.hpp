@@ -32,6 +32,7 @@ namespace lgsim {
 enum class EsoFeed {
   SaturatedRate,  ///< (a) (sat(Tc + h u) - Tc) / h: the command's rate after saturation
   ValveModel,     ///< (b) the rate of the torque from an internal open-loop copy of the valve (the default)
+  MeasuredPressure,  ///< (c) the rate of the torque computed from the measured brake pressure (spec 11)
 };
 
 [[nodiscard]] const char* toString(EsoFeed f);
@@ -49,6 +50,11 @@ class TorqueRateOutput {
   /// The applied command pressure; returns the torque rate the observer is to be fed [N m/s].
   double applied(double applied_Pa, double h_s);
   [[nodiscard]] double torqueCommand() const { return torque_command_Nm_; }
+  /// Feed (c): the torque rate over the last sample from two pressure readings, Kb (max(Pm_k - P0, 0) -
+  /// max(Pm_k-1 - P0, 0)) / h [N m/s]; the first call after primeMeasuredPressure() pairs with its reading.
+  double measuredRate(double measured_pressure_Pa, double h_s);
+  void primeMeasuredPressure(double measured_pressure_Pa);
+  [[nodiscard]] EsoFeed feed() const { return feed_; }
 
  private:
   BrakeActuatorParams brake_;
@@ -57,6 +63,7 @@ class TorqueRateOutput {
   double torque_command_Nm_ = 0.0;
   double torque_ceiling_Nm_ = 0.0;
   double t_s_ = 0.0;
+  double measured_torque_Nm_ = 0.0;  // (c): the torque of the last pressure reading
 };
 
 }  // namespace lgsim

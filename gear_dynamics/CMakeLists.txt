@@ -7,5 +7,6 @@ add_library(lgsim_laws STATIC
   oleo_strut.cpp
   tire_radial.cpp
   wheel_brake.cpp
+  release_bound.cpp
 )
 lgsim_layer(lgsim_laws)

@@ -20,7 +20,9 @@ struct PlantTruth {
   double rolling_radius_m = 0.0;       ///< R: loaded radius [m]
   double main_load_per_wheel_N = 0.0;  ///< Fz on one braked wheel [N]
   double slip = 0.0;                   ///< the tire element's kinematic slip [-]
-  double brake_pressure_Pa = 0.0;      ///< actuator pressure [Pa]
+  double brake_pressure_Pa = 0.0;      ///< actuator pressure [Pa] (a controller sees it only through the pressure transducer model)
+  double force_slip = 0.0;             ///< the slip the tire's friction is taken at (kappa, or the kinematic slip) [-]
+  double friction_coefficient = 0.0;   ///< mu at force_slip on the runway under the braked wheel [-]
   double nose_wheel_omega_radps = 0.0; ///< the free (unbraked) nose wheel's spin rate [rad/s]
   double nose_wheel_radius_m = 0.0;    ///< its rolling radius [m]
   const Runway* runway = nullptr;      ///< the runway (for a controller that knows it)
@@ -31,6 +33,13 @@ struct PlantTruth {
 struct BrakePortCounter {
   std::string name;  ///< a summary key: stem, no unit (a count)
   long count = 0;
+};
+
+/// A named time of the port's own logic (how long the locked-wheel protection held a release, say), read like
+/// the counters.
+struct BrakePortDuration {
+  std::string name;  ///< a summary key: stem_s
+  double seconds = 0.0;
 };
 
 class BrakePort {
@@ -49,6 +58,8 @@ class BrakePort {
   [[nodiscard]] virtual bool isArmed() const = 0;
   /// The port's event counts since reset(), for the run's summary; none by default.
   [[nodiscard]] virtual std::vector<BrakePortCounter> counters() const { return {}; }
+  /// The port's accumulated times since reset(), for the run's summary; none by default.
+  [[nodiscard]] virtual std::vector<BrakePortDuration> durations() const { return {}; }
 };
 
 }  // namespace lgsim

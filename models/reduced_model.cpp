@@ -222,6 +222,8 @@ RunRecord runReduced(const LandingSetup& sc, BrakePort& brakes, Stepper& stepper
     truth.main_load_per_wheel_N = e.Fz_main_N;
     truth.slip = e.slip;
     truth.brake_pressure_Pa = st.pressure_Pa;
+    truth.force_slip = relax ? st.relaxed_slip : e.slip;
+    truth.friction_coefficient = e.mu;
     truth.runway = &sc.runway;
     // The nose wheel rolls free: the reduced model has no nose-wheel dynamics, so omega = v / r_nose.
     truth.nose_wheel_radius_m = ac.gear.nose.wheel.rolling_radius_m;

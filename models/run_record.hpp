@@ -36,6 +36,14 @@ struct ControlSample {
   double Fz_nose_N = 0.0;
   bool braking = false;    ///< armed (after touchdown protection) and v > v_off
   double wheel_x_m = 0.0;  ///< runway distance of the braked wheel's contact (where the runway is looked up)
+  // The braked wheel's state at the sample (the friction-step bound starts from it, scenarios/run/friction_steps).
+  double hub_speed_mps = 0.0;      ///< the braked wheel's hub speed along the runway [m/s]
+  double wheel_omega_radps = 0.0;  ///< spin rate in ground [rad/s]
+  double rolling_radius_m = 0.0;   ///< R [m]
+  double force_slip = 0.0;         ///< kappa (relaxation tire) or the kinematic slip [-]
+  double mu = 0.0;                 ///< friction coefficient the tire uses [-]
+  double brake_pressure_Pa = 0.0;  ///< actuator pressure [Pa]
+  double command_Pa = 0.0;         ///< the command the port returned, held until the next sample [Pa]
 };
 
 enum class EndReason { EndSpeed, TimeLimit };

@@ -33,7 +33,14 @@ class RunRecorder {
                     double Fz_nose_N) {
     const double command = port.sample(truth, pilot_pressure_Pa);
     ControlSample c{truth.t_s, x_m, v_mps, truth.slip, truth.main_load_per_wheel_N, Fz_nose_N, port.isBraking(v_mps),
-                    truth.wheel_x_m};
+                    truth.wheel_x_m,
+                    truth.speed_mps,
+                    truth.wheel_omega_radps,
+                    truth.rolling_radius_m,
+                    truth.force_slip,
+                    truth.friction_coefficient,
+                    truth.brake_pressure_Pa,
+                    command};
     rec_.control.push_back(c);
     if (!was_armed_ && port.isArmed()) {
       rec_.t_brake_s = truth.t_s;

@@ -9,10 +9,12 @@ add_library(lgsim_scenarios STATIC
   io/scenario_file.cpp
   io/sweep_vary.cpp
   run/invariants.cpp
+  run/friction_steps.cpp
   run/metrics.cpp
   run/output_folder.cpp
   run/run_output.cpp
   run/runner.cpp
+  run/stability_grid.cpp
   run/sweep.cpp
   run/tuning_objective.cpp
 )

@@ -48,6 +48,8 @@ add_test(NAME layering COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_layers.s
 add_subdirectory(fuzz)
 lgsim_test(test_sweep)
 lgsim_test(test_tuning_batch)
+lgsim_test(test_friction_steps)
+lgsim_test(test_stability)
 
 # With MPI: mpirun -np 2 gives the single-process outputs of a small sweep and a small tuning run.
 if(LGSIM_WITH_MPI)

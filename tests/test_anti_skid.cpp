@@ -44,6 +44,29 @@ TEST(AntiSkid, LockedWheelProtectionReleasesAWheelFarSlowerThanTheReference) {
   EXPECT_LT(protected_run.stop_distance_m, 0.8 * unprotected_run.stop_distance_m);
 }
 
+TEST(AntiSkid, ProtectionReleasedTimeIsTheTimeTheReleaseWasTheCommand) {
+  // Against a controller that always asks for the pilot's pressure, every zero command while braking is the
+  // protection's: protection_released_s must equal h times those samples; switched off, it is zero.
+  const Scenario sc = test::landingOn("wet");
+  AntiSkidBrakeSystem brakes(std::make_unique<GreedyController>(), sc.brakes.anti_skid, sc.brakes.context());
+  const RunRecord rec = ReducedModel().run(sc.setup, brakes);
+  long released = 0;
+  for (const ControlSample& c : rec.control) released += c.braking && c.command_Pa == 0.0;
+  const BrakePort& port = brakes;
+  ASSERT_EQ(port.durations().size(), 1u);
+  EXPECT_EQ(port.durations()[0].name, "protection_released_s");
+  EXPECT_GT(released, 0);
+  EXPECT_NEAR(port.durations()[0].seconds, released * sc.brakes.controller.sample_time_s, 1e-12);
+  // Each latched release lasts at least one sample.
+  EXPECT_GE(released, port.counters()[0].count);
+
+  AntiSkidSettings off = sc.brakes.anti_skid;
+  off.locked_wheel_protection = false;
+  AntiSkidBrakeSystem unprotected(std::make_unique<GreedyController>(), off, sc.brakes.context());
+  (void)ReducedModel().run(sc.setup, unprotected);
+  EXPECT_EQ(static_cast<const BrakePort&>(unprotected).durations()[0].seconds, 0.0);
+}
+
 TEST(AntiSkid, PilotPressureWithoutAntiSkidIsNotProtected) {
   const RunResult r = runScenario(
       test::with(test::landingOn("wet"), test::controller(PilotPressureParams{})));

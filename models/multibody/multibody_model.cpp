@@ -91,6 +91,8 @@ struct RunContext {
     t.main_load_per_wheel_N = main.tire.radial.load_N / sys.legCount();
     t.slip = main.tire.slip;
     t.brake_pressure_Pa = main.pressure_Pa;
+    t.force_slip = main.tire.force_slip;
+    t.friction_coefficient = main.tire.mu;
     // The free nose wheel (the sensors' nose_wheel ground-speed reference): its rolling rate in ground and
     // loaded radius, the same conventions as the braked wheel's.
     const mb::TireContact nose = sys.tire(Leg::Nose).calcContact(s);
@@ -538,6 +540,8 @@ class MultirateRun {
     tr.main_load_per_wheel_N = loadAt(A, Leg::Main, tau) / sys_.legCount();
     tr.slip = kinematicSlipAt(Leg::Main, tau);
     tr.brake_pressure_Pa = wheel_[0].pressure_Pa;
+    tr.force_slip = forceSlip(Leg::Main, tau);
+    tr.friction_coefficient = frictionAt(Leg::Main, tr.force_slip, tau);
     tr.nose_wheel_omega_radps = groundOmega(Leg::Nose, tau);
     tr.nose_wheel_radius_m = inputs_[1].radius_m;
     tr.runway = &sc_.runway;

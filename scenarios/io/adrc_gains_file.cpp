@@ -28,9 +28,11 @@ AdrcParams readAdrcParams(YamlMap& m, AdrcParams p) {
   p.compensation = m.choice("compensation", toString(p.compensation), {"canonical", "printed"}) == "canonical"
                        ? AdrcCompensation::Canonical
                        : AdrcCompensation::Printed;
-  p.eso_feed = m.choice("eso_feed", toString(p.eso_feed), {"valve_model", "saturated_rate"}) == "valve_model"
-                   ? AdrcEsoFeed::ValveModel
-                   : AdrcEsoFeed::SaturatedRate;
+  const std::string feed =
+      m.choice("eso_feed", toString(p.eso_feed), {"valve_model", "saturated_rate", "measured_pressure"});
+  p.eso_feed = feed == "valve_model"         ? AdrcEsoFeed::ValveModel
+               : feed == "measured_pressure" ? AdrcEsoFeed::MeasuredPressure
+                                             : AdrcEsoFeed::SaturatedRate;
   return p;
 }
 

@@ -27,8 +27,8 @@ AdrcParams readAdrcSection(YamlMap& m, double sample_time_s) {
 }
 
 EsoFeed readEsoFeed(YamlMap& m) {
-  return m.choice("eso_feed", "valve_model", {"valve_model", "saturated_rate"}) == "valve_model" ? EsoFeed::ValveModel
-                                                                                                : EsoFeed::SaturatedRate;
+  const std::string f = m.choice("eso_feed", "valve_model", {"valve_model", "saturated_rate", "measured_pressure"});
+  return f == "valve_model" ? EsoFeed::ValveModel : f == "measured_pressure" ? EsoFeed::MeasuredPressure : EsoFeed::SaturatedRate;
 }
 
 ControllerParams readTypeKeys(YamlMap& m, const std::string& type, const ControllerConfig& shared,

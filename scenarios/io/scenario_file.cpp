@@ -78,8 +78,13 @@ RunwaySegment readSegment(YamlMap& m, bool& by_time, bool first) {
 SensorSettings readSensorSettings(YamlMap m) {
   SensorSettings s;
   s.ideal = m.boolean("ideal", true);
+  // The brake pressure transducer (read by the ESO feed measured_pressure) is modelled with or without `ideal`.
+  s.pressure_lag_s = m.quantity("pressure_lag_s", s.pressure_lag_s, 1.0);
+  s.pressure_noise_Pa = m.quantity("pressure_noise_MPa", s.pressure_noise_Pa, 1e6);
+  s.pressure_quantum_Pa = m.quantity("pressure_quantum_MPa", s.pressure_quantum_Pa, 1e6);
   if (s.ideal) {
     m.finish();  // any other key is unknown for ideal sensors
+    m.validate(s);
     return s;
   }
   s.ground_speed = m.choice("ground_speed", "truth", {"truth", "nose_wheel"}) == "nose_wheel"

@@ -73,6 +73,7 @@ RunMetrics computeMetrics(const Scenario& sc, const RunRecord& rec) {
   double load_sum_nose = 0.0;
   double load_sum_main = 0.0;
   long load_samples = 0;
+  double friction_ratio_sum = 0.0;  // sum of mu / D over braking samples
   auto closeSkid = [&]() {
     if (skid_samples > min_skid_samples) {
       ++m.deep_skid_count;
@@ -92,6 +93,8 @@ RunMetrics computeMetrics(const Scenario& sc, const RunRecord& rec) {
       continue;
     }
     ++braking;
+    // mu used over the peak available under the wheel (D > 0 for every segment: PacejkaCoefficients::validate).
+    friction_ratio_sum += c.mu / sc.setup.runway.segmentAt(c.wheel_x_m, c.t_s).tire.peakMu();
     if (c.slip >= kSlipBandLow && c.slip <= kSlipBandHigh) ++in_band;
     if (c.slip >= kLockedSlip) m.wheel_locked = true;
     m.peak_slip = std::max(m.peak_slip, c.slip);
@@ -111,6 +114,9 @@ RunMetrics computeMetrics(const Scenario& sc, const RunRecord& rec) {
   m.main_load_mean_N = load_sum_main / n;
   m.braking_time_s = braking * h;
   m.slip_in_band_fraction = braking > 0 ? static_cast<double>(in_band) / braking : 0.0;
+  if (braking > 0) m.friction_efficiency = friction_ratio_sum / static_cast<double>(braking);
+  for (const SlipExcursion& e : slipExcursions(rec, kLockedSlip, true))
+    m.wheel_lock_longest_s = std::max(m.wheel_lock_longest_s, static_cast<double>(e.samples) * h);
   const AircraftParams& ac = sc.setup.aircraft;
   m.nose_load_transfer = m.nose_load_peak_N / (ac.weight_N() * ac.staticNoseShare());
 
@@ -128,6 +134,7 @@ RunMetrics computeMetrics(const Scenario& sc, const RunRecord& rec) {
   if (m.stopped && m.stop_distance_m > 0.0) m.braking_efficiency = limit.stop_distance_m / m.stop_distance_m;
   const std::vector<double> recoveries = switchRecoveryTimes(sc, rec);
   if (!recoveries.empty()) m.switch_recovery_max_s = *std::max_element(recoveries.begin(), recoveries.end());
+  m.friction_steps = frictionSteps(sc, rec);
   return m;
 }
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "models/run_record.hpp"
+#include "scenarios/run/friction_steps.hpp"
 
 namespace lgsim {
 
@@ -28,9 +29,13 @@ struct RunMetrics {
   int deep_skid_count = 0;
   double deep_skid_longest_s = 0.0;
   bool wheel_locked = false;
+  double wheel_lock_longest_s = 0.0;    ///< longest stretch of braking samples at slip >= 0.95 [s]
   double peak_slip = 0.0;               ///< over braking samples
   double slip_min = 0.0;                ///< the lowest slip over braking samples (< 0: the wheel over-spins)
   std::optional<double> braking_efficiency;  ///< S_ideal / S; empty when not stopped
+  /// Braking-friction efficiency (14 CFR 25.109(c)(2)): mean over braking samples of mu used / peak D under
+  /// the braked wheel; empty without braking samples.
+  std::optional<double> friction_efficiency;
   double ideal_stop_distance_m = 0.0;   ///< S_ideal
   double ideal_stop_time_s = 0.0;
   double itae = 0.0;                    ///< integral of t |lambda_ref - lambda| dt over braking samples [s^2]
@@ -45,6 +50,8 @@ struct RunMetrics {
   /// [0.08, 0.12] for kSettleTime_s (0 if it never left); the largest over the run's switches. Empty when
   /// the run has no such switch while braking.
   std::optional<double> switch_recovery_max_s;
+  /// The causal bound at each high-to-low friction step and the avoidable/unavoidable counts (friction_steps.hpp).
+  FrictionStepReport friction_steps;
 };
 
 /// How long the slip must stay in the band to count as recovered after a switch [s].

@@ -27,6 +27,8 @@ nlohmann::json makeSummary(const Scenario& sc, const RunRecord& rec, const RunMe
   j["deep_skid_count"] = m.deep_skid_count;
   j["deep_skid_longest_s"] = m.deep_skid_longest_s;
   j["wheel_locked"] = m.wheel_locked;
+  j["wheel_lock_longest_s"] = m.wheel_lock_longest_s;
+  j["friction_efficiency"] = m.friction_efficiency ? nlohmann::json(*m.friction_efficiency) : nlohmann::json(nullptr);
   j["peak_slip"] = m.peak_slip;
   j["slip_min"] = m.slip_min;
   j["itae"] = m.itae;
@@ -34,6 +36,24 @@ nlohmann::json makeSummary(const Scenario& sc, const RunRecord& rec, const RunMe
   j["braking_time_s"] = m.braking_time_s;
   j["switch_recovery_max_s"] =
       m.switch_recovery_max_s ? nlohmann::json(*m.switch_recovery_max_s) : nlohmann::json(nullptr);
+  nlohmann::json steps = nlohmann::json::array();
+  for (const FrictionStep& f : m.friction_steps.steps)
+    steps.push_back({{"t_s", f.t_s},
+                     {"x_m", f.x_m},
+                     {"v_mps", f.v_mps},
+                     {"from", f.from},
+                     {"to", f.to},
+                     {"bound_peak_slip", f.bound_peak_slip},
+                     {"bound_time_above_0p3_s", f.bound_time_above_0p3_s},
+                     {"bound_lock_s", f.bound_lock_s},
+                     {"run_peak_slip", f.run_peak_slip},
+                     {"run_time_above_0p3_s", f.run_time_above_0p3_s},
+                     {"run_lock_s", f.run_lock_s}});
+  j["friction_steps"] = steps;
+  j["deep_skids_unavoidable"] = m.friction_steps.deep_skids_unavoidable;
+  j["deep_skids_avoidable"] = m.friction_steps.deep_skids_avoidable;
+  j["wheel_locks_unavoidable"] = m.friction_steps.wheel_locks_unavoidable;
+  j["wheel_locks_avoidable"] = m.friction_steps.wheel_locks_avoidable;
   j["nose_load_peak_N"] = m.nose_load_peak_N;
   j["nose_load_mean_N"] = m.nose_load_mean_N;
   j["main_load_peak_N"] = m.main_load_peak_N;

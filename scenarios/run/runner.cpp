@@ -16,7 +16,9 @@ RunResult runScenario(const Scenario& sc) {
   RunResult r;
   r.record = model->run(sc.setup, brakes);
   // The brake system's own event counts (protection_activations), read through the port after the run.
-  for (const BrakePortCounter& c : static_cast<const BrakePort&>(brakes).counters()) r.record.extra_summary[c.name] = c.count;
+  const BrakePort& port = brakes;
+  for (const BrakePortCounter& c : port.counters()) r.record.extra_summary[c.name] = c.count;
+  for (const BrakePortDuration& d : port.durations()) r.record.extra_summary[d.name] = d.seconds;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.metrics = computeMetrics(sc, r.record);
   checkRunInvariants(sc, r.record, r.metrics);

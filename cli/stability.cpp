@@ -1,0 +1,49 @@
+#include "cli/stability.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "gear_dynamics/errors.hpp"
+#include "scenarios/io/scenario_file.hpp"
+#include "scenarios/run/stability_grid.hpp"
+
+namespace lgsim::cli {
+
+CLI::App* addStabilityCommand(CLI::App& app, StabilityOptions& o) {
+  CLI::App* cmd = app.add_subcommand(
+      "stability", "linearised closed-loop eigenvalues of the ADRC with GAINS, 72..4 m/s on dry, wet, ice (exit 3: unstable)");
+  cmd->add_option("gains", o.gains_file, "ADRC gains file (controller/gains/*.yaml, lgsim tune's best_gains.yaml)")
+      ->required();
+  cmd->add_option("--scenario", o.scenario, "scenario giving the aircraft, the plant and nominal valves, h");
+  cmd->add_option("--set", o.overrides, "override a scenario key: key.path=value (repeatable)")
+      ->take_all()
+      ->allow_extra_args(false);
+  return cmd;
+}
+
+int runStabilityCommand(const StabilityOptions& o) {
+  if (!std::filesystem::exists(o.gains_file)) throw InputError(o.gains_file + ": cannot open file");
+  std::vector<std::string> overrides = {"controller.type=adrc",
+                                        "controller.gains_file=" + std::filesystem::absolute(o.gains_file).string()};
+  overrides.insert(overrides.end(), o.overrides.begin(), o.overrides.end());
+  const Scenario sc = loadScenarioFile(o.scenario, overrides);
+  const AdrcParams& gains = std::get<AdrcParams>(sc.brakes.controller.params);
+  const StabilityReport r = stabilityGrid(sc, gains, stabilitySpeedGrid());
+
+  std::printf("linearised ADRC loop (%s, h = %g ms, plant valve delay %d samples, lag %g ms; ESO feed %s)\n",
+              o.gains_file.c_str(), sc.brakes.controller.sample_time_s * 1e3, r.delay_samples,
+              sc.setup.aircraft.brake.lag_s * 1e3, toString(gains.eso_feed));
+  std::printf("operating point: slip lambda* of the runway, Fz quasi-static at mu = D; |z|max and margin 1 - |z|max\n");
+  std::printf("%-6s %7s %8s %7s %10s %9s %10s %9s\n", "runway", "v[m/s]", "Fz[kN]", "slip", "relaxed", "margin",
+              "instant", "margin");
+  for (const StabilityPoint& p : r.points)
+    std::printf("%-6s %7.1f %8.2f %7.4f %10.6f %9.6f %10.6f %9.6f%s\n", p.runway.c_str(), p.speed_mps, p.load_N / 1e3,
+                p.slip, p.radius_relaxed, 1.0 - p.radius_relaxed, p.radius_instantaneous, 1.0 - p.radius_instantaneous,
+                (p.radius_relaxed >= 1.0 || p.radius_instantaneous >= 1.0) ? "  UNSTABLE" : "");
+  std::printf("verdict: %s (largest |z| %.6f, margin %.6f)\n", r.stable() ? "stable at every point" : "UNSTABLE",
+              r.worst_radius, 1.0 - r.worst_radius);
+  return r.stable() ? 0 : kExitUnstable;
+}
+
+}  // namespace lgsim::cli

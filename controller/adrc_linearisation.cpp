@@ -1,0 +1,152 @@
+#include "controller/adrc_linearisation.hpp"
+
+#include <cmath>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "gear_dynamics/errors.hpp"
+
+namespace lgsim {
+
+namespace {
+/// fal's slope in its linear zone: fal(e, alpha, delta) = e / delta^(1 - alpha) (spec 6).
+double falSlope(double alpha, double delta) { return 1.0 / std::pow(delta, 1.0 - alpha); }
+}  // namespace
+
+WheelSlipPlant wheelSlipPlant(const SlipLoopPoint& p) {
+  const bool relax = p.relaxation;
+  const bool transducer = p.transducer_lag_s > 0.0;
+  const int n = 2 + (relax ? 1 : 0) + (transducer ? 1 : 0);
+  const int iw = 0, ik = 1, ip = relax ? 2 : 1, im = ip + 1;
+  WheelSlipPlant m{Eigen::MatrixXd::Zero(n, n), Eigen::VectorXd::Zero(n)};
+  const double J = p.inertia_kgm2, r = p.radius_m, v = p.speed_mps;
+  const double dmu = p.tire.dMuDSlip(p.slip);
+  const double Kb = p.valve.torque_gain_Nm_per_Pa;
+  // Wheel (Eq. 4): J omega_dot = mu(s_f) Fz r - Bw omega - Kb (P - P0).
+  m.A(iw, iw) = -p.bearing_damping_Nms / J;
+  m.A(iw, ip) = -Kb / J;
+  if (relax) {
+    m.A(iw, ik) = dmu * p.load_N * r / J;
+    // sigma kappa_dot = v - omega r - v kappa (spec 2; v > 1 m/s, so the speed floor is not active).
+    m.A(ik, iw) = -r / p.relaxation_length_m;
+    m.A(ik, ik) = -v / p.relaxation_length_m;
+  } else {
+    m.A(iw, iw) += dmu * p.load_N * r * (-r / v) / J;  // d(lambda) = -r d(omega) / v
+  }
+  m.A(ip, ip) = -1.0 / p.valve.lag_s;
+  m.B(ip) = 1.0 / p.valve.lag_s;
+  if (transducer) {
+    m.A(im, ip) = 1.0 / p.transducer_lag_s;
+    m.A(im, im) = -1.0 / p.transducer_lag_s;
+  }
+  return m;
+}
+
+Eigen::Matrix2d linearisedTrackingDifferentiator(double h, double h0) {
+  // v1' = v1 + h v2; v2' = v2 + h fh, fh = -(v1 + 2 h0 v2) / h0^2 (fhan near the origin).
+  Eigen::Matrix2d T;
+  T << 1.0, h, -h / (h0 * h0), 1.0 - 2.0 * h / h0;
+  return T;
+}
+
+double spectralRadius(const Eigen::MatrixXd& A) {
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(A, /*computeEigenvectors=*/false);
+  double rho = 0.0;
+  for (int i = 0; i < es.eigenvalues().size(); ++i) rho = std::max(rho, std::abs(es.eigenvalues()(i)));
+  return rho;
+}
+
+LinearisedLoop linearisedAdrcLoop(const AdrcParams& g, const ControllerContext& ctx, const SlipLoopPoint& p) {
+  if (!(p.speed_mps > 1.0)) throw InputError("stability: the linearisation needs a speed above 1 m/s");
+  const double h = ctx.sample_time_s;
+  const EsoFeed feed = g.eso_feed;
+  SlipLoopPoint plant_point = p;
+  if (feed != EsoFeed::MeasuredPressure) plant_point.transducer_lag_s = 0.0;
+  const WheelSlipPlant plant = wheelSlipPlant(plant_point);
+  const int np = static_cast<int>(plant.A.rows());
+  const bool relax = p.relaxation;
+  const int ip = relax ? 2 : 1;
+  const int im = (feed == EsoFeed::MeasuredPressure && p.transducer_lag_s > 0.0) ? ip + 1 : ip;  // Pm (or P itself)
+
+  // Exact zero-order-hold discretisation: exp([[A, B], [0, 0]] h) = [[Phi, Gamma], [0, 1]].
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(np + 1, np + 1);
+  M.topLeftCorner(np, np) = plant.A * h;
+  M.topRightCorner(np, 1) = plant.B * h;
+  const Eigen::MatrixXd E = M.exp();
+  const Eigen::MatrixXd Phi = E.topLeftCorner(np, np);
+  const Eigen::VectorXd Gamma = E.topRightCorner(np, 1);
+
+  const int nd = static_cast<int>(std::lround(p.valve.delay_s / h));       // plant delay states
+  const int nc = static_cast<int>(std::lround(ctx.brake.delay_s / h));     // the valve copy's delay states
+  const bool copy = feed == EsoFeed::ValveModel;
+  // Layout: plant | delay line (newest first) | v1 v2 | z1 z2 z3 | Tc | fed rate (a, b) or Pm before (c) |
+  //         copy pressure and its delay line (b).
+  const int o_d = np, o_td = o_d + nd, o_z = o_td + 2, o_tc = o_z + 3, o_r = o_tc + 1, o_c = o_r + 1;
+  const int n = o_c + (copy ? 1 + nc : 0);
+
+  const double r = ctx.wheel_radius_m, v = p.speed_mps;
+  const double b0 = g.b0_mode == AdrcB0Mode::Scheduled ? r / (ctx.wheel_inertia_kgm2 * v)
+                                                       : r / (ctx.wheel_inertia_kgm2 * g.b0_speed_mps);
+  const double Kb_nominal = ctx.brake.torque_gain_Nm_per_Pa;
+  const Eigen::Matrix2d TD = linearisedTrackingDifferentiator(h, g.h0_s);
+  const double beta02 = g.beta02 * falSlope(0.5, g.delta), beta03 = g.beta03 * falSlope(0.25, g.delta);
+  const double k1 = g.k1 * falSlope(g.alpha1, g.delta), k2 = g.k2 * falSlope(g.alpha2, g.delta);
+  const double copy_phi = std::exp(-h / ctx.brake.lag_s);  // the copy's lag over one sample
+
+  auto step = [&](const Eigen::VectorXd& x) {
+    Eigen::VectorXd y = Eigen::VectorXd::Zero(n);
+    // Measurement: the kinematic slip (ideal sensors).
+    const double slip = -p.radius_m / v * x(0);
+    // What the ESO is fed over the last sample (spec 10 (a), (b); (c) the measured pressure's torque rate).
+    const double fed = feed == EsoFeed::MeasuredPressure ? Kb_nominal * (x(im) - x(o_r)) / h : x(o_r);
+    // ESO (Eq. 18), explicit Euler from the old values.
+    const double e = x(o_z) - slip;
+    const double z1 = x(o_z) + h * (x(o_z + 1) - g.beta01 * e);
+    const double z2 = x(o_z + 1) + h * (x(o_z + 2) - beta02 * e + b0 * fed);
+    const double z3 = x(o_z + 2) + h * (-beta03 * e);
+    // TD (Eq. 17), toward the fixed reference (a deviation of 0).
+    const Eigen::Vector2d vtd = TD * Eigen::Vector2d(x(o_td), x(o_td + 1));
+    // NLSEF (Eq. 19) and compensation (Eq. 20).
+    const double u0 = k1 * (vtd(0) - z1) + k2 * (vtd(1) - z2);
+    const double u = g.compensation == AdrcCompensation::Canonical ? (u0 - z3) / b0 : u0 - z3 / b0;
+    const double Tc = x(o_tc) + h * u;
+    const double Pc = Tc / Kb_nominal;  // Pc = Tc / Kb + P0: the offset drops out of the deviation
+    // Plant over [t_k, t_k + h) with the delayed command.
+    const double at_valve = nd == 0 ? Pc : x(o_d + nd - 1);
+    y.head(np) = Phi * x.head(np) + Gamma * at_valve;
+    if (nd > 0) {
+      y(o_d) = Pc;
+      for (int j = 1; j < nd; ++j) y(o_d + j) = x(o_d + j - 1);
+    }
+    y(o_td) = vtd(0);
+    y(o_td + 1) = vtd(1);
+    y(o_z) = z1;
+    y(o_z + 1) = z2;
+    y(o_z + 2) = z3;
+    y(o_tc) = Tc;
+    if (feed == EsoFeed::SaturatedRate) {
+      y(o_r) = u;  // (sat(Tc + h u) - Tc) / h, unsaturated
+    } else if (feed == EsoFeed::MeasuredPressure) {
+      y(o_r) = x(im);  // the measured pressure, for the next sample's rate
+    } else {
+      // (b): the copy's pressure over the sample, driven by its own delay line; the rate of its torque.
+      const double copy_at_valve = nc == 0 ? Pc : x(o_c + nc);
+      const double P_next = copy_phi * x(o_c) + (1.0 - copy_phi) * copy_at_valve;
+      y(o_c) = P_next;
+      y(o_r) = Kb_nominal * (P_next - x(o_c)) / h;
+      if (nc > 0) {
+        y(o_c + 1) = Pc;
+        for (int j = 2; j <= nc; ++j) y(o_c + j) = x(o_c + j - 1);
+      }
+    }
+    return y;
+  };
+
+  LinearisedLoop out;
+  out.delay_samples = nd;
+  out.A.resize(n, n);
+  for (int j = 0; j < n; ++j) out.A.col(j) = step(Eigen::VectorXd::Unit(n, j));
+  out.spectral_radius = spectralRadius(out.A);
+  return out;
+}
+
+}  // namespace lgsim

@@ -1,0 +1,63 @@
+// The sampled ADRC closed loop linearised about a braking operating point (issue 10 item 5; spec 10: "implement a
+// numerical check of the linearised closed loop instead of transcribing" the paper's section 4.3 proof).
+// Plant (continuous, one braked wheel, the hub speed v held: it changes over seconds, the loop over milliseconds):
+//   J d(omega)/dt = mu'(s*) Fz r d(s_f) - Bw d(omega) - Kb d(P)           (wheel, paper Eq. 4)
+//   s_f = kappa with sigma d(kappa)/dt = -r d(omega) - v d(kappa)         (relaxation, spec 2)
+//       = lambda = -r d(omega) / v without relaxation
+//   tau d(P)/dt = d(Pc delayed) - d(P)                                     (valve lag; the rate limit is inactive
+//                                                                            for small deviations)
+//   tau_m d(Pm)/dt = d(P) - d(Pm)                                          (pressure transducer, feed (c))
+// discretised exactly over h with the command held (zero-order hold, spec 10), the transport delay as
+// round(delay / h) discrete delay states. Controller: the ADRC's update (controller/adrc.cpp) with fhan and fal in
+// their linear zones (|e| <= delta: fal(e, alpha, delta) = e / delta^(1 - alpha); near the origin
+// fhan(x1, x2, r, h0) = -(x1 + 2 h0 x2) / h0^2), b0 = r / (Jw v), ideal sensors, the ESO fed as the parameters say.
+// The closed-loop matrix is built column by column by applying the loop's one-sample linear map to unit vectors,
+// the map written in the same order as the controller's code.
+#pragma once
+
+#include <Eigen/Dense>
+
+#include "controller/adrc.hpp"
+#include "controller/controller.hpp"
+#include "gear_dynamics/pacejka.hpp"
+
+namespace lgsim {
+
+/// The operating point and the plant there.
+struct SlipLoopPoint {
+  double speed_mps = 40.0;          ///< v, held [m/s], > 1
+  double load_N = 60e3;             ///< Fz on the braked wheel [N]
+  double slip = 0.1;                ///< s*: operating slip [-]
+  PacejkaCoefficients tire;         ///< the runway
+  bool relaxation = true;           ///< relaxed slip state; false: instantaneous slip
+  double relaxation_length_m = 0.25;  ///< sigma [m]
+  double radius_m = 0.35;           ///< r [m]
+  double inertia_kgm2 = 3.6;        ///< Jw [kg m^2]
+  double bearing_damping_Nms = 1.0; ///< Bw [N m s]
+  BrakeActuatorParams valve;        ///< the plant's valve and torque gain
+  double transducer_lag_s = 0.0;    ///< tau_m of the pressure transducer (feed (c)) [s]
+};
+
+/// The continuous plant x_dot = A x + B d(Pc delayed), x = (omega, [kappa,] P, [Pm when tau_m > 0]).
+struct WheelSlipPlant {
+  Eigen::MatrixXd A;
+  Eigen::VectorXd B;
+};
+[[nodiscard]] WheelSlipPlant wheelSlipPlant(const SlipLoopPoint& point);
+
+/// The discrete closed-loop matrix over one sample and its largest eigenvalue magnitude.
+struct LinearisedLoop {
+  Eigen::MatrixXd A;
+  double spectral_radius = 0.0;  ///< |z|max: stable below 1
+  int delay_samples = 0;         ///< the plant valve's delay as discrete states (round(delay / h))
+};
+[[nodiscard]] LinearisedLoop linearisedAdrcLoop(const AdrcParams& gains, const ControllerContext& ctx,
+                                                const SlipLoopPoint& point);
+
+/// The tracking differentiator's one-sample matrix in fhan's linear zone: (v1, v2) -> (v1, v2) next.
+[[nodiscard]] Eigen::Matrix2d linearisedTrackingDifferentiator(double h_s, double h0_s);
+
+/// Largest eigenvalue magnitude of a square matrix.
+[[nodiscard]] double spectralRadius(const Eigen::MatrixXd& A);
+
+}  // namespace lgsim

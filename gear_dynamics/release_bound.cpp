@@ -1,0 +1,44 @@
+#include "gear_dynamics/release_bound.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "gear_dynamics/tire_slip.hpp"
+
+namespace lgsim {
+
+ReleaseBoundResult releaseBound(const ReleaseBoundInput& in, double deep_slip, double lock_slip) {
+  // The valve's delay line as it stands at the step, then the zero command issued at the step (tau = 0).
+  CommandDelayLine line(in.wheel.brake.delay_s, in.command_at_valve_Pa);
+  for (const auto& [arrives, value] : in.pending) line.issue(arrives - in.wheel.brake.delay_s, value);
+  line.issue(0.0, 0.0);
+
+  WheelSubmodelInputs u;
+  u.hub_speed_mps = in.speed_mps;
+  u.hub_accel_mps2 = in.accel_mps2;
+  u.load_N = in.load_N;
+  u.radius_m = in.radius_m;
+  WheelSubmodelState x{in.omega_radps, in.kappa, in.pressure_Pa};
+  WheelSubmodelIntegrals unused;
+  auto friction = [&](double slip, double) { return in.tire.mu(slip); };
+
+  ReleaseBoundResult r;
+  const double dt = in.step_s;
+  const long steps = std::lround(in.horizon_s / dt);
+  for (long i = 0; i < steps; ++i) {
+    const double tau = static_cast<double>(i) * dt;
+    const double v = in.speed_mps + in.accel_mps2 * tau;
+    if (v <= kSlipSpeedFloor_mps) break;  // the bound is asked above v_off; stop before the slip's floor
+    const double slip = kinematicSlip(v, x.omega_radps, in.radius_m);
+    r.peak_slip = std::max(r.peak_slip, slip);
+    // Each RK4 step is counted with the slip at its start (a left Riemann sum of the time above).
+    if (slip > deep_slip) r.time_above_deep_s += dt;
+    if (slip >= lock_slip) r.lock_s += dt;
+    u.valve_command_Pa = line.delayedAt(tau + 1e-12);
+    // A command arriving inside a step is applied from the step's start: steps of 50 us against a 5 ms delay.
+    advanceWheelSubmodel(in.wheel, u, friction, x, unused, tau, dt, 1);
+  }
+  return r;
+}
+
+}  // namespace lgsim

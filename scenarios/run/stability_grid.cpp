@@ -1,0 +1,50 @@
+#include "scenarios/run/stability_grid.hpp"
+
+#include <algorithm>
+
+#include "controller/adrc_linearisation.hpp"
+#include "models/ground_loads.hpp"
+#include "scenarios/scenario.hpp"
+
+namespace lgsim {
+
+std::vector<double> stabilitySpeedGrid() {
+  std::vector<double> v;
+  for (int s = 72; s >= 4; s -= 4) v.push_back(s);
+  return v;
+}
+
+StabilityReport stabilityGrid(const Scenario& sc, const AdrcParams& gains, const std::vector<double>& speeds) {
+  const AircraftParams& ac = sc.setup.aircraft;
+  const ControllerContext ctx = sc.brakes.context();
+  StabilityReport report;
+  for (const char* name : {"dry", "wet", "ice"}) {
+    PacejkaCoefficients tire;
+    findNamedCondition(name, tire);
+    for (double v : speeds) {
+      SlipLoopPoint p;
+      p.speed_mps = v;
+      p.tire = tire;
+      p.slip = tire.peakSlip();
+      p.load_N = quasiStaticGearLoads(ac, airframeForces(ac, v, sc.setup.chute.enabled), tire.peakMu()).main_per_wheel_N;
+      p.radius_m = ac.mainWheel().rolling_radius_m;
+      p.inertia_kgm2 = ac.mainWheel().spin_inertia_kgm2;
+      p.bearing_damping_Nms = ac.mainWheel().bearing_damping_Nms;
+      p.relaxation_length_m = ac.mainTire().relaxation_length_m;
+      p.valve = ac.brake;
+      p.transducer_lag_s = sc.brakes.sensors.pressure_lag_s;
+      StabilityPoint out{name, v, p.load_N, p.slip, 0.0, 0.0};
+      p.relaxation = true;
+      const LinearisedLoop relaxed = linearisedAdrcLoop(gains, ctx, p);
+      out.radius_relaxed = relaxed.spectral_radius;
+      p.relaxation = false;
+      out.radius_instantaneous = linearisedAdrcLoop(gains, ctx, p).spectral_radius;
+      report.delay_samples = relaxed.delay_samples;
+      report.worst_radius = std::max({report.worst_radius, out.radius_relaxed, out.radius_instantaneous});
+      report.points.push_back(out);
+    }
+  }
+  return report;
+}
+
+}  // namespace lgsim

@@ -1,0 +1,41 @@
+// `lgsim stability`: the linearised ADRC closed loop (controller/adrc_linearisation.hpp) over a grid of speeds on
+// each named runway (issue 10 item 5; spec 10, last bullet). At each point: the operating slip is the runway's
+// peak slip lambda* (where the tire's slope is zero: the wheel has no stabilising tire stiffness left, the edge
+// of the stable side), the load Fz is the quasi-static main-wheel load at that speed braking at mu = D with the
+// scenario's chute (spec 3, Eqs. 2-3), the plant valve is the scenario's (its valve variation included), the
+// controller's design model its nominal valve and wheel.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "controller/adrc.hpp"
+
+namespace lgsim {
+
+struct Scenario;
+
+struct StabilityPoint {
+  std::string runway;
+  double speed_mps = 0.0;
+  double load_N = 0.0;
+  double slip = 0.0;
+  double radius_relaxed = 0.0;        ///< |z|max with the relaxation-length tire
+  double radius_instantaneous = 0.0;  ///< |z|max with instantaneous slip
+};
+
+struct StabilityReport {
+  std::vector<StabilityPoint> points;
+  int delay_samples = 0;     ///< the plant valve's delay as whole samples
+  double worst_radius = 0.0; ///< the largest |z|max over the points (both tire laws)
+  [[nodiscard]] bool stable() const { return worst_radius < 1.0; }
+};
+
+/// 72, 68, ..., 4 m/s.
+[[nodiscard]] std::vector<double> stabilitySpeedGrid();
+
+/// The grid for these gains, with the scenario's aircraft, valves, sample time and sensors' nominal wheel.
+[[nodiscard]] StabilityReport stabilityGrid(const Scenario& scenario, const AdrcParams& gains,
+                                            const std::vector<double>& speeds_mps);
+
+}  // namespace lgsim

@@ -1,0 +1,253 @@
+// The causal bound at a high-to-low friction step (spec 11, "What no causal controller can avoid";
+// gear_dynamics/release_bound.hpp) against the spec's published figures, and the avoidable / unavoidable
+// classification of a run's deep skids and locks (scenarios/run/friction_steps.hpp).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "gear_dynamics/release_bound.hpp"
+#include "models/ground_loads.hpp"
+#include "scenarios/run/friction_steps.hpp"
+#include "scenarios/run/metrics.hpp"
+#include "scenarios/run/runner.hpp"
+#include "tests/support/setups.hpp"
+
+namespace lgsim {
+namespace {
+
+PacejkaCoefficients named(const char* c) {
+  PacejkaCoefficients p;
+  findNamedCondition(c, p);
+  return p;
+}
+
+/// A valve of spec 4 with another delay, lag and rate limit.
+BrakeActuatorParams valve(double delay_s, double lag_s, double rate_MPa_per_s) {
+  BrakeActuatorParams v = referenceAircraft().brake;
+  v.delay_s = delay_s;
+  v.lag_s = lag_s;
+  v.rate_limit_Pa_per_s = rate_MPa_per_s * 1e6;
+  return v;
+}
+
+/// Spec 11's set-up: the main wheel held at slip 0.10 on dry at speed v with load Fz (0: the quasi-static load
+/// braking at mu(0.10), chute out), the valve settled on the pressure that holds it, then the step to wet.
+ReleaseBoundInput heldOnDry(double v, double Fz, const BrakeActuatorParams& plant_valve, bool relaxation) {
+  const AircraftParams ac = referenceAircraft();
+  const PacejkaCoefficients dry = named("dry");
+  const double slip = 0.10, mu = dry.mu(slip), r = ac.mainWheel().rolling_radius_m;
+  const AirframeForces f = airframeForces(ac, v, true);
+  const double load = Fz > 0.0 ? Fz : quasiStaticGearLoads(ac, f, mu).main_per_wheel_N;
+  const double a = longitudinalAcceleration(ac, f, mu, load);
+  ReleaseBoundInput in;
+  in.wheel.spin_inertia_kgm2 = ac.mainWheel().spin_inertia_kgm2;
+  in.wheel.bearing_damping_Nms = ac.mainWheel().bearing_damping_Nms;
+  in.wheel.relaxation_length_m = ac.mainTire().relaxation_length_m;
+  in.wheel.relaxation = relaxation;
+  in.wheel.brake = plant_valve;
+  in.tire = named("wet");
+  in.speed_mps = v;
+  in.accel_mps2 = a;
+  in.omega_radps = v * (1.0 - slip) / r;
+  in.kappa = slip;
+  in.radius_m = r;
+  in.load_N = load;
+  // Constant slip: omega_dot = a (1 - slip) / r, so J omega_dot = mu Fz r - Bw omega - Tb gives the torque.
+  const double Tb = mu * load * r - in.wheel.bearing_damping_Nms * in.omega_radps -
+                    in.wheel.spin_inertia_kgm2 * a * (1.0 - slip) / r;
+  in.pressure_Pa = plant_valve.return_pressure_Pa + Tb / plant_valve.torque_gain_Nm_per_Pa;
+  in.command_at_valve_Pa = in.pressure_Pa;  // settled: every command in the delay line is this one
+  return in;
+}
+
+ReleaseBoundResult bound(const ReleaseBoundInput& in) { return releaseBound(in, kDeepSkidSlip, kLockedSlip); }
+
+const BrakeActuatorParams kNominal = referenceAircraft().brake;
+
+TEST(ReleaseBound, At38MetresPerSecondTheNominalValveKeepsTheSlipUnderTheDeepSkidLine) {
+  // Spec 11: "At 38 m/s (the distance layout's dry-to-wet switch): peak 0.29, never above 0.3" (spec 4 gives
+  // "under 0.27" for the same release): the peak within [0.25, 0.30], no time above 0.3.
+  const ReleaseBoundResult b = bound(heldOnDry(38.0, 0.0, kNominal, true));
+  EXPECT_GT(b.peak_slip, 0.25);
+  EXPECT_LE(b.peak_slip, 0.30);
+  EXPECT_EQ(b.time_above_deep_s, 0.0);
+  EXPECT_EQ(b.lock_s, 0.0);
+}
+
+TEST(ReleaseBound, At25MetresPerSecondADeepSkidOfAboutThirtyMillisecondsCannotBeAvoided) {
+  // Spec 11: "At 25 m/s: peak 0.43, 33 ms above 0.3". Tolerances: +-0.05 on the peak and +-10 ms, what the
+  // unstated parts of the spec's set-up (load, deceleration held) can move.
+  const ReleaseBoundResult b = bound(heldOnDry(25.0, 0.0, kNominal, true));
+  EXPECT_NEAR(b.peak_slip, 0.43, 0.05);
+  EXPECT_NEAR(b.time_above_deep_s, 0.033, 0.010);
+}
+
+TEST(ReleaseBound, At14MetresPerSecondTheSlipReachesLockAtTheHigherLoad) {
+  // Spec 11: "At 14 m/s, Fz 50-60 kN: peak 0.70-1.0, 55-86 ms above 0.3, and a lock of up to about 20 ms at
+  // the higher load". The ends of those ranges belong to the ends of the load range; each within the range
+  // widened by 10 ms, the load ordering strict.
+  const ReleaseBoundResult light = bound(heldOnDry(14.0, 50e3, kNominal, true));
+  const ReleaseBoundResult heavy = bound(heldOnDry(14.0, 60e3, kNominal, true));
+  for (const ReleaseBoundResult& b : {light, heavy}) {
+    EXPECT_GE(b.peak_slip, 0.65);
+    EXPECT_LE(b.peak_slip, 1.0 + 1e-9);
+    EXPECT_GE(b.time_above_deep_s, 0.045);
+    EXPECT_LE(b.time_above_deep_s, 0.096);
+    EXPECT_LE(b.lock_s, 0.030);
+  }
+  EXPECT_GT(heavy.peak_slip, light.peak_slip);
+  EXPECT_GT(heavy.time_above_deep_s, light.time_above_deep_s);
+  EXPECT_GE(heavy.peak_slip, kLockedSlip);
+  EXPECT_GT(heavy.lock_s, 0.0);
+}
+
+TEST(ReleaseBound, InstantaneousSlipLocksLongerThanTheRelaxedTire) {
+  // Spec 11: "With instantaneous slip (no relaxation) it is worse (14 m/s: lock 33 ms)".
+  const ReleaseBoundResult relaxed = bound(heldOnDry(14.0, 60e3, kNominal, true));
+  const ReleaseBoundResult instant = bound(heldOnDry(14.0, 60e3, kNominal, false));
+  EXPECT_GT(instant.lock_s, relaxed.lock_s);
+  EXPECT_NEAR(instant.lock_s, 0.033, 0.012);
+}
+
+TEST(ReleaseBound, TheSlowCornersOfTheRobustnessSetMakeADeepSkidAt38MetresPerSecondUnavoidable) {
+  // Spec 11: delay 10 ms and rate 250 MPa/s (lag 15 ms): 64 ms above 0.3 at 38 m/s; lag 30 ms (delay 5 ms):
+  // 76 ms; all three slow: 125 ms. Each +-15 ms, the order strict, every one above the 50 ms of a deep skid.
+  const ReleaseBoundResult delay_rate = bound(heldOnDry(38.0, 0.0, valve(0.010, 0.015, 250.0), true));
+  const ReleaseBoundResult lag = bound(heldOnDry(38.0, 0.0, valve(0.005, 0.030, 400.0), true));
+  const ReleaseBoundResult all = bound(heldOnDry(38.0, 0.0, valve(0.010, 0.030, 250.0), true));
+  EXPECT_NEAR(delay_rate.time_above_deep_s, 0.064, 0.015);
+  EXPECT_NEAR(lag.time_above_deep_s, 0.076, 0.015);
+  EXPECT_NEAR(all.time_above_deep_s, 0.125, 0.015);
+  EXPECT_GT(delay_rate.time_above_deep_s, kDeepSkidMinDuration_s);
+  EXPECT_LT(delay_rate.time_above_deep_s, lag.time_above_deep_s);
+  EXPECT_LT(lag.time_above_deep_s, all.time_above_deep_s);
+}
+
+TEST(ReleaseBound, CommandsStillInTheDelayLineArriveAfterTheStep) {
+  // The same wheel, but the last 4 ms of commands before the step asked for the full 10 MPa: they reach the
+  // valve after the step and the wheel must skid deeper than with the settled command.
+  ReleaseBoundInput in = heldOnDry(38.0, 0.0, kNominal, true);
+  const ReleaseBoundResult settled = bound(in);
+  for (int k = 1; k <= 4; ++k) in.pending.emplace_back(k * 1e-3, 10e6);
+  EXPECT_GT(bound(in).peak_slip, settled.peak_slip + 0.02);
+}
+
+// A synthetic record of the dry-to-wet step on the mixed runway at 38 m/s: the wheel held at slip 0.10 (its
+// state as heldOnDry) up to the step at t = 0.5 s (the wheel at 300 m), then a deep skid of 100 ms starting
+// 20 ms after the step, and a lock of 5 ms inside it.
+RunRecord stepRecord(const ReleaseBoundInput& held) {
+  RunRecord rec;
+  for (int k = 0; k <= 1000; ++k) {
+    const double t = k * 1e-3;
+    ControlSample c;
+    c.t_s = t;
+    c.hub_speed_mps = c.v_mps = held.speed_mps + held.accel_mps2 * (t - 0.5);
+    c.wheel_x_m = c.x_m = 300.0 + held.speed_mps * (t - 0.5);
+    c.braking = true;
+    c.Fz_main_N = held.load_N;
+    c.Fz_nose_N = 30e3;
+    c.wheel_omega_radps = c.hub_speed_mps * 0.9 / held.radius_m;
+    c.rolling_radius_m = held.radius_m;
+    c.force_slip = 0.10;
+    c.brake_pressure_Pa = held.pressure_Pa;
+    c.command_Pa = held.pressure_Pa;
+    c.slip = 0.10;
+    if (t >= 0.52 - 1e-9 && t < 0.62 - 1e-9) c.slip = 0.5;
+    if (t >= 0.55 - 1e-9 && t < 0.555 - 1e-9) c.slip = 0.97;
+    c.mu = 0.5;
+    rec.control.push_back(c);
+  }
+  rec.end_reason = EndReason::EndSpeed;
+  rec.t_end_s = 1.0;
+  return rec;
+}
+
+TEST(FrictionSteps, TheSameSkidIsAvoidableWithTheNominalValveAndUnavoidableWithTheSlowOne) {
+  Scenario sc = test::landingOn("mixed");
+  sc.setup.reduced.tire_relaxation = true;
+  const RunRecord rec = stepRecord(heldOnDry(38.0, 0.0, kNominal, true));
+
+  const RunMetrics nominal = computeMetrics(sc, rec);
+  ASSERT_EQ(nominal.friction_steps.steps.size(), 1u);
+  const FrictionStep& s = nominal.friction_steps.steps[0];
+  EXPECT_EQ(s.from, "dry");
+  EXPECT_EQ(s.to, "wet");
+  EXPECT_NEAR(s.t_s, 0.5, 1.5e-3);
+  EXPECT_NEAR(s.v_mps, 38.0, 0.1);
+  EXPECT_LE(s.bound_peak_slip, 0.30);
+  EXPECT_NEAR(s.run_time_above_0p3_s, 0.100, 1.5e-3);
+  EXPECT_NEAR(s.run_lock_s, 0.005, 1.5e-3);
+  EXPECT_DOUBLE_EQ(s.run_peak_slip, 0.97);
+  EXPECT_EQ(nominal.deep_skid_count, 1);
+  EXPECT_EQ(nominal.friction_steps.deep_skids_avoidable, 1);
+  EXPECT_EQ(nominal.friction_steps.deep_skids_unavoidable, 0);
+  EXPECT_EQ(nominal.friction_steps.wheel_locks_avoidable, 1);
+  EXPECT_NEAR(nominal.wheel_lock_longest_s, 0.005, 1.5e-3);
+
+  // The plant's valve at the slow corner of spec 11 (the record is the same: the bound is the plant's).
+  sc.setup.aircraft.brake = valve(0.010, 0.030, 250.0);
+  const RunMetrics slow = computeMetrics(sc, stepRecord(heldOnDry(38.0, 0.0, sc.setup.aircraft.brake, true)));
+  ASSERT_EQ(slow.friction_steps.steps.size(), 1u);
+  EXPECT_GT(slow.friction_steps.steps[0].bound_time_above_0p3_s, kDeepSkidMinDuration_s);
+  EXPECT_EQ(slow.friction_steps.deep_skids_unavoidable, 1);
+  EXPECT_EQ(slow.friction_steps.deep_skids_avoidable, 0);
+}
+
+TEST(FrictionSteps, ASkidFarFromAnyStepIsAvoidable) {
+  // The same record shifted: the skid starts 0.4 s after the step (outside the window).
+  Scenario sc = test::landingOn("mixed");
+  sc.setup.reduced.tire_relaxation = true;
+  sc.setup.aircraft.brake = valve(0.010, 0.030, 250.0);
+  RunRecord rec = stepRecord(heldOnDry(38.0, 0.0, sc.setup.aircraft.brake, true));
+  for (ControlSample& c : rec.control) {
+    c.slip = 0.10;
+    if (c.t_s >= 0.9 - 1e-9 && c.t_s < 0.99 - 1e-9) c.slip = 0.5;
+  }
+  const RunMetrics m = computeMetrics(sc, rec);
+  EXPECT_EQ(m.deep_skid_count, 1);
+  EXPECT_EQ(m.friction_steps.deep_skids_avoidable, 1);
+  EXPECT_EQ(m.friction_steps.deep_skids_unavoidable, 0);
+}
+
+TEST(FrictionSteps, TheTimeLayoutsSwitchAt14MetresPerSecondHasAnUnavoidableBound) {
+  // A reduced-model run of the paper's time layout with the ADRC: one dry-to-wet step near 14 m/s at 10 s;
+  // its bound stays above 0.3 for more than 50 ms (spec 11), and the run's skids and locks are all counted once.
+  Scenario sc = test::with(test::landing(test::mixedRunwayByTime()), test::adrc());
+  sc.setup.reduced.tire_relaxation = true;
+  const RunResult r = runScenario(sc);
+  const FrictionStepReport& f = r.metrics.friction_steps;
+  ASSERT_GE(f.steps.size(), 1u);
+  EXPECT_NEAR(f.steps[0].t_s, 10.0, 1.5e-3);
+  EXPECT_EQ(f.steps[0].from, "dry");
+  EXPECT_NEAR(f.steps[0].v_mps, 14.0, 3.0);
+  EXPECT_GT(f.steps[0].bound_time_above_0p3_s, kDeepSkidMinDuration_s);
+  EXPECT_EQ(f.deep_skids_avoidable + f.deep_skids_unavoidable, r.metrics.deep_skid_count);
+  EXPECT_EQ(f.wheel_locks_avoidable + f.wheel_locks_unavoidable > 0, r.metrics.wheel_locked);
+  // The summary carries them under the documented names.
+  ASSERT_TRUE(r.summary["friction_steps"].is_array());
+  EXPECT_DOUBLE_EQ(r.summary["friction_steps"][0]["bound_time_above_0p3_s"].get<double>(),
+                   f.steps[0].bound_time_above_0p3_s);
+  EXPECT_EQ(r.summary["deep_skids_unavoidable"].get<int>(), f.deep_skids_unavoidable);
+}
+
+TEST(FrictionEfficiency, IsTheMeanRatioOfFrictionUsedToThePeak) {
+  // Synthetic: mu = 0.5 on dry (D 0.8) before the step, 0.5 on wet (D 0.4, over 1) after: (500 * 0.625 + 501 *
+  // 1.25) / 1001 over the 1001 braking samples.
+  Scenario sc = test::landingOn("mixed");
+  const RunMetrics m = computeMetrics(sc, stepRecord(heldOnDry(38.0, 0.0, kNominal, true)));
+  ASSERT_TRUE(m.friction_efficiency.has_value());
+  EXPECT_NEAR(*m.friction_efficiency, (500 * 0.625 + 501 * 1.25) / 1001.0, 1e-12);
+}
+
+TEST(FrictionEfficiency, TheOracleUsesNearlyThePeakAndTheLockedWheelFarLess) {
+  // The oracle holds lambda*: mu near D. A locked wheel on wet uses mu(1) = 0.085 of D = 0.4 (spec 2 table).
+  const RunResult oracle = runScenario(test::landingOn("wet"));
+  ASSERT_TRUE(oracle.metrics.friction_efficiency.has_value());
+  EXPECT_GT(*oracle.metrics.friction_efficiency, 0.97);
+  EXPECT_LE(*oracle.metrics.friction_efficiency, 1.0 + 1e-9);
+  const RunResult locked = runScenario(test::with(test::landingOn("wet"), test::controller(PilotPressureParams{})));
+  EXPECT_LT(*locked.metrics.friction_efficiency, 0.35);
+}
+
+}  // namespace
+}  // namespace lgsim

@@ -1,0 +1,112 @@
+// The linearised ADRC closed loop (controller/adrc_linearisation.hpp) and `lgsim stability`
+// (scenarios/run/stability_grid.hpp): closed forms of the plant and the tracking differentiator, a gain set that
+// must be unstable, the shipped defaults over the grid, the command's exit codes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+
+#include "controller/adrc_linearisation.hpp"
+#include "scenarios/io/adrc_gains_file.hpp"
+#include "scenarios/run/stability_grid.hpp"
+#include "tests/support/files.hpp"
+#include "tests/support/setups.hpp"
+
+namespace lgsim {
+namespace {
+
+SlipLoopPoint point(double v, double slip, bool relaxation) {
+  SlipLoopPoint p;
+  findNamedCondition("dry", p.tire);
+  p.speed_mps = v;
+  p.slip = slip;
+  p.load_N = 55e3;
+  p.relaxation = relaxation;
+  p.valve = referenceAircraft().brake;
+  return p;
+}
+
+std::vector<std::complex<double>> eigenvalues(const Eigen::MatrixXd& A) {
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(A, false);
+  std::vector<std::complex<double>> z;
+  for (int i = 0; i < es.eigenvalues().size(); ++i) z.push_back(es.eigenvalues()(i));
+  return z;
+}
+
+TEST(AdrcLinearisation, TheOpenLoopWheelSlipPoleIsTheClosedForm) {
+  // Instantaneous slip: J d(omega)/dt = -(Bw + mu'(s) Fz r^2 / v) d(omega) - Kb d(P), tau d(P)/dt = -d(P) + u;
+  // the matrix is triangular, so its poles are s1 = -(Bw + mu' Fz r^2 / v) / J and s2 = -1/tau.
+  for (double slip : {0.05, 0.30}) {
+    const SlipLoopPoint p = point(30.0, slip, false);
+    const WheelSlipPlant m = wheelSlipPlant(p);
+    const double s1 = -(p.bearing_damping_Nms + p.tire.dMuDSlip(slip) * p.load_N * p.radius_m * p.radius_m / p.speed_mps) /
+                      p.inertia_kgm2;
+    std::vector<double> re;
+    for (auto z : eigenvalues(m.A)) re.push_back(z.real());
+    std::sort(re.begin(), re.end());
+    std::vector<double> want{s1, -1.0 / p.valve.lag_s};
+    std::sort(want.begin(), want.end());
+    EXPECT_NEAR(re[0], want[0], 1e-9 * std::abs(want[0]));
+    EXPECT_NEAR(re[1], want[1], 1e-9 * std::abs(want[1]));
+    // Below the peak slip the tire stabilises the wheel; beyond it the wheel runs away (the anti-skid problem).
+    EXPECT_EQ(s1 < 0.0, slip < p.tire.peakSlip());
+  }
+}
+
+TEST(AdrcLinearisation, TheRelaxedWheelHasTheTraceAndDeterminantOfItsTwoByTwoBlock) {
+  // (omega, kappa) block [[-Bw/J, mu' Fz r/J], [-r/sigma, -v/sigma]]; the valve pole -1/tau apart.
+  const SlipLoopPoint p = point(20.0, 0.08, true);
+  const double J = p.inertia_kgm2, s = p.relaxation_length_m, r = p.radius_m, v = p.speed_mps;
+  const double dmu = p.tire.dMuDSlip(p.slip);
+  const double trace = -p.bearing_damping_Nms / J - v / s;
+  const double det = p.bearing_damping_Nms * v / (J * s) + dmu * p.load_N * r * r / (J * s);
+  std::complex<double> sum = 0.0, prod = 1.0;
+  int found_valve = 0;
+  for (auto z : eigenvalues(wheelSlipPlant(p).A)) {
+    if (std::abs(z - std::complex<double>(-1.0 / p.valve.lag_s, 0.0)) < 1e-9 && found_valve == 0) {
+      ++found_valve;
+      continue;
+    }
+    sum += z;
+    prod *= z;
+  }
+  EXPECT_EQ(found_valve, 1);
+  EXPECT_NEAR(sum.real(), trace, 1e-9 * std::abs(trace));
+  EXPECT_NEAR(prod.real(), det, 1e-9 * std::abs(det));
+}
+
+TEST(AdrcLinearisation, TheTrackingDifferentiatorIsDeadbeatAtH0EqualToH) {
+  // Near the origin fhan = -(x1 + 2 h0 x2) / h0^2: with h0 = h the matrix [[1, h], [-1/h, -1]] has trace 0 and
+  // determinant 0 (both eigenvalues 0); with h0 = 2h, [[1, h], [-1/(4h), 0]] gives (z - 1/2)^2.
+  const double h = 1e-3;
+  const Eigen::Matrix2d T1 = linearisedTrackingDifferentiator(h, h);
+  EXPECT_NEAR(T1.trace(), 0.0, 1e-12);
+  EXPECT_NEAR(T1.determinant(), 0.0, 1e-12);
+  const Eigen::Matrix2d T2 = linearisedTrackingDifferentiator(h, 2 * h);
+  EXPECT_NEAR(T2.trace(), 1.0, 1e-12);
+  EXPECT_NEAR(T2.determinant(), 0.25, 1e-12);
+  // The differentiator runs open loop on its reference: its eigenvalues are the closed loop's too.
+  AdrcParams g;
+  g.h0_s = 2 * h;
+  ControllerContext ctx;
+  ctx.brake = referenceAircraft().brake;
+  const LinearisedLoop loop = linearisedAdrcLoop(g, ctx, point(40.0, 0.117, true));
+  int near_half = 0;
+  for (auto z : eigenvalues(loop.A)) near_half += std::abs(z - 0.5) < 1e-4;
+  EXPECT_EQ(near_half, 2);
+  EXPECT_EQ(loop.delay_samples, 5);
+}
+
+TEST(AdrcLinearisation, AnObserverFasterThanTheSampleRateIsUnstable) {
+  // beta01 h = 50: the explicit-Euler ESO's own pole 1 - h beta01 lies far outside the unit circle.
+  AdrcParams bad;
+  bad.beta01 = 5e4;
+  const Scenario sc = test::with(test::landingOn("mixed"), test::adrc());
+  const StabilityReport r = stabilityGrid(sc, bad, stabilitySpeedGrid());
+  EXPECT_FALSE(r.stable());
+  EXPECT_GT(r.worst_radius, 10.0);
+  EXPECT_EQ(r.points.size(), 3 * stabilitySpeedGrid().size());
+}
+
+}  // namespace
+}  // namespace lgsim
