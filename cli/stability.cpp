@@ -19,6 +19,8 @@ CLI::App* addStabilityCommand(CLI::App& app, StabilityOptions& o) {
   cmd->add_option("--set", o.overrides, "override a scenario key: key.path=value (repeatable)")
       ->take_all()
       ->allow_extra_args(false);
+  cmd->add_flag("--at-slip-ref", o.at_slip_ref,
+                "linearise at the controller's slip_ref (the equilibrium it holds) instead of the runway's peak slip");
   return cmd;
 }
 
@@ -29,17 +31,20 @@ int runStabilityCommand(const StabilityOptions& o) {
   overrides.insert(overrides.end(), o.overrides.begin(), o.overrides.end());
   const Scenario sc = loadScenarioFile(o.scenario, overrides);
   const AdrcParams& gains = std::get<AdrcParams>(sc.brakes.controller.params);
-  const StabilityReport r = stabilityGrid(sc, gains, stabilitySpeedGrid());
+  const OperatingSlip at = o.at_slip_ref ? OperatingSlip::Reference : OperatingSlip::Peak;
+  const StabilityReport r = stabilityGrid(sc, gains, stabilitySpeedGrid(), at);
 
   std::printf("linearised ADRC loop (%s, h = %g ms, plant valve delay %d samples, lag %g ms; ESO feed %s)\n",
               o.gains_file.c_str(), sc.brakes.controller.sample_time_s * 1e3, r.delay_samples,
               sc.setup.aircraft.brake.lag_s * 1e3, toString(gains.eso_feed));
-  std::printf("operating point: slip lambda* of the runway, Fz quasi-static at mu = D; |z|max and margin 1 - |z|max\n");
-  std::printf("%-6s %7s %8s %7s %10s %9s %10s %9s\n", "runway", "v[m/s]", "Fz[kN]", "slip", "relaxed", "margin",
-              "instant", "margin");
+  std::printf("operating point: slip %s, Fz quasi-static braking at mu(slip); |z|max and margin 1 - |z|max\n",
+              o.at_slip_ref ? "slip_ref" : "lambda* of the runway");
+  std::printf("%-6s %7s %8s %7s %10s %9s %8s %10s %9s\n", "runway", "v[m/s]", "Fz[kN]", "slip", "relaxed", "margin",
+              "f[Hz]", "instant", "margin");
   for (const StabilityPoint& p : r.points)
-    std::printf("%-6s %7.1f %8.2f %7.4f %10.6f %9.6f %10.6f %9.6f%s\n", p.runway.c_str(), p.speed_mps, p.load_N / 1e3,
-                p.slip, p.radius_relaxed, 1.0 - p.radius_relaxed, p.radius_instantaneous, 1.0 - p.radius_instantaneous,
+    std::printf("%-6s %7.1f %8.2f %7.4f %10.6f %9.6f %8.1f %10.6f %9.6f%s\n", p.runway.c_str(), p.speed_mps,
+                p.load_N / 1e3, p.slip, p.radius_relaxed, 1.0 - p.radius_relaxed, p.frequency_relaxed_Hz,
+                p.radius_instantaneous, 1.0 - p.radius_instantaneous,
                 (p.radius_relaxed >= 1.0 || p.radius_instantaneous >= 1.0) ? "  UNSTABLE" : "");
   std::printf("verdict: %s (largest |z| %.6f, margin %.6f)\n", r.stable() ? "stable at every point" : "UNSTABLE",
               r.worst_radius, 1.0 - r.worst_radius);

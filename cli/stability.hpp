@@ -13,6 +13,7 @@ struct StabilityOptions {
   std::string gains_file;
   std::string scenario = "scenarios/paper_mixed_runway.yaml";
   std::vector<std::string> overrides;
+  bool at_slip_ref = false;  // linearise at slip_ref instead of the runway's lambda*
 };
 
 inline constexpr int kExitUnstable = 3;

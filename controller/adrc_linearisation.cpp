@@ -1,6 +1,7 @@
 #include "controller/adrc_linearisation.hpp"
 
 #include <cmath>
+#include <complex>
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "gear_dynamics/errors.hpp"
@@ -145,7 +146,13 @@ LinearisedLoop linearisedAdrcLoop(const AdrcParams& g, const ControllerContext& 
   out.delay_samples = nd;
   out.A.resize(n, n);
   for (int j = 0; j < n; ++j) out.A.col(j) = step(Eigen::VectorXd::Unit(n, j));
-  out.spectral_radius = spectralRadius(out.A);
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(out.A, /*computeEigenvectors=*/false);
+  for (int i = 0; i < es.eigenvalues().size(); ++i) {
+    const std::complex<double> z = es.eigenvalues()(i);
+    if (std::abs(z) <= out.spectral_radius) continue;
+    out.spectral_radius = std::abs(z);
+    out.dominant_frequency_Hz = std::abs(std::arg(z)) / (2.0 * M_PI * h);
+  }
   return out;
 }
 

@@ -50,6 +50,7 @@ struct LinearisedLoop {
   Eigen::MatrixXd A;
   double spectral_radius = 0.0;  ///< |z|max: stable below 1
   int delay_samples = 0;         ///< the plant valve's delay as discrete states (round(delay / h))
+  double dominant_frequency_Hz = 0.0;  ///< |arg z| / (2 pi h) of the eigenvalue of largest magnitude
 };
 [[nodiscard]] LinearisedLoop linearisedAdrcLoop(const AdrcParams& gains, const ControllerContext& ctx,
                                                 const SlipLoopPoint& point);

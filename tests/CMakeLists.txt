@@ -50,6 +50,7 @@ lgsim_test(test_sweep)
 lgsim_test(test_tuning_batch)
 lgsim_test(test_friction_steps)
 lgsim_test(test_stability)
+lgsim_test(test_pressure_feed)
 
 # With MPI: mpirun -np 2 gives the single-process outputs of a small sweep and a small tuning run.
 if(LGSIM_WITH_MPI)

@@ -14,7 +14,8 @@ std::vector<double> stabilitySpeedGrid() {
   return v;
 }
 
-StabilityReport stabilityGrid(const Scenario& sc, const AdrcParams& gains, const std::vector<double>& speeds) {
+StabilityReport stabilityGrid(const Scenario& sc, const AdrcParams& gains, const std::vector<double>& speeds,
+                              OperatingSlip at) {
   const AircraftParams& ac = sc.setup.aircraft;
   const ControllerContext ctx = sc.brakes.context();
   StabilityReport report;
@@ -25,18 +26,20 @@ StabilityReport stabilityGrid(const Scenario& sc, const AdrcParams& gains, const
       SlipLoopPoint p;
       p.speed_mps = v;
       p.tire = tire;
-      p.slip = tire.peakSlip();
-      p.load_N = quasiStaticGearLoads(ac, airframeForces(ac, v, sc.setup.chute.enabled), tire.peakMu()).main_per_wheel_N;
+      p.slip = at == OperatingSlip::Peak ? tire.peakSlip() : sc.brakes.controller.slip_ref;
+      p.load_N =
+          quasiStaticGearLoads(ac, airframeForces(ac, v, sc.setup.chute.enabled), tire.mu(p.slip)).main_per_wheel_N;
       p.radius_m = ac.mainWheel().rolling_radius_m;
       p.inertia_kgm2 = ac.mainWheel().spin_inertia_kgm2;
       p.bearing_damping_Nms = ac.mainWheel().bearing_damping_Nms;
       p.relaxation_length_m = ac.mainTire().relaxation_length_m;
       p.valve = ac.brake;
       p.transducer_lag_s = sc.brakes.sensors.pressure_lag_s;
-      StabilityPoint out{name, v, p.load_N, p.slip, 0.0, 0.0};
+      StabilityPoint out{name, v, p.load_N, p.slip, 0.0, 0.0, 0.0};
       p.relaxation = true;
       const LinearisedLoop relaxed = linearisedAdrcLoop(gains, ctx, p);
       out.radius_relaxed = relaxed.spectral_radius;
+      out.frequency_relaxed_Hz = relaxed.dominant_frequency_Hz;
       p.relaxation = false;
       out.radius_instantaneous = linearisedAdrcLoop(gains, ctx, p).spectral_radius;
       report.delay_samples = relaxed.delay_samples;

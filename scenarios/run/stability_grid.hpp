@@ -22,6 +22,7 @@ struct StabilityPoint {
   double slip = 0.0;
   double radius_relaxed = 0.0;        ///< |z|max with the relaxation-length tire
   double radius_instantaneous = 0.0;  ///< |z|max with instantaneous slip
+  double frequency_relaxed_Hz = 0.0;  ///< the dominant mode's frequency, relaxation tire
 };
 
 struct StabilityReport {
@@ -34,8 +35,15 @@ struct StabilityReport {
 /// 72, 68, ..., 4 m/s.
 [[nodiscard]] std::vector<double> stabilitySpeedGrid();
 
+/// Where on the tire curve the loop is linearised.
+enum class OperatingSlip {
+  Peak,       ///< lambda* of the runway: mu' = 0, no tire stiffness (the default: the edge of the stable side)
+  Reference,  ///< the controller's slip_ref, the equilibrium the loop holds (mu' > 0 there on every named runway)
+};
+
 /// The grid for these gains, with the scenario's aircraft, valves, sample time and sensors' nominal wheel.
 [[nodiscard]] StabilityReport stabilityGrid(const Scenario& scenario, const AdrcParams& gains,
-                                            const std::vector<double>& speeds_mps);
+                                            const std::vector<double>& speeds_mps,
+                                            OperatingSlip at = OperatingSlip::Peak);
 
 }  // namespace lgsim
