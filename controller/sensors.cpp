@@ -35,16 +35,21 @@ void SensorModel::reset() {
 }
 
 double SensorModel::pressure(const PlantTruth& truth) {
-  // First-order lag, exact for the true pressure held over the interval since the last reading (the samples
-  // are h apart, short against any lag worth modelling); it starts at the first reading.
+  // First-order lag tau_m x_dot = P - x, solved exactly for the true pressure varying linearly between the last
+  // reading and this one (first-order hold): x1 = a x0 + (1 - a) P0 + (P1 - P0) (1 - tau_m (1 - a) / dt),
+  // a = exp(-dt / tau_m). It starts at the first reading.
+  const double P1 = truth.brake_pressure_Pa;
+  const double dt = truth.t_s - pressure_t_s_;
   if (!pressure_started_ || settings_.pressure_lag_s <= 0.0) {
-    pressure_state_Pa_ = truth.brake_pressure_Pa;
-  } else {
-    const double dt = std::max(truth.t_s - pressure_t_s_, 0.0);
-    pressure_state_Pa_ += (1.0 - std::exp(-dt / settings_.pressure_lag_s)) * (truth.brake_pressure_Pa - pressure_state_Pa_);
+    pressure_state_Pa_ = P1;
+  } else if (dt > 0.0) {
+    const double a = std::exp(-dt / settings_.pressure_lag_s);
+    const double P0 = pressure_input_Pa_;
+    pressure_state_Pa_ = a * pressure_state_Pa_ + (1.0 - a) * P0 + (P1 - P0) * (1.0 - settings_.pressure_lag_s * (1.0 - a) / dt);
   }
   pressure_started_ = true;
   pressure_t_s_ = truth.t_s;
+  pressure_input_Pa_ = P1;
   double p = pressure_state_Pa_;
   if (settings_.pressure_noise_Pa > 0.0) p += std::normal_distribution<double>(0.0, settings_.pressure_noise_Pa)(pressure_rng_);
   if (settings_.pressure_quantum_Pa > 0.0) p = settings_.pressure_quantum_Pa * std::round(p / settings_.pressure_quantum_Pa);

@@ -53,6 +53,7 @@ class SensorModel {
   std::mt19937_64 pressure_rng_;
   double pressure_state_Pa_ = 0.0;
   double pressure_t_s_ = 0.0;
+  double pressure_input_Pa_ = 0.0;  // the true pressure at the last reading
   bool pressure_started_ = false;
 };
 

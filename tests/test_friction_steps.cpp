@@ -64,22 +64,28 @@ ReleaseBoundResult bound(const ReleaseBoundInput& in) { return releaseBound(in, 
 
 const BrakeActuatorParams kNominal = referenceAircraft().brake;
 
+// Spec 11 quotes the load only at 14 m/s (Fz 50-60 kN); its other figures are bracketed here by the bound at
+// 50 kN and at 60 kN (the quasi-static load braking on dry is 47-49 kN at 25-38 m/s, lighter than either).
 TEST(ReleaseBound, At38MetresPerSecondTheNominalValveKeepsTheSlipUnderTheDeepSkidLine) {
   // Spec 11: "At 38 m/s (the distance layout's dry-to-wet switch): peak 0.29, never above 0.3" (spec 4 gives
-  // "under 0.27" for the same release): the peak within [0.25, 0.30], no time above 0.3.
-  const ReleaseBoundResult b = bound(heldOnDry(38.0, 0.0, kNominal, true));
+  // "under 0.27" for the same release): the peak within [0.25, 0.30], no time above 0.3, at 50 kN and below.
+  for (double Fz : {0.0, 50e3}) {
+  const ReleaseBoundResult b = bound(heldOnDry(38.0, Fz, kNominal, true));
   EXPECT_GT(b.peak_slip, 0.25);
   EXPECT_LE(b.peak_slip, 0.30);
   EXPECT_EQ(b.time_above_deep_s, 0.0);
   EXPECT_EQ(b.lock_s, 0.0);
+  }
 }
 
 TEST(ReleaseBound, At25MetresPerSecondADeepSkidOfAboutThirtyMillisecondsCannotBeAvoided) {
-  // Spec 11: "At 25 m/s: peak 0.43, 33 ms above 0.3". Tolerances: +-0.05 on the peak and +-10 ms, what the
-  // unstated parts of the spec's set-up (load, deceleration held) can move.
-  const ReleaseBoundResult b = bound(heldOnDry(25.0, 0.0, kNominal, true));
-  EXPECT_NEAR(b.peak_slip, 0.43, 0.05);
-  EXPECT_NEAR(b.time_above_deep_s, 0.033, 0.010);
+  // Spec 11: "At 25 m/s: peak 0.43, 33 ms above 0.3": between the bound at 50 kN and at 60 kN.
+  const ReleaseBoundResult light = bound(heldOnDry(25.0, 50e3, kNominal, true));
+  const ReleaseBoundResult heavy = bound(heldOnDry(25.0, 60e3, kNominal, true));
+  EXPECT_LE(light.peak_slip, 0.43);
+  EXPECT_GE(heavy.peak_slip, 0.43);
+  EXPECT_LE(light.time_above_deep_s, 0.033);
+  EXPECT_GE(heavy.time_above_deep_s, 0.033);
 }
 
 TEST(ReleaseBound, At14MetresPerSecondTheSlipReachesLockAtTheHigherLoad) {
@@ -111,14 +117,22 @@ TEST(ReleaseBound, InstantaneousSlipLocksLongerThanTheRelaxedTire) {
 
 TEST(ReleaseBound, TheSlowCornersOfTheRobustnessSetMakeADeepSkidAt38MetresPerSecondUnavoidable) {
   // Spec 11: delay 10 ms and rate 250 MPa/s (lag 15 ms): 64 ms above 0.3 at 38 m/s; lag 30 ms (delay 5 ms):
-  // 76 ms; all three slow: 125 ms. Each +-15 ms, the order strict, every one above the 50 ms of a deep skid.
-  const ReleaseBoundResult delay_rate = bound(heldOnDry(38.0, 0.0, valve(0.010, 0.015, 250.0), true));
-  const ReleaseBoundResult lag = bound(heldOnDry(38.0, 0.0, valve(0.005, 0.030, 400.0), true));
-  const ReleaseBoundResult all = bound(heldOnDry(38.0, 0.0, valve(0.010, 0.030, 250.0), true));
-  EXPECT_NEAR(delay_rate.time_above_deep_s, 0.064, 0.015);
-  EXPECT_NEAR(lag.time_above_deep_s, 0.076, 0.015);
-  EXPECT_NEAR(all.time_above_deep_s, 0.125, 0.015);
-  EXPECT_GT(delay_rate.time_above_deep_s, kDeepSkidMinDuration_s);
+  // 76 ms; all three slow: 125 ms. Each between the bound at 50 kN and at 60 kN, above the 50 ms of a deep skid.
+  struct Corner {
+    BrakeActuatorParams valve;
+    double spec_s;
+  };
+  for (const Corner& c : {Corner{valve(0.010, 0.015, 250.0), 0.064}, Corner{valve(0.005, 0.030, 400.0), 0.076},
+                          Corner{valve(0.010, 0.030, 250.0), 0.125}}) {
+    const ReleaseBoundResult light = bound(heldOnDry(38.0, 50e3, c.valve, true));
+    const ReleaseBoundResult heavy = bound(heldOnDry(38.0, 60e3, c.valve, true));
+    EXPECT_LE(light.time_above_deep_s, c.spec_s) << c.spec_s;
+    EXPECT_GE(heavy.time_above_deep_s, c.spec_s) << c.spec_s;
+    EXPECT_GT(light.time_above_deep_s, kDeepSkidMinDuration_s) << c.spec_s;
+  }
+  const ReleaseBoundResult delay_rate = bound(heldOnDry(38.0, 50e3, valve(0.010, 0.015, 250.0), true));
+  const ReleaseBoundResult lag = bound(heldOnDry(38.0, 50e3, valve(0.005, 0.030, 400.0), true));
+  const ReleaseBoundResult all = bound(heldOnDry(38.0, 50e3, valve(0.010, 0.030, 250.0), true));
   EXPECT_LT(delay_rate.time_above_deep_s, lag.time_above_deep_s);
   EXPECT_LT(lag.time_above_deep_s, all.time_above_deep_s);
 }
@@ -209,25 +223,39 @@ TEST(FrictionSteps, ASkidFarFromAnyStepIsAvoidable) {
   EXPECT_EQ(m.friction_steps.deep_skids_unavoidable, 0);
 }
 
-TEST(FrictionSteps, TheTimeLayoutsSwitchAt14MetresPerSecondHasAnUnavoidableBound) {
-  // A reduced-model run of the paper's time layout with the ADRC: one dry-to-wet step near 14 m/s at 10 s;
-  // its bound stays above 0.3 for more than 50 ms (spec 11), and the run's skids and locks are all counted once.
-  Scenario sc = test::with(test::landing(test::mixedRunwayByTime()), test::adrc());
-  sc.setup.reduced.tire_relaxation = true;
-  const RunResult r = runScenario(sc);
-  const FrictionStepReport& f = r.metrics.friction_steps;
-  ASSERT_GE(f.steps.size(), 1u);
-  EXPECT_NEAR(f.steps[0].t_s, 10.0, 1.5e-3);
-  EXPECT_EQ(f.steps[0].from, "dry");
-  EXPECT_NEAR(f.steps[0].v_mps, 14.0, 3.0);
-  EXPECT_GT(f.steps[0].bound_time_above_0p3_s, kDeepSkidMinDuration_s);
-  EXPECT_EQ(f.deep_skids_avoidable + f.deep_skids_unavoidable, r.metrics.deep_skid_count);
-  EXPECT_EQ(f.wheel_locks_avoidable + f.wheel_locks_unavoidable > 0, r.metrics.wheel_locked);
-  // The summary carries them under the documented names.
-  ASSERT_TRUE(r.summary["friction_steps"].is_array());
-  EXPECT_DOUBLE_EQ(r.summary["friction_steps"][0]["bound_time_above_0p3_s"].get<double>(),
-                   f.steps[0].bound_time_above_0p3_s);
-  EXPECT_EQ(r.summary["deep_skids_unavoidable"].get<int>(), f.deep_skids_unavoidable);
+TEST(FrictionSteps, OnTheTimeLayoutThePlantsValveDecidesWhoseTheSwitchSkidIs) {
+  // Reduced model, relaxation tire, the paper's time layout with the ADRC: one dry-to-wet step at 10 s near 14 m/s.
+  // With the nominal valve the bound stays under 50 ms above 0.3 (38 ms: the quasi-static load on the mains jumps
+  // about 12 % at the step, as the braking load transfer drops with mu, and spins the released wheel up sooner), so
+  // every deep skid is the controller's; with the slow corner of spec 11 the bound exceeds 50 ms and the first
+  // deep skid after the step is the valve's. Every skid and lock is counted once either way.
+  for (bool slow : {false, true}) {
+    Scenario sc = test::with(test::landing(test::mixedRunwayByTime()), test::adrc());
+    sc.setup.reduced.tire_relaxation = true;
+    if (slow) sc.setup.aircraft.brake = valve(0.010, 0.030, 250.0);
+    const RunResult r = runScenario(sc);
+    const FrictionStepReport& f = r.metrics.friction_steps;
+    ASSERT_EQ(f.steps.size(), 1u) << slow;
+    EXPECT_NEAR(f.steps[0].t_s, 10.0, 1.5e-3);
+    EXPECT_EQ(f.steps[0].from, "dry");
+    EXPECT_EQ(f.steps[0].to, "wet");
+    EXPECT_NEAR(f.steps[0].v_mps, 14.3, 1.0);
+    EXPECT_EQ(f.deep_skids_avoidable + f.deep_skids_unavoidable, r.metrics.deep_skid_count);
+    EXPECT_EQ(f.wheel_locks_avoidable + f.wheel_locks_unavoidable > 0, r.metrics.wheel_locked);
+    if (!slow) {
+      EXPECT_LT(f.steps[0].bound_time_above_0p3_s, kDeepSkidMinDuration_s);
+      EXPECT_EQ(f.deep_skids_unavoidable, 0);
+    } else {
+      EXPECT_GT(f.steps[0].bound_time_above_0p3_s, kDeepSkidMinDuration_s);
+      ASSERT_GE(r.metrics.deep_skid_count, 1);
+      EXPECT_EQ(f.deep_skids_unavoidable, 1);  // one step makes at most one skid unavoidable
+    }
+    // The summary carries them under the documented names.
+    ASSERT_TRUE(r.summary["friction_steps"].is_array());
+    EXPECT_DOUBLE_EQ(r.summary["friction_steps"][0]["bound_time_above_0p3_s"].get<double>(),
+                     f.steps[0].bound_time_above_0p3_s);
+    EXPECT_EQ(r.summary["deep_skids_unavoidable"].get<int>(), f.deep_skids_unavoidable);
+  }
 }
 
 TEST(FrictionEfficiency, IsTheMeanRatioOfFrictionUsedToThePeak) {

@@ -33,14 +33,20 @@ SensorSettings transducer(double lag_s, double noise_Pa, double quantum_Pa) {
   return s;
 }
 
-TEST(PressureTransducer, FollowsAStepWithItsFirstOrderLag) {
-  // Held input, exact lag: after the step at 1 ms to 5 MPa, Pm(t_k) = 5 MPa (1 - exp(-(t_k - 1 ms) / 2 ms)).
-  SensorModel m(transducer(0.002, 0.0, 0.0));
+TEST(PressureTransducer, FollowsARampWithItsFirstOrderLag) {
+  // A ramp P = R t from rest: the lag's exact response is Pm(t) = R (t - tau (1 - exp(-t / tau))), which the
+  // transducer's first-order-hold solution reproduces at every reading, then a constant: Pm -> P.
+  const double R = 400e6, tau = 0.002;
+  SensorModel m(transducer(tau, 0.0, 0.0));
   EXPECT_DOUBLE_EQ(m.measure(pressureAt(0.0, 0.0), 0.35).brake_pressure_Pa, 0.0);
   for (int k = 1; k <= 12; ++k) {
-    const double Pm = m.measure(pressureAt(k * 1e-3, 5e6), 0.35).brake_pressure_Pa;
-    EXPECT_NEAR(Pm, 5e6 * (1.0 - std::exp(-(k - 1) * 1e-3 / 0.002)), 1e-6) << k;
+    const double t = k * 1e-3;
+    const double Pm = m.measure(pressureAt(t, R * t), 0.35).brake_pressure_Pa;
+    EXPECT_NEAR(Pm, R * (t - tau * (1.0 - std::exp(-t / tau))), 1e-3) << k;
   }
+  double Pm = 0.0;
+  for (int k = 13; k <= 60; ++k) Pm = m.measure(pressureAt(k * 1e-3, R * 0.012), 0.35).brake_pressure_Pa;
+  EXPECT_NEAR(Pm, R * 0.012, 1e-3 * R * 0.012);
 }
 
 TEST(PressureTransducer, QuantisesAndAddsSeededNoiseOfItsSigmaWithoutTouchingTheWheelSpeedNoise) {

@@ -108,5 +108,48 @@ TEST(AdrcLinearisation, AnObserverFasterThanTheSampleRateIsUnstable) {
   EXPECT_EQ(r.points.size(), 3 * stabilitySpeedGrid().size());
 }
 
+TEST(AdrcLinearisation, TheShippedDefaultsAreUnstableInTheLinearZoneOfTheirOwnDiscreteObserver) {
+  // Reported, not hidden (issue 10 item 5): with the shipped gains (controller/adrc.hpp = adrc_default.yaml) the
+  // explicit-Euler ESO of Eq. 18 in fal's linear zone, I + h [[-b01, 1, 0], [-b02', 0, 1], [-b03', 0, 0]] with
+  // b02' = beta02 / delta^0.5 and b03' = beta03 / delta^0.75, has a complex pair outside the unit circle
+  // (|z| 1.052, 111 Hz), and it is the closed loop's dominant mode at every grid point, on the peak slip and on
+  // slip_ref alike (the plant's slope barely moves it). In the nonlinear loop fal's falling gain beyond |e| = delta
+  // bounds it: a run on dry holds a 105 Hz ripple of the command (6.0-7.2 MPa) with the slip within 0.1000 +- 0.0005.
+  const AdrcParams g;  // the shipped defaults
+  const double h = 1e-3;
+  Eigen::Matrix3d E = Eigen::Matrix3d::Identity();
+  const double b02 = g.beta02 / std::sqrt(g.delta), b03 = g.beta03 / std::pow(g.delta, 0.75);
+  E(0, 0) -= h * g.beta01;
+  E(0, 1) += h;
+  E(1, 0) -= h * b02;
+  E(1, 2) += h;
+  E(2, 0) -= h * b03;
+  const double observer = spectralRadius(E);
+  EXPECT_GT(observer, 1.0);
+  const Scenario sc = test::with(test::landingOn("mixed"), test::adrc());
+  for (OperatingSlip at : {OperatingSlip::Peak, OperatingSlip::Reference}) {
+    const StabilityReport r = stabilityGrid(sc, g, stabilitySpeedGrid(), at);
+    EXPECT_FALSE(r.stable());
+    for (const StabilityPoint& p : r.points) {
+      EXPECT_NEAR(p.radius_relaxed, observer, 1e-4) << p.runway << " " << p.speed_mps;
+      EXPECT_NEAR(p.frequency_relaxed_Hz, 110.7, 0.5) << p.runway << " " << p.speed_mps;
+    }
+  }
+}
+
+TEST(AdrcLinearisation, AFasterObserverWithSlowerTrackingIsStableAtEveryGridPoint) {
+  // beta01 1000 moves the observer's pair inside (|z| about 0.7); k1 300, k2 1000 then damp the tracking loop
+  // through the valve's delay and lag: the verdict's stable branch. (It is not a good anti-skid: too slow to hold
+  // the mixed runway's switches; linear stability is necessary, not sufficient.)
+  AdrcParams g;
+  g.beta01 = 1000.0;
+  g.k1 = 300.0;
+  g.k2 = 1000.0;
+  const Scenario sc = test::with(test::landingOn("mixed"), test::adrc());
+  const StabilityReport r = stabilityGrid(sc, g, stabilitySpeedGrid());
+  EXPECT_TRUE(r.stable());
+  EXPECT_LT(r.worst_radius, 0.999);
+}
+
 }  // namespace
 }  // namespace lgsim

@@ -109,10 +109,18 @@ FrictionStepReport frictionSteps(const Scenario& sc, const RunRecord& rec) {
     report.steps.push_back(s);
   }
 
+  // A step excuses at most one deep skid and one lock: the first that starts in its window. A second one there is
+  // the controller's (it did not recover).
+  std::vector<char> skid_used(report.steps.size(), 0), lock_used(report.steps.size(), 0);
   auto unavoidable = [&](double t_start, bool lock) {
-    for (const FrictionStep& s : report.steps) {
-      if (t_start < s.t_s - 1e-9 || t_start > s.t_s + kFrictionStepWindow_s + 1e-9) continue;
-      if (lock ? s.bound_peak_slip >= kLockedSlip : s.bound_time_above_0p3_s > kDeepSkidMinDuration_s) return true;
+    for (std::size_t k = 0; k < report.steps.size(); ++k) {
+      const FrictionStep& s = report.steps[k];
+      char& used = lock ? lock_used[k] : skid_used[k];
+      if (used || t_start < s.t_s - 1e-9 || t_start > s.t_s + kFrictionStepWindow_s + 1e-9) continue;
+      if (lock ? s.bound_peak_slip >= kLockedSlip : s.bound_time_above_0p3_s > kDeepSkidMinDuration_s) {
+        used = 1;
+        return true;
+      }
     }
     return false;
   };

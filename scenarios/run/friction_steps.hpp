@@ -3,10 +3,12 @@
 // (gear_dynamics/release_bound.hpp) is computed for the run's own plant from the state at the first control
 // sample on the lower segment: the braked wheel alone, the command zero from that sample on (a causal
 // controller cannot release earlier), the commands already in the valve's delay line still arriving, the plant's
-// valve, torque gain, wheel and tire law, the load held and the hub decelerating as over the sample before.
+// valve, torque gain, wheel and tire law, the load held (the plant's at that sample) and the hub decelerating as
+// over the sample before.
 // Beside it, what the run did in the window after the step; each deep skid and lock of the run is then counted
 // as unavoidable (it starts within the window after a step whose bound stays above 0.3 for more than 50 ms,
-// or, for a lock, whose bound reaches 0.95) or avoidable (all others).
+// or, for a lock, whose bound reaches 0.95; a step excuses one skid and one lock, the first in its window) or
+// avoidable (all others).
 #pragma once
 
 #include <string>
