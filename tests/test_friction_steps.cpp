@@ -223,32 +223,35 @@ TEST(FrictionSteps, ASkidFarFromAnyStepIsAvoidable) {
   EXPECT_EQ(m.friction_steps.deep_skids_unavoidable, 0);
 }
 
-TEST(FrictionSteps, OnTheTimeLayoutThePlantsValveDecidesWhoseTheSwitchSkidIs) {
-  // Reduced model, relaxation tire, the paper's time layout with the ADRC: one dry-to-wet step at 10 s near 14 m/s.
-  // With the nominal valve the bound stays under 50 ms above 0.3 (38 ms: the quasi-static load on the mains jumps
-  // about 12 % at the step, as the braking load transfer drops with mu, and spins the released wheel up sooner), so
-  // every deep skid is the controller's; with the slow corner of spec 11 the bound exceeds 50 ms and the first
-  // deep skid after the step is the valve's. Every skid and lock is counted once either way.
-  for (bool slow : {false, true}) {
+TEST(FrictionSteps, OnTheTimeLayoutTheTireLawDecidesWhoseTheSwitchSkidIs) {
+  // Reduced model, the paper's time layout with the ADRC: one dry-to-wet step at 10 s near 14 m/s. With the
+  // relaxation tire the bound stays under 50 ms above 0.3 (38 ms: the quasi-static load on the mains jumps about
+  // 12 % at the step, as the braking load transfer drops with mu, and spins the released wheel up sooner), so every
+  // deep skid there is the controller's; with instantaneous slip (spec 11: "worse") the bound exceeds 50 ms and
+  // reaches lock, and the first deep skid and lock after the step are the physics'. Every skid and lock is
+  // counted once either way.
+  for (bool relaxation : {true, false}) {
     Scenario sc = test::with(test::landing(test::mixedRunwayByTime()), test::adrc());
-    sc.setup.reduced.tire_relaxation = true;
-    if (slow) sc.setup.aircraft.brake = valve(0.010, 0.030, 250.0);
+    sc.setup.reduced.tire_relaxation = relaxation;
     const RunResult r = runScenario(sc);
     const FrictionStepReport& f = r.metrics.friction_steps;
-    ASSERT_EQ(f.steps.size(), 1u) << slow;
+    ASSERT_EQ(f.steps.size(), 1u) << relaxation;
     EXPECT_NEAR(f.steps[0].t_s, 10.0, 1.5e-3);
     EXPECT_EQ(f.steps[0].from, "dry");
     EXPECT_EQ(f.steps[0].to, "wet");
     EXPECT_NEAR(f.steps[0].v_mps, 14.3, 1.0);
     EXPECT_EQ(f.deep_skids_avoidable + f.deep_skids_unavoidable, r.metrics.deep_skid_count);
     EXPECT_EQ(f.wheel_locks_avoidable + f.wheel_locks_unavoidable > 0, r.metrics.wheel_locked);
-    if (!slow) {
+    if (relaxation) {
       EXPECT_LT(f.steps[0].bound_time_above_0p3_s, kDeepSkidMinDuration_s);
       EXPECT_EQ(f.deep_skids_unavoidable, 0);
+      EXPECT_EQ(f.wheel_locks_unavoidable, 0);
     } else {
       EXPECT_GT(f.steps[0].bound_time_above_0p3_s, kDeepSkidMinDuration_s);
+      EXPECT_GE(f.steps[0].bound_peak_slip, kLockedSlip);
       ASSERT_GE(r.metrics.deep_skid_count, 1);
-      EXPECT_EQ(f.deep_skids_unavoidable, 1);  // one step makes at most one skid unavoidable
+      EXPECT_EQ(f.deep_skids_unavoidable, 1);  // one step excuses at most one skid
+      EXPECT_LE(f.wheel_locks_unavoidable, 1);
     }
     // The summary carries them under the documented names.
     ASSERT_TRUE(r.summary["friction_steps"].is_array());
