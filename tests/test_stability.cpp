@@ -112,7 +112,7 @@ TEST(AdrcLinearisation, TheShippedDefaultsAreUnstableInTheLinearZoneOfTheirOwnDi
   // Reported, not hidden (issue 10 item 5): with the shipped gains (controller/adrc.hpp = adrc_default.yaml) the
   // explicit-Euler ESO of Eq. 18 in fal's linear zone, I + h [[-b01, 1, 0], [-b02', 0, 1], [-b03', 0, 0]] with
   // b02' = beta02 / delta^0.5 and b03' = beta03 / delta^0.75, has a complex pair outside the unit circle
-  // (|z| 1.052, 111 Hz), and it is the closed loop's dominant mode at every grid point, on the peak slip and on
+  // (|z| 1.053, 111 Hz), and it is the closed loop's dominant mode at every grid point, on the peak slip and on
   // slip_ref alike (the plant's slope barely moves it). In the nonlinear loop fal's falling gain beyond |e| = delta
   // bounds it: a run on dry holds a 105 Hz ripple of the command (6.0-7.2 MPa) with the slip within 0.1000 +- 0.0005.
   const AdrcParams g;  // the shipped defaults
@@ -131,7 +131,10 @@ TEST(AdrcLinearisation, TheShippedDefaultsAreUnstableInTheLinearZoneOfTheirOwnDi
     const StabilityReport r = stabilityGrid(sc, g, stabilitySpeedGrid(), at);
     EXPECT_FALSE(r.stable());
     for (const StabilityPoint& p : r.points) {
-      EXPECT_NEAR(p.radius_relaxed, observer, 1e-4) << p.runway << " " << p.speed_mps;
+      // Not equal: the ESO is fed the torque rate of the sample before the one it steps over (controller/adrc.cpp),
+      // which couples its error to the loop; the closed loop's radius lies within 2e-3 of the observer's alone.
+      EXPECT_NEAR(p.radius_relaxed, observer, 2e-3) << p.runway << " " << p.speed_mps;
+      EXPECT_GT(p.radius_relaxed, 1.05);
       EXPECT_NEAR(p.frequency_relaxed_Hz, 110.7, 0.5) << p.runway << " " << p.speed_mps;
     }
   }
