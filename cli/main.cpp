@@ -7,9 +7,10 @@
 //   lgsim compare SCENARIO... [--controllers adrc,pbm,...] [--model reduced|multibody] [--out DIR] [--set ...]
 //   lgsim validate [SCENARIO...] [--controller C,...] [--tolerances FILE] --out DIR   (multibody vs reduced)
 //   lgsim loads SCENARIO [--vary key=v1,v2,...] --out DIR   (gear loads against Eqs. 2-3 and 14 CFR 25.493)
-// Exit codes: 0 success, 2 bad input (one line naming file, line and key), 1 failure during a run; validate: 3 when a
-// comparison fails; tune and sweep
-// stopped by SIGINT or SIGTERM after saving their checkpoint: 130 and 143 (128 + the signal).
+//   lgsim stability GAINS [--scenario S]   (linearised closed-loop eigenvalues; exit 3 when unstable)
+// Exit codes: 0 success, 2 bad input (one line naming file, line and key), 1 failure during a run; validate and
+// stability: 3 when a comparison fails or the loop is unstable; tune and sweep stopped by SIGINT or SIGTERM after
+// saving their checkpoint: 130 and 143 (128 + the signal).
 #include <CLI/CLI.hpp>
 
 #include <cstdlib>
@@ -25,6 +26,7 @@
 #include "models/landing_model.hpp"
 #include "cli/process_group.hpp"
 #include "cli/robustness.hpp"
+#include "cli/stability.hpp"
 #include "cli/sweep.hpp"
 #include "cli/tune.hpp"
 #include "render/figures.hpp"
@@ -140,6 +142,8 @@ int main(int argc, char** argv) {
 
   lgsim::cli::RobustnessOptions robustness;
   CLI::App* robustness_cmd = lgsim::cli::addRobustnessCommand(app, robustness);
+  lgsim::cli::StabilityOptions stability;
+  CLI::App* stability_cmd = lgsim::cli::addStabilityCommand(app, stability);
 
   std::string plot_dir;
   CLI::App* plot_cmd =
@@ -180,6 +184,7 @@ int main(int argc, char** argv) {
     if (*tune_cmd) return lgsim::cli::runTuneCommand(tune);
     if (*sweep_cmd) return lgsim::cli::runSweepCommand(sweep);
     if (*robustness_cmd) return lgsim::cli::runRobustnessCommand(robustness);
+    if (*stability_cmd) return lgsim::cli::runStabilityCommand(stability);
     if (*plot_cmd) {
       lgsim::FigureOptions fo;
       fo.table_dir = plot_tables;

@@ -11,12 +11,14 @@ add_library(lgsim_scenarios STATIC
   io/sweep_vary.cpp
   io/validation_tolerances_file.cpp
   run/invariants.cpp
+  run/friction_steps.cpp
   run/metrics.cpp
   run/output_folder.cpp
   run/run_output.cpp
   run/runner.cpp
   run/robustness_set.cpp
   run/robustness.cpp
+  run/stability_grid.cpp
   run/sweep.cpp
   run/tunable_controller.cpp
   run/tuning_objective.cpp
