@@ -18,6 +18,7 @@ ReleaseBoundResult releaseBound(const ReleaseBoundInput& in, double deep_slip, d
   u.hub_accel_mps2 = in.accel_mps2;
   u.load_N = in.load_N;
   u.radius_m = in.radius_m;
+  u.friction_slope = in.tire.B * in.tire.C * in.tire.D;
   WheelSubmodelState x{in.omega_radps, in.kappa, in.pressure_Pa};
   WheelSubmodelIntegrals unused;
   auto friction = [&](double slip, double) { return in.tire.mu(slip); };

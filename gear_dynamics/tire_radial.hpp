@@ -5,6 +5,8 @@
 
 #include <algorithm>
 
+#include "gear_dynamics/tire_slip.hpp"
+
 namespace lgsim {
 
 /// One tire (or, lumped, several in parallel).
@@ -13,6 +15,19 @@ struct TireParams {
   double stiffness_Npm = 0.0;        ///< k_t: radial stiffness [N/m], > 0
   double damping_Nspm = 0.0;         ///< c_t: radial damping [N s/m], >= 0
   double relaxation_length_m = 0.25; ///< sigma: longitudinal relaxation length (spec 2) [m], > 0
+  /// v_b: below it the friction is handed from the relaxed to the kinematic slip, fully kinematic at
+  /// v_b / 2 (tire_slip.hpp, relaxedSlipWeight) [m/s], in [0, 50]; 0 keeps the relaxed slip at every speed
+  double relaxation_blend_speed_mps = 12.0;
+  /// floor of the relaxation length's share left to a sliding tire (tire_slip.hpp, slidingRelaxationShare) [-],
+  /// in [0.01, 1]; 1 (the default, spec 2) keeps sigma constant at every slip; 0.1 turns M3a on
+  double sliding_relaxation_share_min = 1.0;
+  /// tau_c: carcass damping over carcass stiffness, damping the wheel-tire spin oscillation (tire_slip.hpp,
+  /// relaxedTireSlip) [s], in [0, 0.05]; 0 (the default, spec 2): no carcass damping; 0.005 turns M3c on
+  double carcass_damping_time_s = 0.0;
+  /// The relaxation tire's slip law with this tire's parameters.
+  [[nodiscard]] RelaxedSlipLaw relaxedSlipLaw() const {
+    return {relaxation_length_m, relaxation_blend_speed_mps, sliding_relaxation_share_min, carcass_damping_time_s};
+  }
 
   /// Throws FieldRangeError naming the field.
   void validate() const;

@@ -30,4 +30,83 @@ inline constexpr double kSlipSpeedFloor_mps = 1.0;
          relaxation_length_m;
 }
 
+/// Share of the relaxation length sigma left to a tire at slip kappa [-], in [share_min, 1].
+/// (M3) stores a carcass deflection u = sigma kappa; with a constant sigma it grows to 0.25 m at a locked
+/// wheel, and the softening force mu(kappa) Fz stores far more energy in it than a carcass can (a wheel released
+/// from a lock on dry was thrown past rolling by 15-24 m/s). A carcass is a spring, c_x = Fz mu'(0) / sigma
+/// (sigma = slip stiffness / carcass stiffness); the tread slides once the spring carries the friction force,
+/// so its deflection is u = Fx / c_x = sigma mu(kappa) / mu'(0). Holding u = sigma_eff kappa to that gives
+///     sigma_eff = sigma (mu(kappa) / kappa) / mu'(0)                                        (M3a)
+/// the secant slip stiffness over the initial one: 1 at small slip, 0.46 at lambda = 0.1 on dry and 0.04 at a
+/// lock (the relaxation length of a brush tire falls as its sliding zone grows). The floor share_min keeps the
+/// rate |v| / sigma_eff bounded for fixed-step integration.
+/// @param mu_at_kappa     mu(kappa) [-]
+/// @param kappa           relaxed slip [-]
+/// @param slope_at_zero   mu'(0) of the runway under the tire (B C D for the magic formula) [-]
+/// @param share_min       floor of the share [-], in (0, 1]; 1 keeps sigma constant
+[[nodiscard]] inline double slidingRelaxationShare(double mu_at_kappa, double kappa, double slope_at_zero,
+                                                   double share_min) {
+  if (share_min >= 1.0 || !(std::abs(kappa) > 1e-9) || !(slope_at_zero > 0.0)) return 1.0;
+  return std::clamp((mu_at_kappa / kappa) / slope_at_zero, share_min, 1.0);
+}
+
+/// Weight of the relaxed slip in the slip the friction law is evaluated at, at hub speed v [-].
+/// The relaxation model (spec 2) stores a carcass deflection u = sigma kappa that grows without bound with
+/// the slip (u = sigma at a locked wheel, where a real tread slides at a few centimetres), and its damping,
+/// |v| / sigma, vanishes with the speed: at low speed a released, deeply slipping wheel is spun up past
+/// rolling by that stored deflection (measured: slip down to -1.7 at 3.6 m/s under a brake alone). The
+/// standard low-speed treatment is to hand the force over to the instantaneous slip there (docs/model.md,
+/// "Low-speed tire"): weight 1 at |v| >= v_b, 0 at |v| <= v_b / 2, a C1 cubic between; v_b = 0 keeps the
+/// relaxed slip at every speed.
+/// @param hub_speed_mps     v [m/s]
+/// @param blend_speed_mps   v_b [m/s], >= 0
+[[nodiscard]] inline double relaxedSlipWeight(double hub_speed_mps, double blend_speed_mps) {
+  if (!(blend_speed_mps > 0.0)) return 1.0;
+  const double s = std::clamp((std::abs(hub_speed_mps) - 0.5 * blend_speed_mps) / (0.5 * blend_speed_mps), 0.0, 1.0);
+  return s * s * (3.0 - 2.0 * s);
+}
+
+/// The slip the friction law is evaluated at with the relaxation-length tire: the relaxed slip kappa above
+/// v_b, the kinematic slip below v_b / 2, blended between (relaxedSlipWeight).
+[[nodiscard]] inline double relaxedForceSlip(double relaxed_slip, double kinematic_slip, double hub_speed_mps,
+                                             double blend_speed_mps) {
+  const double w = relaxedSlipWeight(hub_speed_mps, blend_speed_mps);
+  return w * relaxed_slip + (1.0 - w) * kinematic_slip;
+}
+
+/// The relaxation-length tire's parameters as its slip law needs them (TireParams holds them per tire).
+struct RelaxedSlipLaw {
+  double relaxation_length_m = 0.25;     ///< sigma [m], > 0
+  double blend_speed_mps = 12.0;         ///< v_b (relaxedSlipWeight) [m/s], >= 0
+  double sliding_share_min = 1.0;        ///< s_min (slidingRelaxationShare) [-], in (0, 1]; 1: off
+  double carcass_damping_time_s = 0.0;   ///< tau_c = d_x / c_x, carcass damper over carcass spring [s], >= 0; 0: off
+};
+
+/// The relaxed slip's rate and the slip the friction law is evaluated at.
+struct RelaxedSlip {
+  double kappa_rate = 0.0;  ///< kappa_dot [1/s]
+  double force_slip = 0.0;  ///< the slip mu is taken at [-]
+};
+
+/// One evaluation of the relaxation-length tire (docs/model.md, M3 with M3a-M3c):
+/// kappa_dot from (M3) with the sliding tread's relaxation length (M3a); the carcass damper adds
+/// tau_c kappa_dot to the slip the force sees (M3c: the deflection u = sigma kappa with a damper d_x = tau_c c_x
+/// beside the spring gives Fx = c_x (u + tau_c u_dot)), the step limited so that it never passes the kinematic
+/// slip; below v_b the result is handed to the kinematic slip (M3b).
+/// @param mu_at_kappa    mu(kappa) on the runway under the tire [-]
+/// @param slope_at_zero  mu'(0) there [-] (0: sigma constant)
+[[nodiscard]] inline RelaxedSlip relaxedTireSlip(const RelaxedSlipLaw& law, double kappa, double mu_at_kappa,
+                                                 double slope_at_zero, double hub_speed_mps,
+                                                 double wheel_omega_radps, double radius_m) {
+  const double kinematic = kinematicSlip(hub_speed_mps, wheel_omega_radps, radius_m);
+  const double sigma_eff =
+      law.relaxation_length_m * slidingRelaxationShare(mu_at_kappa, kappa, slope_at_zero, law.sliding_share_min);
+  RelaxedSlip r;
+  r.kappa_rate = relaxedSlipRate(kappa, hub_speed_mps, wheel_omega_radps, radius_m, sigma_eff);
+  // kappa_dot = max(|v|, 1) (lambda - kappa) / sigma_eff: a look-ahead of sigma_eff / max(|v|, 1) reaches lambda.
+  const double look_ahead = std::min(law.carcass_damping_time_s, sigma_eff / std::max(std::abs(hub_speed_mps), kSlipSpeedFloor_mps));
+  r.force_slip = relaxedForceSlip(kappa + look_ahead * r.kappa_rate, kinematic, hub_speed_mps, law.blend_speed_mps);
+  return r;
+}
+
 }  // namespace lgsim

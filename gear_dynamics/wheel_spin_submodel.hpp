@@ -27,6 +27,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <limits>
+
 #include "gear_dynamics/brake_actuator.hpp"
 #include "gear_dynamics/tire_slip.hpp"
 #include "gear_dynamics/wheel_brake.hpp"
@@ -36,7 +38,7 @@ namespace lgsim {
 struct WheelSubmodelParams {
   double spin_inertia_kgm2 = 3.6;    ///< J (lumped axle) [kg m^2], > 0
   double bearing_damping_Nms = 1.0;  ///< Bw (lumped) [N m s], >= 0
-  double relaxation_length_m = 0.25; ///< sigma [m], > 0
+  RelaxedSlipLaw tire_law;           ///< sigma and the relaxation tire's refinements (TireParams::relaxedSlipLaw)
   bool relaxation = true;            ///< relaxed slip state; false: the force slip is the kinematic slip
   bool braked = true;                ///< false: no brake (capacity 0, pressure stays)
   BrakeActuatorParams brake;         ///< valve and (lumped) torque gain
@@ -56,6 +58,7 @@ struct WheelSubmodelInputs {
   double pitch_rate_radps = 0.0, pitch_accel_radps2 = 0.0;
   double radius_m = 0.0;  ///< loaded radius R, held [m], > 0
   double valve_command_Pa = 0.0;  ///< delayed command at the valve, held [Pa]
+  double friction_slope = 0.0;  ///< mu'(0) of the runway under the tire, held [-] (0: the relaxation length constant)
 };
 
 /// Integrals over a step (accumulated by advanceWheelSubmodel).
@@ -80,7 +83,10 @@ WheelSubmodelRates wheelSubmodelRates(const WheelSubmodelParams& p, const WheelS
   const double Fz = std::max(in.load_N + in.load_rate_Nps * tau, 0.0);
   const double R = in.radius_m;
   const double omega_g = x.omega_radps - (in.pitch_rate_radps + in.pitch_accel_radps2 * tau);
-  const double force_slip = p.relaxation ? x.kappa : kinematicSlip(v, omega_g, R);
+  RelaxedSlip relaxed;
+  if (p.relaxation)
+    relaxed = relaxedTireSlip(p.tire_law, x.kappa, mu_of(x.kappa, tau), in.friction_slope, v, omega_g, R);
+  const double force_slip = p.relaxation ? relaxed.force_slip : kinematicSlip(v, omega_g, R);
   const double mu = mu_of(force_slip, tau);
   const double drive = mu * Fz * R;
   const double capacity = p.braked ? brakeTorqueCapacity(p.brake, x.pressure_Pa) : 0.0;
@@ -89,13 +95,40 @@ WheelSubmodelRates wheelSubmodelRates(const WheelSubmodelParams& p, const WheelS
   const bool held = x.omega_radps <= 0.0 && free_torque <= capacity;
   WheelSubmodelRates r{};
   r.omega = held ? 0.0 : (free_torque - Tb) / p.spin_inertia_kgm2 + in.pitch_accel_radps2;
-  r.kappa = p.relaxation ? relaxedSlipRate(x.kappa, v, omega_g, R, p.relaxation_length_m) : 0.0;
+  r.kappa = relaxed.kappa_rate;
   r.pressure = p.braked ? brakePressureRate(p.brake, in.valve_command_Pa, x.pressure_Pa) : 0.0;
   const double strut = Tb + p.bearing_damping_Nms * x.omega_radps;
   r.integrand = {Fz, mu * Fz, strut, strut * x.omega_radps, mu * Fz * (v - omega_g * R)};
   return r;
 }
 }  // namespace detail
+
+/// Fixed RK4 steps needed over `interval_s` from tau0 so that the kinematic-slip part of the friction stays
+/// inside RK4's stability region (|lambda dt| <= 1, the real-axis limit being 2.79, a margin for the state's
+/// change over the interval). With the kinematic slip the spin disturbances of a wheel decay at
+/// lambda = R^2 Fz S / (J max(|v|, 1 m/s)) (docs/model.md, M4), S the friction law's largest slope (B C D for the
+/// magic formula): about 7 500 1/s for the nose wheel at 7 m/s. With the relaxation tire only the kinematic
+/// slip's share of the force slip counts: (1 - w) below the blend speed (M3b) and w times the carcass damper's
+/// look-ahead tau_c max(|v|, 1) / sigma_eff (M3c). At least `minimum`.
+[[nodiscard]] inline int stableWheelSubsteps(const WheelSubmodelParams& p, const WheelSubmodelInputs& in,
+                                             const WheelSubmodelState& x, double mu_at_kappa, double tau0,
+                                             double interval_s, int minimum) {
+  const double v0 = std::abs(in.hub_speed_mps + in.hub_accel_mps2 * tau0);
+  const double v1 = std::abs(in.hub_speed_mps + in.hub_accel_mps2 * (tau0 + interval_s));
+  const double v = std::max(std::min(v0, v1), kSlipSpeedFloor_mps);
+  const double Fz = std::max({in.load_N + in.load_rate_Nps * tau0, in.load_N + in.load_rate_Nps * (tau0 + interval_s), 0.0});
+  double kinematic_share = 1.0;
+  if (p.relaxation) {
+    const RelaxedSlipLaw& law = p.tire_law;
+    const double w = relaxedSlipWeight(v, law.blend_speed_mps);
+    const double sigma_eff = law.relaxation_length_m *
+                             slidingRelaxationShare(mu_at_kappa, x.kappa, in.friction_slope, law.sliding_share_min);
+    kinematic_share = (1.0 - w) + w * std::min(1.0, law.carcass_damping_time_s * v / sigma_eff);
+  }
+  const double rate = kinematic_share * in.radius_m * in.radius_m * Fz * in.friction_slope / (p.spin_inertia_kgm2 * v);
+  const double needed = std::ceil(rate * interval_s);
+  return std::max(minimum, needed < 1e6 ? int(needed) : 1000000);
+}
 
 /// Advances `x` by `steps` fixed RK4 steps of `dt` from tau = tau0 (tau measured from the inputs' origin) and
 /// adds the integrals to `acc`. `mu_of(slip, tau)` is the friction law on the runway under the tire at tau.

@@ -23,7 +23,10 @@ inline ReducedEvaluation equations(const AircraftParams& ac, const Runway& runwa
   const double r = wheel.rolling_radius_m;
   const PacejkaCoefficients& tire = runway.segmentAt(s.x_m, t_s).tire;
   e.slip = kinematicSlip(s.v_mps, s.omega_radps, r);
-  e.mu = tire.mu(tire_relaxation ? s.relaxed_slip : e.slip);
+  RelaxedSlip relaxed;
+  if (tire_relaxation)
+    relaxed = relaxedTireSlip(ac.mainTire().relaxedSlipLaw(), s.relaxed_slip, tire.mu(s.relaxed_slip), tire.B * tire.C * tire.D, s.v_mps, s.omega_radps, r);
+  e.mu = tire.mu(tire_relaxation ? relaxed.force_slip : e.slip);
 
   const AirframeForces f = airframeForces(ac, s.v_mps, chute_out);
   const GearLoads loads = quasiStaticGearLoads(ac, f, e.mu);  // Eqs. 2-3 with the braking transfer
@@ -43,8 +46,7 @@ inline ReducedEvaluation equations(const AircraftParams& ac, const Runway& runwa
       wheelSpinAcceleration(s.omega_radps, drive, wheel.bearing_damping_Nms, capacity, wheel.spin_inertia_kgm2);
   e.brake_torque_Nm = brakeTorqueOnWheel(s.omega_radps, drive, wheel.bearing_damping_Nms, capacity);
   e.rate.pressure_Pa = brakePressureRate(ac.brake, delayed_command_Pa, s.pressure_Pa);
-  e.rate.relaxed_slip =
-      tire_relaxation ? relaxedSlipRate(s.relaxed_slip, s.v_mps, s.omega_radps, r, ac.mainTire().relaxation_length_m) : 0.0;
+  e.rate.relaxed_slip = relaxed.kappa_rate;
   return e;
 }
 

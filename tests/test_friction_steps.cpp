@@ -42,7 +42,7 @@ ReleaseBoundInput heldOnDry(double v, double Fz, const BrakeActuatorParams& plan
   ReleaseBoundInput in;
   in.wheel.spin_inertia_kgm2 = ac.mainWheel().spin_inertia_kgm2;
   in.wheel.bearing_damping_Nms = ac.mainWheel().bearing_damping_Nms;
-  in.wheel.relaxation_length_m = ac.mainTire().relaxation_length_m;
+  in.wheel.tire_law = ac.mainTire().relaxedSlipLaw();
   in.wheel.relaxation = relaxation;
   in.wheel.brake = plant_valve;
   in.tire = named("wet");

@@ -128,7 +128,7 @@ Peaks integrateWithSimbody(const DropSetup& d, double accuracy, double sample_s)
   // radial force acts, as in the 2-DOF equations.
   SimTK::Force::Custom(forces, new mb::OleoStrutElement(matter, strut, d.oleo));
   const mb::RunwayFrame frame;  // the runway from X = 0 (the wheel does not roll)
-  SimTK::Force::Custom(forces, new mb::TireElement(matter, strut, d.tire, d.sigma_m, true, runway, frame));
+  SimTK::Force::Custom(forces, new mb::TireElement(matter, strut, d.tire, true, runway, frame));
   SimTK::Force::Custom(forces, new LiftEqualsWeight(sprung, d.sprung_kg * d.g));
   system.realizeTopology();
 

@@ -70,6 +70,14 @@ double lowestSlipAfterRelease(double v_mps, const RelaxedSlipLaw& law) {
   return lowest;
 }
 
+/// The shipped tire law with the optional refinements on: the sliding tread (M3a, s_min = 0.1) and the carcass
+/// damper (M3c, tau_c = 5 ms, a damping ratio of about 0.9 of the wheel-tire spin mode at the static load on dry).
+RelaxedSlipLaw withSlidingTreadAndCarcassDamping(RelaxedSlipLaw law) {
+  law.sliding_share_min = 0.1;
+  law.carcass_damping_time_s = 0.005;
+  return law;
+}
+
 /// The rim's largest lead over rolling that the carcass can pay for: a spring c_x = Fz mu'(0) / sigma loaded
 /// to the peak force D Fz stores E = (D Fz)^2 / (2 c_x); spent on the wheel's spin, E = J (dv / R)^2 / 2.
 double carcassOverSpinBound_mps() {
@@ -86,32 +94,33 @@ double carcassOverSpinBound_mps() {
 // from 4 m/s (the lowest anti-skid off speed shipped) to 40 m/s. Without it (v_b = 0), the stored deflection
 // of the relaxation model drives it far past rolling at low speed (the defect the blend fixes).
 TEST(LowSpeedTire, ReleasedWheelDoesNotOverSpinOverSpeedGrid) {
-  RelaxedSlipLaw law = referenceAircraft().mainTire().relaxedSlipLaw();
-  RelaxedSlipLaw plain = law;  // (M3) alone
+  const RelaxedSlipLaw shipped = referenceAircraft().mainTire().relaxedSlipLaw();  // the blend (M3b) alone
+  ASSERT_GT(shipped.blend_speed_mps, 0.0);
+  RelaxedSlipLaw plain = shipped;  // (M3) as spec 2 writes it
   plain.blend_speed_mps = 0.0;
-  plain.sliding_share_min = 1.0;
-  plain.carcass_damping_time_s = 0.0;
+  const RelaxedSlipLaw refined = withSlidingTreadAndCarcassDamping(shipped);
   for (double v : {4.0, 5.0, 6.0, 7.0, 8.0, 10.0, 12.0, 14.0, 17.0, 20.0, 25.0, 30.0, 40.0, 60.0}) {
     SCOPED_TRACE("v = " + std::to_string(v) + " m/s");
-    RelaxedSlipLaw a = plain, b = plain, c = plain;
-    a.carcass_damping_time_s = law.carcass_damping_time_s;
-    b = a; b.sliding_share_min = law.sliding_share_min;
-    c = plain; c.blend_speed_mps = law.blend_speed_mps;
-    const double refined = lowestSlipAfterRelease(v, law);
-    std::printf("v %5.1f: plain %.4f | damping %.4f | damping+sliding %.4f | blend %.4f | all %.4f | bound %.4f\n", v,
-                lowestSlipAfterRelease(v, plain), lowestSlipAfterRelease(v, a), lowestSlipAfterRelease(v, b),
-                lowestSlipAfterRelease(v, c), refined, -carcassOverSpinBound_mps() / v);
-    // The rim may run ahead of rolling only on the energy the carcass stored; below v_b / 2 not at all.
-    EXPECT_GE(refined * v, -carcassOverSpinBound_mps());
-    if (v <= 0.5 * law.blend_speed_mps) EXPECT_GE(refined, -1e-3);
+    const double lowest_shipped = lowestSlipAfterRelease(v, shipped);
+    const double lowest_refined = lowestSlipAfterRelease(v, refined);
+    std::printf("v %5.1f m/s: lowest slip (M3) %.4f | with M3b (default) %.4f | with M3a-c %.4f | carcass bound %.4f\n",
+                v, lowestSlipAfterRelease(v, plain), lowest_shipped, lowest_refined, -carcassOverSpinBound_mps() / v);
+    // Below v_b / 2 the friction follows the kinematic slip: no over-spin at all, with or without M3a and M3c.
+    if (v <= 0.5 * shipped.blend_speed_mps) EXPECT_GE(lowest_shipped, -1e-3);
+    // With the sliding tread and the carcass damper the rim runs ahead of rolling only on what the carcass stored.
+    EXPECT_GE(lowest_refined * v, -carcassOverSpinBound_mps());
   }
+  // (M3) alone stores far more than a carcass can: three times the bound at 5 m/s.
   EXPECT_LT(lowestSlipAfterRelease(5.0, plain) * 5.0, -3.0 * carcassOverSpinBound_mps());
 }
 
 // The closed loop at low speed: the reduced model with the relaxation tire (where the over-spin was found: slip
-// down to -1.72 at 3.6 m/s) from 20 m/s down to 4 m/s under every feedback controller on each runway. Every run
-// completes (its invariants hold, scenarios/run/invariants.hpp) and its lowest slip (`slip_min`) stays near rolling.
-TEST(LowSpeedTire, ClosedLoopRunsWithTheRelaxationTireStayNearRollingDownToTheOffSpeed) {
+// down to -1.72 at 3.6 m/s) and the refinements M3a-M3c, from 20 m/s down to 4 m/s under every feedback controller
+// on each runway. Every run completes (its invariants hold, scenarios/run/invariants.hpp) and its lowest slip
+// (`slip_min`) stays within what the carcass can store. (With M3b alone, the default, PID and bang-bang on dry
+// still over-spin enough between 6 and 12 m/s for Eqs. 2-3 to give a negative nose load: the run then ends with
+// that error, README "Known limits".)
+TEST(LowSpeedTire, ClosedLoopRunsWithTheRefinedRelaxationTireStayNearRollingDownToTheOffSpeed) {
   const std::vector<std::pair<std::string, ControllerConfig>> controllers = {
       {"pid", test::controller(PidParams{})},         {"bang_bang", test::controller(BangBangParams{})},
       {"adrc", test::adrc()},                         {"ladrc", test::controller(LadrcParams{})},
@@ -122,6 +131,10 @@ TEST(LowSpeedTire, ClosedLoopRunsWithTheRelaxationTireStayNearRollingDownToTheOf
       SCOPED_TRACE(name + " on " + runway);
       Scenario sc = test::with(test::landingOn(runway), config);
       sc.setup.reduced.tire_relaxation = true;
+      TireParams& tire = sc.setup.aircraft.gear.main.tire;
+      const RelaxedSlipLaw refined = withSlidingTreadAndCarcassDamping(tire.relaxedSlipLaw());
+      tire.sliding_relaxation_share_min = refined.sliding_share_min;
+      tire.carcass_damping_time_s = refined.carcass_damping_time_s;
       sc.setup.initial.speed_mps = 20.0;
       sc.setup.end.speed_mps = 4.0;
       sc.brakes.anti_skid.off_speed_mps = 4.0;

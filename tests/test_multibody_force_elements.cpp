@@ -116,7 +116,12 @@ HandTire handTire(Fixture& f, const SimTK::State& s, Leg leg) {
   t.R = std::min(t.h, p.free_radius_m);
   const double deflection = p.free_radius_m - t.h;
   t.Fz = deflection > 0.0 ? std::max(p.stiffness_Npm * deflection - p.damping_Nspm * v_GH[1], 0.0) : 0.0;
-  t.mu = pacejkaMu(conditionAt(p_GH[0]), f.sys.tire(leg).getRelaxedSlip(s));
+  // mu at the relaxation tire's force slip (tire_slip.hpp: the relaxed slip, handed to the kinematic one below v_b)
+  const PacejkaCoefficients c = conditionAt(p_GH[0]);
+  const double kappa = f.sys.tire(leg).getRelaxedSlip(s);
+  const double force_slip = relaxedTireSlip(p.relaxedSlipLaw(), kappa, pacejkaMu(c, kappa), c.B * c.C * c.D, t.v,
+                                            t.omega, t.R).force_slip;
+  t.mu = pacejkaMu(c, force_slip);
   t.Fx = -t.mu * t.Fz;
   return t;
 }

@@ -355,7 +355,7 @@ TEST(ControllerFile, AWrittenFileLoadsAsTheSameController) {
 
 TEST(TuneCommand, ABaselineIsTunedWithTheRobustTermAndItsResultRuns) {
   test::TempDir dir("tune_baseline");
-  const auto t = runLgsim("tune " + kScenarios + "dry.yaml --controller pbm --particles 2 --iterations 1 --robust-samples 1 "
+  const auto t = runLgsim("tune " + kScenarios + "dry.yaml --controller pbm --particles 2 --iterations 1 --robust-samples 1 --one-tire-law "
                           "--threads 1 --out " + (dir / "tune").string());
   ASSERT_EQ(t.exit_code, 0) << t.output;
   const nlohmann::json j = nlohmann::json::parse(test::readText(dir / "tune/summary.json"));

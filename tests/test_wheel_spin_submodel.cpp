@@ -14,7 +14,8 @@ WheelSubmodelParams params() {
   WheelSubmodelParams p;
   p.spin_inertia_kgm2 = 7.2;
   p.bearing_damping_Nms = 2.0;
-  p.relaxation_length_m = 0.25;
+  // The plain relaxation equation (M3), without the refinements M3a-M3c, whose closed forms follow.
+  p.tire_law = {0.25, 0.0, 1.0, 0.0};
   return p;
 }
 
@@ -30,10 +31,10 @@ TEST(WheelSubmodel, LockedWheelRelaxesToFullSlip) {
   WheelSubmodelIntegrals acc;
   auto mu = [c](double slip, double) { return c * slip; };
   advanceWheelSubmodel(p, in, mu, x, acc, 0.0, T / 40, 40);
-  const double decay = std::exp(-v * T / p.relaxation_length_m);
+  const double decay = std::exp(-v * T / p.tire_law.relaxation_length_m);
   EXPECT_EQ(x.omega_radps, 0.0);
   EXPECT_NEAR(x.kappa, 1.0 - (1.0 - kappa0) * decay, 1e-7);
-  const double int_mu_Fz = c * Fz * (T - (1.0 - kappa0) * p.relaxation_length_m / v * (1.0 - decay));
+  const double int_mu_Fz = c * Fz * (T - (1.0 - kappa0) * p.tire_law.relaxation_length_m / v * (1.0 - decay));
   EXPECT_NEAR(acc.mu_load_Ns, int_mu_Fz, 1e-6 * int_mu_Fz);
   EXPECT_NEAR(acc.load_Ns, Fz * T, 1e-9 * Fz * T);
   EXPECT_NEAR(acc.strut_torque_Nms, int_mu_Fz * R, 1e-6 * int_mu_Fz * R);  // held: Tb = mu Fz R

@@ -43,8 +43,16 @@ TireContact TireElement::calcContact(const State& s) const {
   c.loaded_radius_m = std::min(c.hub_height_m, radial_.free_radius_m);
   c.radial = calcTireRadialForce(radial_, c.hub_height_m, v_GH[1]);
   c.slip = kinematicSlip(c.hub_speed_mps, c.omega_radps, c.loaded_radius_m);
-  c.force_slip = relaxation_ ? getRelaxedSlip(s) : c.slip;
-  c.mu = runway_.segmentAt(c.runway_x_m, s.getTime()).tire.mu(c.force_slip);
+  const PacejkaCoefficients& tire = runway_.segmentAt(c.runway_x_m, s.getTime()).tire;
+  c.force_slip = c.slip;
+  if (relaxation_) {
+    const double kappa = getRelaxedSlip(s);
+    const RelaxedSlip relaxed = relaxedTireSlip(radial_.relaxedSlipLaw(), kappa, tire.mu(kappa), tire.B * tire.C * tire.D,
+                                                c.hub_speed_mps, c.omega_radps, c.loaded_radius_m);
+    c.force_slip = relaxed.force_slip;
+    c.kappa_rate = relaxed.kappa_rate;
+  }
+  c.mu = tire.mu(c.force_slip);
   c.longitudinal_N = -c.mu * c.radial.load_N;
   c.drive_torque_Nm = -c.longitudinal_N * c.loaded_radius_m;
   // The contact's material point is R below the hub: v_GC.x = v_GH.x + (w x p_HC).x = v - omega R.
@@ -100,8 +108,7 @@ void TireElement::realizeAcceleration(const State& s) const {
   const TireContact c = calcContact(s);
   SimTK::Vector& zdot = matter_.updZDot(s);
   // Relaxation-length slip (spec 2); without relaxation the state is left constant.
-  zdot[kappa_ix_] =
-      relaxation_ ? relaxedSlipRate(getRelaxedSlip(s), c.hub_speed_mps, c.omega_radps, c.loaded_radius_m, sigma_) : 0.0;
+  zdot[kappa_ix_] = c.kappa_rate;  // 0 without relaxation: the state is left constant
   // Radial damping plus the friction's power at the sliding contact point (-Fx v_GC.x >= 0 when braking).
   zdot[work_ix_] = c.radial.dissipated_W - c.longitudinal_N * c.slip_speed_mps;
 }

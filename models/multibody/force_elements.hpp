@@ -76,6 +76,7 @@ struct TireContact {
   double longitudinal_N = 0.0;   ///< Fx = -mu Fz on the wheel at the contact point, forwards positive [N]
   double drive_torque_Nm = 0.0;  ///< -Fx R: torque of Fx about the axle, spinning the wheel forwards [N m]
   double slip_speed_mps = 0.0;   ///< v_GC.x: velocity of the wheel's material point at the contact [m/s]
+  double kappa_rate = 0.0;       ///< kappa_dot of the relaxation tire (0 without relaxation) [1/s]
 };
 
 /// Tire: radial spring-damper against the runway plane (only pushes) and the longitudinal Pacejka
@@ -87,11 +88,11 @@ class TireElement final : public SimTK::Force::Custom::Implementation {
   /// (gear_dynamics/wheel_spin_submodel.hpp); this element then applies the radial force and
   /// Fx = -mu_held Fz at the hub, mu_held a discrete variable the model sets at each macro step (the
   /// sub-model's load-weighted mean friction over it), and leaves the slip state constant.
-  /// `frame` (kept by reference) places the runway's segments in ground (RunwayFrame).
+  /// `frame` (kept by reference) places the runway's segments in ground (RunwayFrame); `radial` also carries the
+  /// relaxation length and its refinements (TireParams::relaxedSlipLaw).
   TireElement(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::MobilizedBody& wheel, TireParams radial,
-              double relaxation_length_m, bool relaxation, const Runway& runway, const RunwayFrame& frame,
-              bool multirate = false)
-      : matter_(matter), wheel_(wheel), radial_(radial), sigma_(relaxation_length_m), relaxation_(relaxation),
+              bool relaxation, const Runway& runway, const RunwayFrame& frame, bool multirate = false)
+      : matter_(matter), wheel_(wheel), radial_(radial), relaxation_(relaxation),
         runway_(runway), frame_(frame), multirate_(multirate) {
     radial_.validate();
   }
@@ -122,7 +123,6 @@ class TireElement final : public SimTK::Force::Custom::Implementation {
   const SimTK::SimbodyMatterSubsystem& matter_;
   SimTK::MobilizedBody wheel_;
   TireParams radial_;
-  double sigma_;
   bool relaxation_;
   const Runway& runway_;
   const RunwayFrame& frame_;

@@ -81,7 +81,7 @@ LandingSystem::LandingSystem(const AircraftParams& ac, const Runway& runway, con
     auto* oleo = new OleoStrutElement(matter_, L.strut, L.oleo_params);
     L.oleo_ix = SimTK::Force::Custom(forces_, oleo).getForceIndex();  // the force subsystem owns the element
     L.oleo = oleo;
-    auto* tire = new TireElement(matter_, L.wheel, L.tire_params, L.tire_params.relaxation_length_m, options.tire_relaxation, runway,
+    auto* tire = new TireElement(matter_, L.wheel, L.tire_params, options.tire_relaxation, runway,
                                  runway_frame_, options.multirate);
     L.tire_ix = SimTK::Force::Custom(forces_, tire).getForceIndex();
     L.tire = tire;

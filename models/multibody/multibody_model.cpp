@@ -268,7 +268,7 @@ class MultirateRun {
       WheelSubmodelParams& p = params_[int(leg)];
       p.spin_inertia_kgm2 = sys.lumpedWheel(leg).spin_inertia_kgm2;
       p.bearing_damping_Nms = sys.lumpedWheel(leg).bearing_damping_Nms;
-      p.relaxation_length_m = sys.lumpedTire(leg).relaxation_length_m;
+      p.tire_law = sys.lumpedTire(leg).relaxedSlipLaw();
       p.relaxation = sc.multibody.tire_relaxation;
       p.braked = leg == Leg::Main;
       p.brake = sys.lumpedBrake(leg);
@@ -524,7 +524,12 @@ class MultirateRun {
     return kinematicSlip(hubSpeedAt(leg, tau), groundOmega(leg, tau), inputs_[int(leg)].radius_m);
   }
   [[nodiscard]] double forceSlip(Leg leg, double tau) const {
-    return sc_.multibody.tire_relaxation ? wheel_[int(leg)].kappa : kinematicSlipAt(leg, tau);
+    if (!sc_.multibody.tire_relaxation) return kinematicSlipAt(leg, tau);
+    const double kappa = wheel_[int(leg)].kappa;
+    const WheelSubmodelInputs& in = inputs_[int(leg)];
+    return relaxedTireSlip(params_[int(leg)].tire_law, kappa, frictionAt(leg, kappa, tau), in.friction_slope,
+                           hubSpeedAt(leg, tau), groundOmega(leg, tau), in.radius_m)
+        .force_slip;
   }
   [[nodiscard]] double frictionAt(Leg leg, double slip, double tau) const {
     return sc_.runway.segmentAt(sys_.runwayX(hubXAt(leg, tau)), t0_ + tau).tire.mu(slip);
@@ -563,7 +568,11 @@ class MultirateRun {
       for (Leg leg : {Leg::Main, Leg::Nose}) {
         const int l = int(leg);
         auto mu = [this, leg](double slip, double at) { return frictionAt(leg, slip, at); };
-        advanceWheelSubmodel(params_[l], inputs_[l], mu, wheel_[l], acc[l], a, (e - a) / steps, steps);
+        // Below the tire's blend speed the friction follows the kinematic slip, which is stiff (M4): more steps.
+        const PacejkaCoefficients& tire = sc_.runway.segmentAt(sys_.runwayX(hubXAt(leg, a)), t0 + a).tire;
+        inputs_[l].friction_slope = tire.B * tire.C * tire.D;
+        const int n = stableWheelSubsteps(params_[l], inputs_[l], wheel_[l], tire.mu(wheel_[l].kappa), a, e - a, steps);
+        advanceWheelSubmodel(params_[l], inputs_[l], mu, wheel_[l], acc[l], a, (e - a) / n, n);
       }
       a = e;
     }
@@ -593,8 +602,13 @@ class MultirateRun {
     const double R = std::min(mw.getBodyOriginLocation(s)[1], sys_.lumpedTire(Leg::Main).free_radius_m);
     const double omega_g = ti.main.omega_radps - pitch_rate;
     const double slip = kinematicSlip(hub_v, omega_g, R);
-    const double force_slip = sc_.multibody.tire_relaxation ? ti.main.kappa : slip;
     const RunwaySegment& seg = sc_.runway.segmentAt(sys_.runwayX(hub_x), s.getTime());
+    const double force_slip =
+        sc_.multibody.tire_relaxation
+            ? relaxedTireSlip(params_[0].tire_law, ti.main.kappa, seg.tire.mu(ti.main.kappa),
+                              seg.tire.B * seg.tire.C * seg.tire.D, hub_v, omega_g, R)
+                  .force_slip
+            : slip;
     const double mu = seg.tire.mu(force_slip);
     const WheelSubmodelParams& p = params_[0];
     const double Tb = brakeTorqueOnWheel(ti.main.omega_radps, mu * main_radial.load_N * R, p.bearing_damping_Nms,

@@ -33,6 +33,9 @@ TireParams readTire(YamlMap m) {
   p.stiffness_Npm = m.quantity("stiffness_Npm", 1.0);
   p.damping_Nspm = m.quantity("damping_Nspm", 1.0);
   p.relaxation_length_m = m.quantity("relaxation_length_m", 1.0);
+  p.relaxation_blend_speed_mps = m.quantity("relaxation_blend_speed_mps", p.relaxation_blend_speed_mps, 1.0);
+  p.sliding_relaxation_share_min = m.quantity("sliding_relaxation_share_min", p.sliding_relaxation_share_min, 1.0);
+  p.carcass_damping_time_s = m.quantity("carcass_damping_time_s", p.carcass_damping_time_s, 1.0);
   m.finish();
   m.validate(p);
   return p;

@@ -43,7 +43,7 @@ ReleaseBoundResult boundAt(const Scenario& sc, const RunRecord& rec, std::size_t
   ReleaseBoundInput in;
   in.wheel.spin_inertia_kgm2 = ac.mainWheel().spin_inertia_kgm2;
   in.wheel.bearing_damping_Nms = ac.mainWheel().bearing_damping_Nms;
-  in.wheel.relaxation_length_m = ac.mainTire().relaxation_length_m;
+  in.wheel.tire_law = ac.mainTire().relaxedSlipLaw();
   in.wheel.relaxation = tireRelaxation(sc);
   in.wheel.brake = ac.brake;  // the plant's valve and torque gain (a valve variation is the plant's)
   in.tire = tire;
