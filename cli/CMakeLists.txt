@@ -1,5 +1,5 @@
 # The lgsim executable: command-line parsing over the scenarios and render layers.
-add_executable(lgsim main.cpp tune.cpp compare.cpp sweep.cpp process_group.cpp)
+add_executable(lgsim main.cpp tune.cpp compare.cpp sweep.cpp process_group.cpp progress.cpp)
 target_link_libraries(lgsim PRIVATE lgsim_scenarios lgsim_render CLI11::CLI11)
 target_compile_options(lgsim PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(lgsim PRIVATE LGSIM_VERSION="${PROJECT_VERSION}")

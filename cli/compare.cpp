@@ -6,6 +6,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "cli/progress.hpp"
 #include "controller/controller_config.hpp"
 #include "render/figures.hpp"
 #include "scenarios/run/output_folder.hpp"
@@ -136,24 +137,29 @@ int commandCompare(const CompareOptions& o) {
   OutputFolder folder(o.out_dir);  // checked before the runs; replaced whole when they have all succeeded
   std::vector<Row> rows;
   int failed = 0;
+  ProgressLine line("run", runs.size(), ProgressLine::wanted(o.progress));
   for (std::size_t i = 0; i < runs.size(); ++i) {
+    line.update(i, runs[i].name + " with " + labels[i]);
+    std::filesystem::path sub = folder.staging() / compareRunFolderName(runs[i].name, labels[i]);
+    for (int k = 2; std::filesystem::exists(sub); ++k)  // the same scenario given twice
+      sub = folder.staging() / (compareRunFolderName(runs[i].name, labels[i]) + "_" + std::to_string(k));
+    std::filesystem::create_directory(sub);
     RunResult r;
     try {
-      r = runScenario(runs[i]);
+      r = runScenarioInto(runs[i], sub);  // the time series streams into the run's sub-folder
     } catch (const SimulationError& e) {
-      // One run's numerical trouble is that run's result, reported in its row; the others still count.
+      // One run's numerical trouble is that run's result, reported in its row; the others still count. Its
+      // sub-folder goes: nothing that looks like a result is left of it.
+      std::filesystem::remove_all(sub);
+      if (ProgressLine::wanted(o.progress)) std::cerr << "\n";  // below the progress line
       std::cerr << "lgsim: run failed: " << runs[i].name << " with " << labels[i] << ": " << e.what() << "\n";
       rows.push_back({runs[i].name, labels[i], RunMetrics{}, e.what()});
       ++failed;
       continue;
     }
-    std::filesystem::path sub = folder.staging() / compareRunFolderName(runs[i].name, labels[i]);
-    for (int k = 2; std::filesystem::exists(sub); ++k)  // the same scenario given twice
-      sub = folder.staging() / (compareRunFolderName(runs[i].name, labels[i]) + "_" + std::to_string(k));
-    std::filesystem::create_directory(sub);
-    writeRunOutputs(r, sub);
-    rows.push_back({runs[i].name, labels[i], r.metrics});
+    rows.push_back({runs[i].name, labels[i], r.metrics, ""});
   }
+  line.update(runs.size());
 
   std::ostringstream csv, md;
   for (std::size_t j = 0; j < kCsvHeader.size(); ++j) csv << (j ? "," : "") << kCsvHeader[j];

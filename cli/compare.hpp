@@ -16,6 +16,7 @@ struct CompareOptions {
   std::string out_dir = "results/compare";
   std::vector<std::string> overrides;      ///< --set, applied to every scenario
   bool plot = false;                       ///< --plot: overlay figures and DIR/report.html
+  bool progress = false;                   ///< --progress: the progress line also when stderr is not a terminal
 };
 
 /// Throws InputError for bad input (unknown controller, scenario file errors).

@@ -72,8 +72,8 @@ int commandRun(const RunOptions& o) {
   const std::filesystem::path out =
       o.out_dir.empty() ? std::filesystem::path("results") / sc.name : std::filesystem::path(o.out_dir);
   lgsim::OutputFolder folder(out);  // checked before the run; replaced whole only when the run succeeds
-  const lgsim::RunResult r = lgsim::runScenario(sc);
-  lgsim::writeRunOutputs(r, folder.staging());
+  // The time series streams into the staging folder as the model runs (memory flat in simulated time).
+  const lgsim::RunResult r = lgsim::runScenarioInto(sc, folder.staging());
   if (o.plot) lgsim::renderFolder(folder.staging());
   folder.commit();
   std::cout << lgsim::summaryTable(r.summary);
@@ -138,6 +138,7 @@ int main(int argc, char** argv) {
       ->take_all()
       ->allow_extra_args(false);
   compare_cmd->add_flag("--plot", compare.plot, "also draw the overlay figures and DIR/report.html");
+  compare_cmd->add_flag("--progress", compare.progress, "show the progress line also when stderr is not a terminal");
 
   try {
     app.parse(argc, argv);

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "cli/process_group.hpp"
+#include "cli/progress.hpp"
 #include "gear_dynamics/errors.hpp"
 #include "scenarios/io/scenario_file.hpp"
 #include "scenarios/io/sweep_vary.hpp"
@@ -40,8 +41,6 @@ const char* kSweepHelp =
     "Outputs: DIR/samples.csv (one row per sample, in sample order), DIR/statistics.json; prints P5/P50/P95 and\n"
     "probabilities. Reproducible by --seed with any --threads and any number of mpirun processes.";
 
-bool stderrIsTerminal() { return ::isatty(STDERR_FILENO) != 0; }
-
 }  // namespace
 
 CLI::App* addSweepCommand(CLI::App& app, SweepOptions& o) {
@@ -59,6 +58,7 @@ CLI::App* addSweepCommand(CLI::App& app, SweepOptions& o) {
       ->take_all()
       ->allow_extra_args(false);
   c->add_option("--out", o.out_dir, "output folder")->required();
+  c->add_flag("--progress", o.progress, "show the progress line also when stderr is not a terminal");
   return c;
 }
 
@@ -115,15 +115,9 @@ int runSweepCommand(const SweepOptions& o) {
 
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
-  const bool show = group.isRoot() && stderrIsTerminal();
-  const auto progress = [&](std::size_t done, std::size_t total) {
-    if (!show) return;
-    const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-    const double left = elapsed / static_cast<double>(done) * static_cast<double>(total - done);
-    std::cerr << "\r  sample " << done << "/" << total << (group.size() > 1 ? " (this process)" : "") << "  elapsed "
-              << std::fixed << std::setprecision(0) << elapsed << " s  left ~" << left << " s   " << std::defaultfloat
-              << std::flush;
-    if (done == total) std::cerr << "\n";
+  ProgressLine line("sample", mine.size(), group.isRoot() && ProgressLine::wanted(o.progress));
+  const auto progress = [&](std::size_t done, std::size_t) {
+    line.update(done, group.size() > 1 ? "(this process)" : "");
   };
   const std::vector<SweepOutcome> my_outcomes = evaluateSweep(plan, mine, loader, group.threadsPerProcess(o.threads), progress);
 

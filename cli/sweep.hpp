@@ -9,6 +9,7 @@
 namespace lgsim::cli {
 
 struct SweepOptions {
+  bool progress = false;  ///< --progress: the progress line also when stderr is not a terminal
   std::string scenario;
   std::vector<std::string> vary;       // KEY=DIST
   std::vector<std::string> overrides;  // --set, applied to every sample before its draws

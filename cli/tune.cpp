@@ -1,5 +1,7 @@
 #include "cli/tune.hpp"
 
+#include "cli/progress.hpp"
+
 #include <unistd.h>
 
 #include <cmath>
@@ -31,6 +33,7 @@ CLI::App* addTuneCommand(CLI::App& app, TuneOptions& o) {
   c->add_option("--algorithm", o.algorithm, "improved (the paper's) | standard")
       ->check(CLI::IsMember({"improved", "standard"}));
   c->add_flag("--plot", o.plot, "also draw the convergence figures (PNG, SVG) and DIR/report.html");
+  c->add_flag("--progress", o.progress, "show the progress line also when stderr is not a terminal");
   c->add_option("--particles", o.particles, "swarm size")->check(CLI::Range(2, 10000));
   c->add_option("--iterations", o.iterations, "iterations (swarm evaluations)")->check(CLI::Range(1, 10000));
   c->add_option("--seed", o.seed, "random seed >= 0 (the result depends on it only, not on --threads)")
@@ -139,15 +142,6 @@ std::string csvOfHistory(const PsoResult& r) {
   return s.str();
 }
 
-void progressLine(const PsoIterationRecord& h, int iterations) {
-  if (!::isatty(STDERR_FILENO)) return;
-  const double per_iteration = h.wall_time_s / (h.iteration + 1);
-  const double left = per_iteration * (iterations - h.iteration - 1);
-  std::cerr << "\r  iteration " << std::setw(4) << (h.iteration + 1) << "/" << iterations << "  best "
-            << std::setprecision(6) << h.global_best << "  elapsed " << std::fixed << std::setprecision(0)
-            << h.wall_time_s << " s  left ~" << left << " s   " << std::defaultfloat << std::flush;
-  if (h.iteration + 1 == iterations) std::cerr << "\n";
-}
 
 /// Spreads each iteration's particle evaluations over the processes of an mpirun launch: rank 0 (which runs the
 /// swarm and draws every random number) broadcasts the positions, every rank evaluates particles rank, rank + K,
@@ -312,7 +306,12 @@ int runTuneCommand(const TuneOptions& o) {
   }
 
   PsoHooks hooks = batch_hooks;
-  hooks.progress = [&](const PsoIterationRecord& h) { progressLine(h, o.iterations); };
+  ProgressLine line("iteration", static_cast<std::size_t>(o.iterations), ProgressLine::wanted(o.progress));
+  hooks.progress = [&](const PsoIterationRecord& h) {
+    std::ostringstream best;
+    best << "best " << std::setprecision(6) << h.global_best;
+    line.update(static_cast<std::size_t>(h.iteration + 1), h.wall_time_s, best.str());
+  };
   const PsoResult r = runPso(fn, bounds, ps, hooks);
   stopOtherRanks();
 

@@ -9,6 +9,7 @@
 namespace lgsim::cli {
 
 struct TuneOptions {
+  bool progress = false;  ///< --progress: the progress line also when stderr is not a terminal
   std::string scenario;
   std::vector<std::string> more_scenarios;
   std::string algorithm = "improved";

@@ -25,7 +25,10 @@ class SimulationError : public std::runtime_error {
 /// the key with the same stem (`pressure_max_MPa`) and can restate the range in that key's unit.
 class FieldRangeError : public std::invalid_argument {
  public:
-  FieldRangeError(std::string stem, std::string unit, double value, double lo, double hi, bool lo_open, bool hi_open);
+  /// `reason`, if given, says why the range is what it is (the physics a value outside it would break); it is
+  /// appended to every message.
+  FieldRangeError(std::string stem, std::string unit, double value, double lo, double hi, bool lo_open, bool hi_open,
+                  std::string reason = "");
   [[nodiscard]] const std::string& stem() const { return stem_; }
   [[nodiscard]] const std::string& unit() const { return unit_; }
   /// The field's name: stem, or stem_unit.
@@ -38,6 +41,7 @@ class FieldRangeError : public std::invalid_argument {
   std::string stem_, unit_;
   double value_, lo_, hi_;
   bool lo_open_, hi_open_;
+  std::string reason_;
 };
 
 }  // namespace lgsim

@@ -10,7 +10,8 @@
 namespace lgsim {
 
 /// Throws FieldRangeError unless lo <= value <= hi (strict at a bound when it is open) and value is finite.
+/// `reason`: why the range is what it is, for a bound with a physical reason (it ends the message).
 void requireInRange(const std::string& stem, const std::string& unit, double value, double lo, double hi,
-                    bool lo_open = false, bool hi_open = false);
+                    bool lo_open = false, bool hi_open = false, const std::string& reason = "");
 
 }  // namespace lgsim

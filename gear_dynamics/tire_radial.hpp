@@ -16,6 +16,9 @@ struct TireParams {
 
   /// Throws FieldRangeError naming the field.
   void validate() const;
+  /// Throws FieldRangeError (stiffness) when the tire's static deflection under `static_load_N` would exceed half
+  /// its free radius: aircraft tires are rated at 32-35 % deflection; at half the radius the rim is near the runway.
+  void requireCarries(double static_load_N) const;
   /// `legs` identical tires in parallel: stiffness and damping scale, radius and relaxation length do not.
   [[nodiscard]] TireParams lumped(double legs) const {
     TireParams t = *this;

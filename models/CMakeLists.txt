@@ -8,6 +8,7 @@ add_library(lgsim_models STATIC
   reduced_model.cpp
   landing_model.cpp
   model_names.cpp
+  progress_budget.cpp
   multibody/force_elements.cpp
   multibody/landing_system.cpp
   multibody/multibody_model.cpp

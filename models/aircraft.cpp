@@ -57,6 +57,18 @@ void AircraftParams::validate() const {
   // The fuselage carries what the gear does not: the aircraft must outweigh its unsprung masses.
   const double unsprung = braked_wheels * gear.main.unsprungMass_kg() + gear.nose.unsprungMass_kg();
   requireInRange("mass", "kg", mass_kg, unsprung, 1e6, true);
+  gear.main.tire.requireCarries(staticMainTireLoad_N());
+  gear.nose.tire.requireCarries(staticNoseTireLoad_N());
+}
+
+double AircraftParams::staticMainTireLoad_N() const {
+  const GeometryParams& g = geometry;
+  return weight_N() * g.nose_gear_ahead_m / (g.main_gear_aft_m + g.nose_gear_ahead_m) / braked_wheels;
+}
+
+double AircraftParams::staticNoseTireLoad_N() const {
+  const GeometryParams& g = geometry;
+  return weight_N() * g.main_gear_aft_m / (g.main_gear_aft_m + g.nose_gear_ahead_m);
 }
 
 }  // namespace lgsim

@@ -87,6 +87,9 @@ struct AircraftParams {
     return geometry.main_gear_aft_m / (geometry.main_gear_aft_m + geometry.nose_gear_ahead_m);
   }
   [[nodiscard]] double weight_N() const { return mass_kg * gravity_mps2; }
+  /// At rest, no lift, no braking (docs/model.md 2.3): one main tire's and the nose tire's share of the weight [N].
+  [[nodiscard]] double staticMainTireLoad_N() const;
+  [[nodiscard]] double staticNoseTireLoad_N() const;
   /// The braked main wheel (r, Jw, Bw) and tire (sigma): one source for both models and the controllers.
   [[nodiscard]] const WheelParams& mainWheel() const { return gear.main.wheel; }
   [[nodiscard]] const TireParams& mainTire() const { return gear.main.tire; }

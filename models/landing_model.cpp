@@ -5,6 +5,14 @@
 
 namespace lgsim {
 
+RunRecord LandingModel::run(const LandingSetup& setup, BrakePort& brakes) const {
+  std::vector<OutputRow> rows;
+  RowsInMemory sink(rows);
+  RunRecord rec = run(setup, brakes, sink);
+  rec.rows = std::move(rows);
+  return rec;
+}
+
 std::unique_ptr<LandingModel> makeLandingModel(const std::string& name) {
   if (name == "reduced") return std::make_unique<ReducedModel>();
   if (name == "multibody") return std::make_unique<MultibodyModel>();

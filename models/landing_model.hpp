@@ -8,6 +8,7 @@
 #include "gear_dynamics/errors.hpp"
 #include "models/brake_port.hpp"
 #include "models/landing_setup.hpp"
+#include "models/output_sink.hpp"
 #include "models/run_record.hpp"
 
 namespace lgsim {
@@ -16,9 +17,12 @@ class LandingModel {
  public:
   virtual ~LandingModel() = default;
   [[nodiscard]] virtual std::string name() const = 0;
-  /// Simulates the landing roll, braked through `brakes` (reset here). Throws SimulationError on numerical
-  /// trouble, InputError when the setup asks for something this model cannot do.
-  [[nodiscard]] virtual RunRecord run(const LandingSetup& setup, BrakePort& brakes) const = 0;
+  /// Simulates the landing roll, braked through `brakes` (reset here), handing each time-series row to `rows` as
+  /// it is computed (the record's `rows` stay empty). Throws SimulationError on numerical trouble, InputError
+  /// when the setup asks for something this model cannot do.
+  [[nodiscard]] virtual RunRecord run(const LandingSetup& setup, BrakePort& brakes, OutputSink& rows) const = 0;
+  /// The same, keeping the rows in the record's `rows` (tests, short runs).
+  [[nodiscard]] RunRecord run(const LandingSetup& setup, BrakePort& brakes) const;
 };
 
 /// The model names: "reduced", "multibody".

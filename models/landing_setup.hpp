@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "models/aircraft.hpp"
+#include "models/progress_budget.hpp"
 #include "models/runway.hpp"
 
 namespace lgsim {
@@ -44,6 +45,9 @@ struct ReducedModelOptions {
   std::string integrator = "bs3";     ///< one of reducedIntegratorNames()
   double rel_tolerance = 1e-6;    ///< adaptive integrator tolerance (relative) [-]
   double abs_tolerance = 1e-9;    ///< adaptive integrator tolerance (absolute, in each state's unit) [-]
+  /// The run ends with an error beyond these (models/progress_budget.hpp). A normal run takes about one step per
+  /// controller period (1000 per simulated second); a wheel at the spin-inertia floor, about 4e5.
+  ProgressBudgetLimits budget{2e6, 120.0};
 };
 
 /// The Simbody integrators the multibody model offers (the scenario key `multibody.integrator`).
@@ -68,6 +72,9 @@ struct MultibodyOptions {
   double macro_load_change = 0.01;
   /// multirate: ... or while a wheel's |kinematic slip| exceeds this (spin-up, deep skids) [-]
   double macro_deep_slip = 0.3;
+  /// The run ends with an error beyond these (models/progress_budget.hpp). A normal run takes 150-1000 Simbody
+  /// steps per simulated second (touchdowns and rolls); a fixed step raises the step limit to 2 / fixed_step_s.
+  ProgressBudgetLimits budget{2e5, 120.0};
 };
 
 struct LandingSetup {

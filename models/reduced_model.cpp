@@ -5,10 +5,12 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "gear_dynamics/tire_slip.hpp"
 #include "gear_dynamics/wheel_brake.hpp"
 #include "models/ground_loads.hpp"
+#include "models/progress_budget.hpp"
 #include "models/run_scaffold.hpp"
 
 namespace lgsim {
@@ -117,9 +119,11 @@ class EmbeddedRungeKutta {
 
   /// Advances y from t0 to t1 with the first stage k1 = f(t0, y) given. `rhs(t, y)` returns the full
   /// evaluation; on return `last` holds the evaluation at (t1, y(t1)) under this interval's inputs.
+  /// Every 256 attempted steps the budget is told the progress (it throws when the equations are too stiff).
   /// Returns the accepted steps.
   template <class Rhs>
-  long advance(Rhs&& rhs, StateArray& y, double t0, double t1, const StateArray& k1, ReducedEvaluation& last) {
+  long advance(Rhs&& rhs, StateArray& y, double t0, double t1, const StateArray& k1, ReducedEvaluation& last,
+               ProgressBudget& budget) {
     constexpr int S = Tableau::S;
     std::array<StateArray, S> k;
     k[0] = k1;
@@ -127,6 +131,7 @@ class EmbeddedRungeKutta {
     long accepted = 0;
     int rejected_in_a_row = 0;
     while (t < t1) {
+      if ((++attempted_ & 255) == 0) budget.check(t, attempted_);
       const bool clipped = h_ >= (t1 - t) * (1.0 - 1e-9);  // no sliver of a step left before t1
       const double h = clipped ? t1 - t : h_;
       const double t_end = clipped ? t1 : t + h;
@@ -156,7 +161,7 @@ class EmbeddedRungeKutta {
         const double fac = std::isfinite(err) ? std::max(0.2, 0.9 * inverseRoot(err)) : 0.2;
         h_ = h * fac;
         if (++rejected_in_a_row > 500 || !(h_ > 1e-15 * std::max(1.0, std::abs(t))))
-          throw SimulationError("step size control failed (the step fell below 1e-15 s or 500 rejections in a row)");
+          throw std::runtime_error("step size control failed (the step fell below 1e-15 s or 500 rejections in a row)");
         continue;
       }
       rejected_in_a_row = 0;
@@ -182,12 +187,14 @@ class EmbeddedRungeKutta {
   }
   double atol_, rtol_;
   double h_ = 1e-4;
+  long attempted_ = 0;  ///< steps tried (accepted and rejected) since the run's start
   ReducedEvaluation stage_last_;
 };
 
 /// The run loop, for one integrator.
 template <class Stepper>
-RunRecord runReduced(const LandingSetup& sc, BrakePort& brakes, Stepper& stepper, const char* integrator_name) {
+RunRecord runReduced(const LandingSetup& sc, BrakePort& brakes, OutputSink& rows, Stepper& stepper,
+                     const char* integrator_name) {
   const AircraftParams& ac = sc.aircraft;
   ac.validate();  // a set-up built in code is checked as strictly as one read from a file
   const bool relax = sc.reduced.tire_relaxation;
@@ -195,8 +202,13 @@ RunRecord runReduced(const LandingSetup& sc, BrakePort& brakes, Stepper& stepper
     throw InputError("the reduced model starts on the ground; touchdown starts need model: multibody");
 
   RunRecord rec;
-  RunRecorder recorder(rec);
+  RunRecorder recorder(rec, rows);
   rec.integrator = integrator_name;
+  // The wheel's spin equation is the stiff one (its time constant J v / (dmu/dslip Fz r^2) shrinks with v and
+  // J), then the friction law's slope, then a tolerance set too tight.
+  ProgressBudget budget(sc.reduced.budget, "reduced_model",
+                        "gear.main.wheel.spin_inertia_kgm2 (a light wheel), the runway's friction slope (custom B, "
+                        "C, D) and reduced_model.rel_tolerance / abs_tolerance");
 
   // On the ground, wheels rolling free, brakes off; the pilot's pressure is commanded at t = 0.
   ReducedState s;
@@ -247,7 +259,7 @@ RunRecord runReduced(const LandingSetup& sc, BrakePort& brakes, Stepper& stepper
     row.command_pressure_Pa = held_command;
     row.runway = sc.runway.segmentAt(st.x_m, t).condition;
     if (relax) row.extra = {st.relaxed_slip};
-    recorder.addRow(std::move(row));
+    recorder.addRow(row);
   };
   if (relax) rec.extra_columns = {"relaxed_slip"};
 
@@ -294,8 +306,10 @@ RunRecord runReduced(const LandingSetup& sc, BrakePort& brakes, Stepper& stepper
     ReducedEvaluation e_end;
     long steps = 0;
     try {
-      steps = stepper.advance(rhs, y, t, t_next, k1, e_end);
+      steps = stepper.advance(rhs, y, t, t_next, k1, e_end, budget);
       rec.steps += steps;
+    } catch (const SimulationError&) {
+      throw;  // the budget's message names the time already
     } catch (const std::exception& ex) {
       std::ostringstream m;
       m << "integrator failure at t = " << t << " s: " << ex.what();
@@ -333,15 +347,15 @@ RunRecord runReduced(const LandingSetup& sc, BrakePort& brakes, Stepper& stepper
 
 }  // namespace
 
-RunRecord ReducedModel::run(const LandingSetup& sc, BrakePort& brakes) const {
+RunRecord ReducedModel::run(const LandingSetup& sc, BrakePort& brakes, OutputSink& rows) const {
   const ReducedModelOptions& o = sc.reduced;
   if (o.integrator == "dopri5") {
     EmbeddedRungeKutta<DormandPrince54> stepper(o.abs_tolerance, o.rel_tolerance);
-    return runReduced(sc, brakes, stepper, "dopri5");
+    return runReduced(sc, brakes, rows, stepper, "dopri5");
   }
   if (o.integrator == "bs3") {
     EmbeddedRungeKutta<BogackiShampine32> stepper(o.abs_tolerance, o.rel_tolerance);
-    return runReduced(sc, brakes, stepper, "bs3");
+    return runReduced(sc, brakes, rows, stepper, "bs3");
   }
   throw InputError("unknown reduced-model integrator '" + o.integrator + "' (one of reducedIntegratorNames())");
 }

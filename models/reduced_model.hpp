@@ -39,7 +39,8 @@ struct ReducedEvaluation {
 class ReducedModel final : public LandingModel {
  public:
   [[nodiscard]] std::string name() const override { return "reduced"; }
-  [[nodiscard]] RunRecord run(const LandingSetup& setup, BrakePort& brakes) const override;
+  using LandingModel::run;
+  [[nodiscard]] RunRecord run(const LandingSetup& setup, BrakePort& brakes, OutputSink& rows) const override;
 };
 
 }  // namespace lgsim

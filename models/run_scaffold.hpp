@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "models/brake_port.hpp"
+#include "models/output_sink.hpp"
 #include "models/run_record.hpp"
 
 namespace lgsim {
@@ -25,7 +26,8 @@ struct EndCrossing {
 /// Fills a RunRecord as a model runs.
 class RunRecorder {
  public:
-  explicit RunRecorder(RunRecord& record) : rec_(record) {}
+  /// The rows go to `rows` (the record keeps the control samples and how the run ended).
+  RunRecorder(RunRecord& record, OutputSink& rows) : rec_(record), rows_(rows) {}
 
   /// One sample of the brake port at `truth` (the model's true state) with the aircraft at (x, v), the CG's
   /// distance and speed: returns the command to hold; records the control sample and the brake application.
@@ -42,7 +44,15 @@ class RunRecorder {
     was_armed_ = port.isArmed();
     return command;
   }
-  void addRow(OutputRow row) { rec_.rows.push_back(std::move(row)); }
+  /// One time-series row; the first one is preceded by the record's extra_columns (set before it).
+  void addRow(const OutputRow& row) {
+    if (row_count_ == 0) rows_.columns(rec_.extra_columns);
+    rows_.row(row);
+    ++row_count_;
+    last_row_t_s_ = row.t_s;
+  }
+  [[nodiscard]] long rowCount() const { return row_count_; }
+  [[nodiscard]] double lastRowTime() const { return last_row_t_s_; }
   /// The run ended at the end speed (time and distance of the crossing).
   void endAtSpeed(const EndCrossing& at, double v_end_mps) { end(EndReason::EndSpeed, at.t_s, at.x_m, v_end_mps); }
   void endAtTimeLimit(double t_s, double x_m, double v_mps) { end(EndReason::TimeLimit, t_s, x_m, v_mps); }
@@ -55,6 +65,9 @@ class RunRecorder {
     rec_.v_end_mps = v;
   }
   RunRecord& rec_;
+  OutputSink& rows_;
+  long row_count_ = 0;
+  double last_row_t_s_ = 0.0;
   bool was_armed_ = false;
 };
 

@@ -13,6 +13,7 @@ add_library(lgsim_scenarios STATIC
   run/output_folder.cpp
   run/run_output.cpp
   run/runner.cpp
+  run/timeseries_csv.cpp
   run/sweep.cpp
   run/tuning_objective.cpp
 )

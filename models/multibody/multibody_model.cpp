@@ -1,5 +1,6 @@
 #include "models/multibody/multibody_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -10,6 +11,7 @@
 #include "gear_dynamics/wheel_brake.hpp"
 #include "gear_dynamics/wheel_spin_submodel.hpp"
 #include "models/multibody/landing_system.hpp"
+#include "models/progress_budget.hpp"
 #include "models/run_scaffold.hpp"
 
 namespace lgsim {
@@ -35,6 +37,23 @@ void withIntegratorErrors(const SimTK::Integrator& integ, Step&& step) {
     m << "multibody integrator failure at t = " << integ.getTime() << " s: " << ex.what();
     throw SimulationError(m.str());
   }
+}
+
+/// The Simbody integrator returns to the caller after this many internal steps, so that the progress budget is
+/// checked inside a controller period too (one stiff period could otherwise take forever).
+constexpr int kStepsBetweenBudgetChecks = 256;
+
+/// The multibody run's progress budget: the stiff parts are the tires' and struts' springs (and their end
+/// stops) on light unsprung masses and the wheels' spin. A fixed step asks for 1 / fixed_step_s steps per
+/// simulated second, which the budget allows (twice over).
+ProgressBudget makeBudget(const MultibodyOptions& opt) {
+  ProgressBudgetLimits limits = opt.budget;
+  if (opt.fixed_step_s > 0.0 && limits.max_steps_per_sim_s > 0.0)
+    limits.max_steps_per_sim_s = std::max(limits.max_steps_per_sim_s, 2.0 / opt.fixed_step_s);
+  return ProgressBudget(limits, "multibody",
+                        "the tire and strut stiffnesses (gear.main/nose.tire.stiffness_Npm, "
+                        "strut.end_stop_stiffness_Npm) against the unsprung masses, gear.main/nose.wheel."
+                        "spin_inertia_kgm2 and multibody.accuracy");
 }
 
 std::unique_ptr<SimTK::Integrator> makeIntegrator(const std::string& name, const SimTK::MultibodySystem& system,
@@ -186,7 +205,7 @@ struct RunContext {
                  sys.getPitch(s) * kRadToDeg,
                  sys.getPitchRate(s) * kRadToDeg,
                  sys.matter().calcSystemMassCenterLocationInGround(s)[1]};
-    recorder.addRow(std::move(row));
+    recorder.addRow(row);
     last_row_t = t;
   }
   void report(const State& s) {
@@ -258,8 +277,8 @@ double hermite(double f0, double d0, double f1, double d1, double H, double tau)
 
 class MultirateRun {
  public:
-  MultirateRun(const LandingSetup& sc, LandingSystem& sys, BrakePort& brakes, RunRecord& rec)
-      : sc_(sc), sys_(sys), brakes_(brakes), rec_(rec), recorder_(rec), valve_(sc.aircraft.brake.delay_s, 0.0),
+  MultirateRun(const LandingSetup& sc, LandingSystem& sys, BrakePort& brakes, RunRecord& rec, OutputSink& rows)
+      : sc_(sc), sys_(sys), brakes_(brakes), rec_(rec), recorder_(rec, rows), valve_(sc.aircraft.brake.delay_s, 0.0),
         h_(brakes.samplePeriod()), k_(sc.multibody.macro_step_ticks), n_sub_(sc.multibody.wheel_substeps),
         weight_N_(sc.aircraft.weight_N()) {
     for (Leg leg : {Leg::Main, Leg::Nose}) {
@@ -287,6 +306,8 @@ class MultirateRun {
     integ->setAccuracy(opt.accuracy);
     if (opt.fixed_step_s > 0.0) integ->setFixedStepSize(opt.fixed_step_s);
     rec_.integrator = "simbody-" + opt.integrator;
+    integ->setInternalStepLimit(kStepsBetweenBudgetChecks);
+    ProgressBudget budget = makeBudget(opt);
     integ->initialize(s);
     const double tol = 1e-9 * h_;
     const double dt_row = sc_.output_sample_time_s;
@@ -362,11 +383,17 @@ class MultirateRun {
               recordRow(s0, tr, nearestTick(tr));
             } else {
               // (stepTo may return at the start of the continuous interval without advancing.)
-              while (integ->getTime() < tr - tol) integ->stepTo(tr, t1);
+              while (integ->getTime() < tr - tol) {
+                integ->stepTo(tr, t1);
+                budget.check(integ->getTime(), integ->getNumStepsAttempted());
+              }
               recordRow(integ->getState(), tr, nearestTick(tr));
             }
           }
-          while (integ->getTime() < t1 - tol) integ->stepTo(t1, t1);
+          while (integ->getTime() < t1 - tol) {
+            integ->stepTo(t1, t1);
+            budget.check(integ->getTime(), integ->getNumStepsAttempted());
+          }
         }
         const State& s1 = integ->getState();
         sys_.system().realize(s1, SimTK::Stage::Acceleration);
@@ -414,7 +441,7 @@ class MultirateRun {
       const double x = sys_.matter().calcSystemMassCenterLocationInGround(sf)[0] - x0_;
       const double v = sys_.matter().calcSystemMassCenterVelocityInGround(sf)[0];
       recorder_.endAtTimeLimit(sf.getTime(), x, v);
-      if (rec_.rows.empty() || sf.getTime() > rec_.rows.back().t_s + tol)
+      if (recorder_.rowCount() == 0 || sf.getTime() > recorder_.lastRowTime() + tol)
         recordRow(sf, sf.getTime(), {sf.getTime(), 0.0, 0, wheel_[0], wheel_[1], held_command_Pa_});
     }
     rec_.extra_summary["pitch_peak_deg"] = pitch_peak_rad_ * kRadToDeg;
@@ -613,7 +640,7 @@ class MultirateRun {
                  sys_.getPitch(s) * kRadToDeg,
                  pitch_rate * kRadToDeg,
                  matter.calcSystemMassCenterLocationInGround(s)[1]};
-    recorder_.addRow(std::move(row));
+    recorder_.addRow(row);
   }
 
   const LandingSetup& sc_;
@@ -642,9 +669,9 @@ class MultirateRun {
 
 }  // namespace
 
-RunRecord MultibodyModel::run(const LandingSetup& sc, BrakePort& brakes) const {
+RunRecord MultibodyModel::run(const LandingSetup& sc, BrakePort& brakes, OutputSink& rows) const {
   const MultibodyOptions& opt = sc.multibody;
-  if (opt.coupling == "multirate") return runMultirate(sc, brakes);
+  if (opt.coupling == "multirate") return runMultirate(sc, brakes, rows);
   // Touchdown starts: the lift at the touchdown attitude is the scenario's fraction of the weight (spec 10,
   // 14 CFR 25.473); ground starts keep the ground-roll lift of spec 3.
   const double lift_slope =
@@ -656,7 +683,7 @@ RunRecord MultibodyModel::run(const LandingSetup& sc, BrakePort& brakes) const {
   rec.extra_columns = {"strut_stroke_main_m", "strut_stroke_nose_m", "strut_force_main_gear_N",
                        "strut_force_nose_gear_N", "tire_load_main_gear_N", "tire_load_nose_gear_N",
                        "pitch_deg", "pitch_rate_degps", "cg_height_m"};
-  RunContext ctx{sc, sys, brakes, rec, RunRecorder(rec), CommandDelayLine(sc.aircraft.brake.delay_s, 0.0)};
+  RunContext ctx{sc, sys, brakes, rec, RunRecorder(rec, rows), CommandDelayLine(sc.aircraft.brake.delay_s, 0.0)};
 
   const double h = brakes.samplePeriod();
   // Handlers are owned by the system (addEventHandler takes ownership).
@@ -696,10 +723,17 @@ RunRecord MultibodyModel::run(const LandingSetup& sc, BrakePort& brakes) const {
   if (opt.fixed_step_s > 0.0) integ->setFixedStepSize(opt.fixed_step_s);
   rec.integrator = "simbody-" + opt.integrator;
   SimTK::TimeStepper ts(sys.system(), *integ);
-  ts.setReportAllSignificantStates(false);
+  // The time stepper returns at every significant state (and after kStepsBetweenBudgetChecks internal steps)
+  // so that the budget is checked; it continues from where it returned, so the trajectory is the same.
+  ts.setReportAllSignificantStates(true);
+  integ->setInternalStepLimit(kStepsBetweenBudgetChecks);
+  ProgressBudget budget = makeBudget(opt);
   withIntegratorErrors(*integ, [&] {
     ts.initialize(s);
-    ts.stepTo(sc.end.time_max_s);
+    while (!integ->isSimulationOver() && integ->getTime() < sc.end.time_max_s) {
+      ts.stepTo(sc.end.time_max_s);
+      budget.check(integ->getTime(), integ->getNumStepsAttempted());
+    }
   });
   rec.steps = integ->getNumStepsTaken();
   rec.extra_summary["eom_evaluations"] = sys.system().getNumRealizationsOfThisStage(SimTK::Stage::Acceleration);
@@ -718,7 +752,7 @@ RunRecord MultibodyModel::run(const LandingSetup& sc, BrakePort& brakes) const {
   return rec;
 }
 
-RunRecord MultibodyModel::runMultirate(const LandingSetup& sc, BrakePort& brakes) const {
+RunRecord MultibodyModel::runMultirate(const LandingSetup& sc, BrakePort& brakes, OutputSink& rows) const {
   const double lift_slope =
       sc.initial.touchdown ? touchdownLiftSlope(sc.aircraft, sc.initial.speed_mps, sc.initial.pitch_deg * SimTK::Pi / 180.0,
                                                 sc.initial.lift_fraction)
@@ -732,7 +766,7 @@ RunRecord MultibodyModel::runMultirate(const LandingSetup& sc, BrakePort& brakes
                 ? sys.makeTouchdownState(sc.initial.speed_mps, sc.initial.sink_rate_mps,
                                          sc.initial.pitch_deg * SimTK::Pi / 180.0, sc.initial.height_m)
                 : sys.makeTrimmedState(sc.initial.speed_mps);
-  MultirateRun(sc, sys, brakes, rec).run(s);
+  MultirateRun(sc, sys, brakes, rec, rows).run(s);
   return rec;
 }
 

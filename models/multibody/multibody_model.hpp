@@ -10,11 +10,12 @@ namespace lgsim {
 class MultibodyModel final : public LandingModel {
  public:
   [[nodiscard]] std::string name() const override { return "multibody"; }
-  [[nodiscard]] RunRecord run(const LandingSetup& setup, BrakePort& brakes) const override;
+  using LandingModel::run;
+  [[nodiscard]] RunRecord run(const LandingSetup& setup, BrakePort& brakes, OutputSink& rows) const override;
 
  private:
   /// multibody.coupling: multirate (multibody_model.cpp).
-  [[nodiscard]] RunRecord runMultirate(const LandingSetup& setup, BrakePort& brakes) const;
+  [[nodiscard]] RunRecord runMultirate(const LandingSetup& setup, BrakePort& brakes, OutputSink& rows) const;
 };
 
 }  // namespace lgsim

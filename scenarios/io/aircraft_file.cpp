@@ -27,7 +27,7 @@ OleoStrutParams readStrut(YamlMap m) {
   return p;
 }
 
-TireParams readTire(YamlMap m) {
+TireParams readTire(YamlMap m, double static_load_N) {
   TireParams p;
   p.free_radius_m = m.quantity("free_radius_m", 1.0);
   p.stiffness_Npm = m.quantity("stiffness_Npm", 1.0);
@@ -35,6 +35,11 @@ TireParams readTire(YamlMap m) {
   p.relaxation_length_m = m.quantity("relaxation_length_m", 1.0);
   m.finish();
   m.validate(p);
+  try {
+    p.requireCarries(static_load_N);
+  } catch (const FieldRangeError& e) {
+    throw m.errorFromField(e);
+  }
   return p;
 }
 
@@ -48,10 +53,11 @@ WheelParams readWheel(YamlMap m) {
   return p;
 }
 
-GearLegParams readLeg(YamlMap m) {
+/// `static_load_N`: the leg's tire's share of the weight at rest (the file's mass and geometry, read before).
+GearLegParams readLeg(YamlMap m, double static_load_N) {
   GearLegParams g;
   g.strut = readStrut(m.map("strut"));
-  g.tire = readTire(m.map("tire"));
+  g.tire = readTire(m.map("tire"), static_load_N);
   g.wheel = readWheel(m.map("wheel"));
   g.strut_mass_kg = m.quantity("strut_mass_kg", 1.0);
   g.wheel_mass_kg = m.quantity("wheel_mass_kg", 1.0);
@@ -113,8 +119,9 @@ AircraftParams loadAircraftFile(const std::string& file) {
   brake.validate(p.brake);
 
   YamlMap gear = top.map("gear");
-  p.gear.main = readLeg(gear.map("main"));
-  p.gear.nose = readLeg(gear.map("nose"));
+  // The tires' static loads come from the mass, gravity and geometry read (and the geometry checked) above.
+  p.gear.main = readLeg(gear.map("main"), p.staticMainTireLoad_N());
+  p.gear.nose = readLeg(gear.map("nose"), p.staticNoseTireLoad_N());
   gear.finish();
   top.finish();
   // What is left: the top-level fields and the checks across sections (mass against the unsprung masses).

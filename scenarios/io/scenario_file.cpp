@@ -236,6 +236,10 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   setup.reduced.integrator = red.choice("integrator", setup.reduced.integrator, reducedIntegratorNames());
   setup.reduced.rel_tolerance = red.number("rel_tolerance", setup.reduced.rel_tolerance, 1e-12, 1e-3);
   setup.reduced.abs_tolerance = red.number("abs_tolerance", setup.reduced.abs_tolerance, 1e-14, 1e-3);
+  setup.reduced.budget.max_steps_per_sim_s =
+      red.number("max_steps_per_sim_s", setup.reduced.budget.max_steps_per_sim_s, 0.0, 1e12);
+  setup.reduced.budget.max_wall_s_per_sim_s =
+      red.number("max_wall_s_per_sim_s", setup.reduced.budget.max_wall_s_per_sim_s, 0.0, 1e9);
   red.finish();
 
   YamlMap mb = top.map("multibody", true);
@@ -248,6 +252,10 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   setup.multibody.wheel_substeps = mb.integer("wheel_substeps", setup.multibody.wheel_substeps, 1, 100);
   setup.multibody.macro_load_change = mb.number("macro_load_change", setup.multibody.macro_load_change, 1e-6, 1e3);
   setup.multibody.macro_deep_slip = mb.number("macro_deep_slip", setup.multibody.macro_deep_slip, 0.0, 1e3);
+  setup.multibody.budget.max_steps_per_sim_s =
+      mb.number("max_steps_per_sim_s", setup.multibody.budget.max_steps_per_sim_s, 0.0, 1e12);
+  setup.multibody.budget.max_wall_s_per_sim_s =
+      mb.number("max_wall_s_per_sim_s", setup.multibody.budget.max_wall_s_per_sim_s, 0.0, 1e9);
   // Without relaxation the wheel's slip equation is stiff at low speed (rate ~ mu' Fz R^2 / (J v)), beyond the
   // sub-model's fixed RK4 step: that variant runs only monolithic.
   if (setup.multibody.coupling == "multirate" && !setup.multibody.tire_relaxation)

@@ -16,6 +16,14 @@ namespace {
 }
 }  // namespace
 
+void checkRowInvariants(const OutputRow& r) {
+  for (double v : {r.t_s, r.x_m, r.v_mps, r.wheel_omega_radps, r.slip, r.mu, r.Fz_main_N, r.Fz_nose_N,
+                   r.brake_pressure_Pa, r.brake_torque_Nm})
+    if (!std::isfinite(v)) broken(r.t_s, "a non-finite value in the time series");
+  for (double v : r.extra)
+    if (!std::isfinite(v)) broken(r.t_s, "a non-finite value in the time series");
+}
+
 void checkRunInvariants(const Scenario& sc, const RunRecord& rec, const RunMetrics& m) {
   const bool reduced = sc.model == "reduced";
   for (const ControlSample& c : rec.control) {
@@ -38,13 +46,7 @@ void checkRunInvariants(const Scenario& sc, const RunRecord& rec, const RunMetri
       broken(c.t_s, w.str());
     }
   }
-  for (const OutputRow& r : rec.rows) {
-    for (double v : {r.t_s, r.x_m, r.v_mps, r.wheel_omega_radps, r.slip, r.mu, r.Fz_main_N, r.Fz_nose_N,
-                     r.brake_pressure_Pa, r.brake_torque_Nm})
-      if (!std::isfinite(v)) broken(r.t_s, "a non-finite value in the time series");
-    for (double v : r.extra)
-      if (!std::isfinite(v)) broken(r.t_s, "a non-finite value in the time series");
-  }
+  for (const OutputRow& r : rec.rows) checkRowInvariants(r);
   if (reduced && m.braking_efficiency && *m.braking_efficiency > 1.0 + kEfficiencyTolerance) {
     std::ostringstream w;
     w << "stop distance " << m.stop_distance_m << " m is shorter than the physical limit " << m.ideal_stop_distance_m

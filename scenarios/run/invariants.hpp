@@ -2,6 +2,7 @@
 // names the time and the quantity (exit 1), never a silent wrong number.
 #pragma once
 
+#include "models/output_sink.hpp"
 #include "models/run_record.hpp"
 #include "scenarios/run/metrics.hpp"
 #include "scenarios/scenario.hpp"
@@ -20,6 +21,25 @@ inline constexpr double kEfficiencyTolerance = 1e-3;
 
 /// Throws SimulationError at the first broken invariant: a non-finite sample; in the reduced model (no lift-off)
 /// a negative gear load; a slip outside [kSlipFloor, kSlipCeiling]; a reduced-model stop shorter than S_ideal.
+/// The record's rows are checked as checkRowInvariants does (they are empty when they were streamed).
 void checkRunInvariants(const Scenario& scenario, const RunRecord& record, const RunMetrics& metrics);
+
+/// Throws SimulationError when a time-series row holds a non-finite value.
+void checkRowInvariants(const OutputRow& row);
+
+/// Checks each row as it passes (checkRowInvariants) and hands it on: the rows' invariants for a run whose rows
+/// are streamed and never held.
+class CheckedRows final : public OutputSink {
+ public:
+  explicit CheckedRows(OutputSink& next) : next_(next) {}
+  void columns(const std::vector<std::string>& extra_columns) override { next_.columns(extra_columns); }
+  void row(const OutputRow& row) override {
+    checkRowInvariants(row);
+    next_.row(row);
+  }
+
+ private:
+  OutputSink& next_;
+};
 
 }  // namespace lgsim

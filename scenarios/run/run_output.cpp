@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "scenarios/run/timeseries_csv.hpp"
 #include "scenarios/scenario.hpp"
 
 namespace lgsim {
@@ -66,17 +67,8 @@ void writeFileAtomically(const std::filesystem::path& path, const std::string& t
 std::string timeseriesCsv(const RunRecord& rec) {
   std::ostringstream s;
   s << std::setprecision(9);
-  s << "t_s,x_m,v_mps,wheel_omega_radps,slip,mu,Fz_main_N,Fz_nose_N,brake_pressure_Pa,brake_torque_Nm,"
-       "command_pressure_Pa,runway";
-  for (const auto& c : rec.extra_columns) s << "," << c;
-  s << "\n";
-  for (const OutputRow& r : rec.rows) {
-    s << r.t_s << "," << r.x_m << "," << r.v_mps << "," << r.wheel_omega_radps << "," << r.slip << "," << r.mu << ","
-      << r.Fz_main_N << "," << r.Fz_nose_N << "," << r.brake_pressure_Pa << "," << r.brake_torque_Nm << ","
-      << r.command_pressure_Pa << "," << r.runway;
-    for (double v : r.extra) s << "," << v;
-    s << "\n";
-  }
+  writeTimeseriesHeader(s, rec.extra_columns);
+  for (const OutputRow& r : rec.rows) writeTimeseriesRow(s, r);
   return s.str();
 }
 

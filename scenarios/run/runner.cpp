@@ -6,15 +6,25 @@
 #include "models/landing_model.hpp"
 #include "scenarios/run/invariants.hpp"
 #include "scenarios/run/run_output.hpp"
+#include "scenarios/run/timeseries_csv.hpp"
 
 namespace lgsim {
 
 RunResult runScenario(const Scenario& sc) {
+  std::vector<OutputRow> rows;
+  RowsInMemory memory(rows);
+  RunResult r = runScenario(sc, memory);
+  r.record.rows = std::move(rows);
+  return r;
+}
+
+RunResult runScenario(const Scenario& sc, OutputSink& rows) {
   const auto model = makeLandingModel(sc.model);
   AntiSkidBrakeSystem brakes = assembleBrakeSystem(sc.brakes);
   const auto start = std::chrono::steady_clock::now();
   RunResult r;
-  r.record = model->run(sc.setup, brakes);
+  CheckedRows checked(rows);
+  r.record = model->run(sc.setup, brakes, checked);
   // The brake system's own event counts (protection_activations), read through the port after the run.
   for (const BrakePortCounter& c : static_cast<const BrakePort&>(brakes).counters()) r.record.extra_summary[c.name] = c.count;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -29,14 +39,30 @@ RunResult runScenario(const Scenario& sc) {
   return r;
 }
 
-void writeRunOutputs(const RunResult& r, const std::filesystem::path& out_dir) {
+namespace {
+void writeSummaryAndDrawing(const RunResult& r, const std::filesystem::path& out_dir) {
+  writeFileAtomically(out_dir / "summary.json", r.summary.dump(2) + "\n");
+  writeFileAtomically(out_dir / "drawing.json", r.drawing.dump(2) + "\n");
+}
+}  // namespace
+
+RunResult runScenarioInto(const Scenario& sc, const std::filesystem::path& out_dir) {
   std::filesystem::create_directories(out_dir);
   // A stale summary from an earlier run must not sit beside a new time series (commands write into a fresh
   // staging folder, scenarios/run/output_folder.hpp; this guards direct callers).
   std::filesystem::remove(out_dir / "summary.json");
+  TimeseriesCsvSink csv(out_dir / "timeseries.csv");  // removes its .tmp file if the run throws
+  RunResult r = runScenario(sc, csv);
+  csv.commit();
+  writeSummaryAndDrawing(r, out_dir);
+  return r;
+}
+
+void writeRunOutputs(const RunResult& r, const std::filesystem::path& out_dir) {
+  std::filesystem::create_directories(out_dir);
+  std::filesystem::remove(out_dir / "summary.json");  // as in runScenarioInto
   writeFileAtomically(out_dir / "timeseries.csv", timeseriesCsv(r.record));
-  writeFileAtomically(out_dir / "summary.json", r.summary.dump(2) + "\n");
-  writeFileAtomically(out_dir / "drawing.json", r.drawing.dump(2) + "\n");
+  writeSummaryAndDrawing(r, out_dir);
 }
 
 }  // namespace lgsim

@@ -244,7 +244,8 @@ SweepOutcome evaluateSweepSample(const SweepSample& sample, const SweepLoader& l
   SweepOutcome o;
   try {
     const Scenario sc = loader(sample);
-    o = sweepOutcomeOf(runScenario(sc).summary);
+    DiscardRows rows;  // a sample's outcome is its summary
+    o = sweepOutcomeOf(runScenario(sc, rows).summary);
   } catch (const InputError& e) {
     o = SweepOutcome{};
     o.error = std::string("bad input: ") + e.what();

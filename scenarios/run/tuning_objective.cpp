@@ -1,5 +1,7 @@
 #include "scenarios/run/tuning_objective.hpp"
 
+#include "models/output_sink.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -59,7 +61,8 @@ TuningCaseResult TuningObjective::evaluateCase(const std::vector<double>& gains,
   spec.controller.params = std::get<AdrcParams>(sc.brakes.controller.params).withGains({g[0], g[1], g[2], g[3], g[4]});
   AntiSkidBrakeSystem brakes = assembleBrakeSystem(spec);
   const auto model = makeLandingModel(sc.model);
-  const RunRecord rec = model->run(sc.setup, brakes);
+  DiscardRows rows;  // the fitness needs the control samples only
+  const RunRecord rec = model->run(sc.setup, brakes, rows);
   const RunMetrics m = computeMetrics(sc, rec);
   TuningCaseResult r;
   r.itae = m.itae;
