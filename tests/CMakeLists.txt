@@ -40,6 +40,8 @@ lgsim_test(test_documentation)
 lgsim_test(test_run_invariants)
 lgsim_test(test_random_scenarios)
 lgsim_test(test_determinism)
+lgsim_test(test_progress_budget)
+lgsim_test(test_output_streaming)
 
 # The layering rule of docs/architecture.md: no file includes a header of a higher layer.
 add_test(NAME layering COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh)
