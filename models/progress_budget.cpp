@@ -25,9 +25,10 @@ void ProgressBudget::check(double t_s, long steps) {
   };
   if (limits_.max_steps_per_sim_s > 0.0 && double(window_steps) > limits_.max_steps_per_sim_s * kWindow_s)
     fail("the integrator took " + rate(double(window_steps), "steps"), t_s, "max_steps_per_sim_s",
-         limits_.max_steps_per_sim_s);
+         limits_.max_steps_per_sim_s, "the equations are too stiff to finish");
   if (limits_.max_wall_s_per_sim_s > 0.0 && wall > limits_.max_wall_s_per_sim_s * kWindow_s)
-    fail("the run took " + rate(wall, "s of wall time"), t_s, "max_wall_s_per_sim_s", limits_.max_wall_s_per_sim_s);
+    fail("the run took " + rate(wall, "s of wall time"), t_s, "max_wall_s_per_sim_s", limits_.max_wall_s_per_sim_s,
+         "the run is too slow to finish (stiff equations, or a machine far slower than expected)");
   if (span >= kWindow_s) {  // the next window starts here
     window_t_s_ = t_s;
     window_steps_ = steps;
@@ -35,10 +36,11 @@ void ProgressBudget::check(double t_s, long steps) {
   }
 }
 
-void ProgressBudget::fail(const std::string& what, double t_s, const std::string& key, double limit) const {
+void ProgressBudget::fail(const std::string& what, double t_s, const std::string& key, double limit,
+                          const std::string& diagnosis) const {
   std::ostringstream m;
-  m << what << " at t = " << t_s << " s (budget " << key_prefix_ << "." << key << " = " << limit
-    << "): the equations are too stiff to finish; check " << suspects_;
+  m << what << " at t = " << t_s << " s (budget " << key_prefix_ << "." << key << " = " << limit << "): " << diagnosis
+    << "; check " << suspects_;
   throw SimulationError(m.str());
 }
 

@@ -32,7 +32,8 @@ class ProgressBudget {
 
  private:
   using Clock = std::chrono::steady_clock;
-  [[noreturn]] void fail(const std::string& what, double t_s, const std::string& key, double limit) const;
+  [[noreturn]] void fail(const std::string& what, double t_s, const std::string& key, double limit,
+                         const std::string& diagnosis) const;
 
   ProgressBudgetLimits limits_;
   std::string key_prefix_, suspects_;

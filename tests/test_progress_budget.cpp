@@ -127,7 +127,8 @@ TEST(ProgressBudget, TheWallTimeBudgetIsABackstopInBothModels) {
                            ": {max_wall_s_per_sim_s: 1e-6}\n"),
         {});
     const std::string m = messageOf([&] { (void)runScenario(sc); });
-    EXPECT_NE(m.find("s of wall time per simulated second"), std::string::npos) << section << ": " << m;
+    EXPECT_NE(m.find("s of wall time"), std::string::npos) << section << ": " << m;
+    EXPECT_NE(m.find("too slow to finish"), std::string::npos) << section << ": " << m;
     EXPECT_NE(m.find(section + ".max_wall_s_per_sim_s"), std::string::npos) << m;
   }
 }
