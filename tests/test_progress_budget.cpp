@@ -83,6 +83,17 @@ TEST(RangeLimits, ATireThatCannotCarryItsStaticLoadIsBadInput) {
                InputError);
 }
 
+TEST(RangeLimits, AMassOverrideTheTiresCannotCarryIsBadInputAtItsKey) {
+  // 1e6 kg on the reference tires: 4.3 MN a main tire, 22 m of deflection at 2e6 N/m.
+  Case c;
+  const std::string f = c.scenario(test::readText(test::referenceAircraftFile()),
+                                   "runway:\n  segments:\n    - {from_m: 0, condition: dry}\n"
+                                   "aircraft_overrides: {mass_kg: 1e6}\n");
+  const std::string m = messageOf([&] { (void)loadScenarioFile(f, {}); });
+  EXPECT_NE(m.find("aircraft_overrides.mass_kg"), std::string::npos) << m;
+  EXPECT_NE(m.find("half its free radius"), std::string::npos) << m;
+}
+
 TEST(ProgressBudget, ALightWheelOnASteepFrictionLawEndsWithTheDefaultBudgetNamingTheWheel) {
   // Both values are inside their ranges (the spin-inertia floor, the steepest custom B): the wheel's spin time
   // constant is about 10 ns at low speed, some 1e7 steps per simulated second; without the budget the run took

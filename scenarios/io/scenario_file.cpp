@@ -154,6 +154,8 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
     aircraft.validate();
   } catch (const FieldRangeError& e) {
     if (e.stem() == "mass") throw ao.errorFromField(e);
+    // The aircraft file's tires carried the file's mass; a heavier one can press them flat (docs/model.md 2.4).
+    if (e.stem() == "stiffness") throw ao.error("mass_kg", std::string("the aircraft file's tires cannot carry it: ") + e.what());
     throw ao.error("cg_height_offset_m", e.what());
   }
   ao.finish();
