@@ -12,6 +12,7 @@
 #include "cli/checkpoint.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/process_group.hpp"
+#include "cli/progress.hpp"
 #include "gear_dynamics/errors.hpp"
 #include "scenarios/io/scenario_file.hpp"
 #include "scenarios/io/sweep_vary.hpp"
@@ -45,8 +46,6 @@ const char* kSweepHelp =
     "stops after the current batch (exit 130 or 143) and prints the command that continues it (--resume DIR, same\n"
     "options; one process only, not under mpirun).";
 
-bool stderrIsTerminal() { return ::isatty(STDERR_FILENO) != 0; }
-
 /// The checkpoint file of batch b (from 0).
 std::string batchFileName(std::size_t b) {
   std::ostringstream s;
@@ -73,6 +72,7 @@ CLI::App* addSweepCommand(CLI::App& app, SweepOptions& o) {
   c->add_option("--out", o.out_dir, "output folder (required, unless --resume names it)");
   c->add_option("--resume", o.resume_dir,
                 "continue the interrupted sweep whose --out was DIR from DIR.partial/ (give its options again)");
+  c->add_flag("--progress", o.progress, "show the progress line also when stderr is not a terminal");
   return c;
 }
 
@@ -180,18 +180,12 @@ int runSweepCommand(const SweepOptions& given_options) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   const auto elapsed = [&] { return elapsed_before + std::chrono::duration<double>(Clock::now() - start).count(); };
-  const bool show = group.isRoot() && stderrIsTerminal();
+  const bool show = group.isRoot() && ProgressLine::wanted(o.progress);
   const std::size_t done_before = mine.size() - todo.size();
   std::size_t done_in_earlier_batches = done_before;
+  ProgressLine line("sample", mine.size(), show);
   const auto progress = [&](std::size_t done_in_batch, std::size_t) {
-    if (!show) return;
-    const std::size_t done_now = done_in_earlier_batches + done_in_batch;
-    const double session = std::chrono::duration<double>(Clock::now() - start).count();
-    const double left = session / static_cast<double>(done_now - done_before) * static_cast<double>(mine.size() - done_now);
-    std::cerr << "\r  sample " << done_now << "/" << mine.size() << (group.size() > 1 ? " (this process)" : "")
-              << "  elapsed " << std::fixed << std::setprecision(0) << elapsed() << " s  left ~" << left << " s   "
-              << std::defaultfloat << std::flush;
-    if (done_now == mine.size()) std::cerr << "\n";
+    line.update(done_in_earlier_batches + done_in_batch, elapsed(), group.size() > 1 ? "(this process)" : "");
   };
 
   // Batches of samples, a checkpoint after each: big enough to keep the threads busy, at most about 1000 of them.

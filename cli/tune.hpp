@@ -12,6 +12,7 @@ namespace lgsim::cli {
 /// (controller/gains/adrc_default.yaml; README "Tuning the ADRC"); `--preset paper` replaces every one that is not
 /// given on the command line by the paper's literal set-up (Table 3 bounds, printed compensation, ITAE, 50 x 50).
 struct TuneOptions {
+  bool progress = false;  ///< --progress: the progress line also when stderr is not a terminal
   std::string scenario;
   std::vector<std::string> more_scenarios;
   std::string preset = "default";

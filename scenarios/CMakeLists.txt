@@ -19,6 +19,7 @@ add_library(lgsim_scenarios STATIC
   run/robustness_set.cpp
   run/robustness.cpp
   run/stability_grid.cpp
+  run/timeseries_csv.cpp
   run/sweep.cpp
   run/tunable_controller.cpp
   run/tuning_objective.cpp

@@ -1,5 +1,7 @@
 #include "scenarios/run/tuning_objective.hpp"
 
+#include "models/output_sink.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -74,7 +76,8 @@ TuningCaseResult TuningObjective::evaluateCase(const std::vector<double>& gains,
   spec.controller.params = withTunableValues(sc.brakes.controller.params, g);
   AntiSkidBrakeSystem brakes = assembleBrakeSystem(spec);
   const auto model = makeLandingModel(sc.model);
-  const RunRecord rec = model->run(sc.setup, brakes);
+  DiscardRows rows;  // the fitness needs the control samples only
+  const RunRecord rec = model->run(sc.setup, brakes, rows);
   const RunMetrics m = computeMetrics(sc, rec);
   TuningCaseResult r;
   r.itae = m.itae;
