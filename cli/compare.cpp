@@ -10,6 +10,7 @@
 #include "controller/controller_config.hpp"
 #include "render/figures.hpp"
 #include "scenarios/run/output_folder.hpp"
+#include "scenarios/run/full_precision.hpp"
 #include "scenarios/run/run_output.hpp"
 #include "scenarios/run/runner.hpp"
 #include "scenarios/io/scenario_file.hpp"
@@ -68,11 +69,7 @@ const std::vector<std::string> kCsvHeader = {"scenario",        "controller",   
                                              "peak_slip",       "nose_load_peak_N", "main_load_peak_N",
                                              "error"};
 
-std::string full(double v) {
-  std::ostringstream o;
-  o << std::setprecision(17) << v;
-  return o.str();
-}
+std::string full(double v) { return fullPrecision(v); }
 
 std::vector<std::string> csvCells(const Row& r) {
   const RunMetrics& m = r.m;

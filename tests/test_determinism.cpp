@@ -10,39 +10,17 @@
 #include <vector>
 
 #include "support/files.hpp"
+#include "support/outputs.hpp"
 
 namespace lgsim {
 namespace {
 
 using test::readText;
+using test::withoutKeys;
+using test::withoutLastColumn;
 using test::runLgsim;
 using test::scenarioYaml;
 using test::TempDir;
-
-/// `text` with the values of the JSON keys `keys` (numbers) replaced by a placeholder, everything else kept.
-std::string withoutKeys(std::string text, const std::vector<std::string>& keys) {
-  for (const std::string& k : keys) {
-    const std::regex value("(\"" + k + "\": *)[-+0-9.eE]+");
-    EXPECT_TRUE(std::regex_search(text, value)) << "no key " << k << " in\n" << text;
-    text = std::regex_replace(text, value, "$1X");
-  }
-  return text;
-}
-
-/// convergence.csv without its last column (wall_time_s).
-std::string withoutLastColumn(const std::string& csv) {
-  std::string out;
-  std::size_t pos = 0;
-  EXPECT_NE(csv.find("wall_time_s\n"), std::string::npos) << csv;
-  while (pos < csv.size()) {
-    std::size_t eol = csv.find('\n', pos);
-    if (eol == std::string::npos) eol = csv.size();
-    const std::string line = csv.substr(pos, eol - pos);
-    out += line.substr(0, line.rfind(',')) + "\n";
-    pos = eol + 1;
-  }
-  return out;
-}
 
 /// Runs the scenario twice; returns its time series (after checking that both runs wrote the same bytes).
 std::string expectRunIsRepeatable(const std::string& name, const std::string& sections,

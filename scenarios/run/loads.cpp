@@ -1,4 +1,5 @@
 #include "scenarios/run/loads.hpp"
+#include "scenarios/run/full_precision.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,11 +15,7 @@
 namespace lgsim {
 namespace {
 
-std::string full(double v) {
-  std::ostringstream o;
-  o << std::setprecision(17) << v;
-  return o.str();
-}
+std::string full(double v) { return fullPrecision(v); }
 
 std::size_t column(const RunRecord& rec, const std::string& name) {
   const auto it = std::find(rec.extra_columns.begin(), rec.extra_columns.end(), name);

@@ -1,4 +1,5 @@
 #include "scenarios/run/validation.hpp"
+#include "scenarios/run/full_precision.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,11 +12,7 @@
 namespace lgsim {
 namespace {
 
-std::string full(double v) {
-  std::ostringstream o;
-  o << std::setprecision(17) << v;
-  return o.str();
-}
+std::string full(double v) { return fullPrecision(v); }
 std::string fixed(double v, int digits) {
   std::ostringstream o;
   o << std::fixed << std::setprecision(digits) << v;
