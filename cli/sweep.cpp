@@ -152,7 +152,9 @@ int runSweepCommand(const SweepOptions& given_options) {
       batches_written = j.at("batches").get<std::size_t>();
       elapsed_before = j.at("elapsed_s").get<double>();
       for (std::size_t b = 0; b < batches_written; ++b) {
-        for (const auto& item : checkpoint.read(batchFileName(b)).at("rows")) {
+        // Held by name: a range-for over read(...).at("rows") would iterate a destroyed temporary.
+        const nlohmann::json batch = checkpoint.read(batchFileName(b));
+        for (const auto& item : batch.at("rows")) {
           done.at(item.at("i").get<std::size_t>()) = SweepOutcome::fromJson(item.at("o"));
         }
       }
