@@ -56,6 +56,20 @@ class BrakePort {
   [[nodiscard]] virtual bool isBraking(double ground_speed_mps) const = 0;
   /// True once the brakes are armed (brake application).
   [[nodiscard]] virtual bool isArmed() const = 0;
+  // --- several braked wheels commanded apart (the 3D model's left and right main wheels, spec 12) ---
+  /// How many braked wheels the port commands apart: 1 for the planar models' lumped main gear (the default);
+  /// the 3D model asks for 2 (channel 0 the left main wheel, 1 the right) and refuses a port with another count.
+  [[nodiscard]] virtual int channelCount() const { return 1; }
+  /// reset() for every channel: truths[i] is channel i's wheel. The default serves a one-channel port.
+  virtual void resetChannels(const std::vector<PlantTruth>& truths, double pilot_pressure_Pa, bool wheels_rolling) {
+    reset(truths.at(0), pilot_pressure_Pa, wheels_rolling);
+  }
+  /// One sample of every channel: truths[i] is channel i's wheel; returns one command per channel, held until
+  /// the next sample [Pa]. The default serves a one-channel port.
+  [[nodiscard]] virtual std::vector<double> sampleChannels(const std::vector<PlantTruth>& truths,
+                                                           double pilot_pressure_Pa) {
+    return {sample(truths.at(0), pilot_pressure_Pa)};
+  }
   /// The port's event counts since reset(), for the run's summary; none by default.
   [[nodiscard]] virtual std::vector<BrakePortCounter> counters() const { return {}; }
   /// The port's accumulated times since reset(), for the run's summary; none by default.
