@@ -5,6 +5,14 @@
 
 namespace lgsim {
 
+RunRecord LandingModel::run(const LandingSetup& setup, BrakePort& brakes, OutputSink& rows) const {
+  std::vector<ControlSample> samples;
+  ControlSamplesInMemory kept(samples);
+  RunRecord rec = run(setup, brakes, rows, kept);
+  rec.control = std::move(samples);
+  return rec;
+}
+
 RunRecord LandingModel::run(const LandingSetup& setup, BrakePort& brakes) const {
   std::vector<OutputRow> rows;
   RowsInMemory sink(rows);

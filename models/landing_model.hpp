@@ -7,6 +7,7 @@
 
 #include "gear_dynamics/errors.hpp"
 #include "models/brake_port.hpp"
+#include "models/control_sink.hpp"
 #include "models/landing_setup.hpp"
 #include "models/output_sink.hpp"
 #include "models/run_record.hpp"
@@ -17,11 +18,15 @@ class LandingModel {
  public:
   virtual ~LandingModel() = default;
   [[nodiscard]] virtual std::string name() const = 0;
-  /// Simulates the landing roll, braked through `brakes` (reset here), handing each time-series row to `rows` as
-  /// it is computed (the record's `rows` stay empty). Throws SimulationError on numerical trouble, InputError
-  /// when the setup asks for something this model cannot do.
-  [[nodiscard]] virtual RunRecord run(const LandingSetup& setup, BrakePort& brakes, OutputSink& rows) const = 0;
-  /// The same, keeping the rows in the record's `rows` (tests, short runs).
+  /// Simulates the landing roll, braked through `brakes` (reset here), handing each time-series row to `rows` and
+  /// each controller sample to `samples` as it is computed (the record's `rows` and `control` stay empty, so memory
+  /// does not grow with simulated time). Throws SimulationError on numerical trouble, InputError when the setup
+  /// asks for something this model cannot do.
+  [[nodiscard]] virtual RunRecord run(const LandingSetup& setup, BrakePort& brakes, OutputSink& rows,
+                                      ControlSink& samples) const = 0;
+  /// The same, keeping the controller samples in the record's `control`.
+  [[nodiscard]] RunRecord run(const LandingSetup& setup, BrakePort& brakes, OutputSink& rows) const;
+  /// The same, keeping the rows in `rows` and the samples in `control` (tests, short runs).
   [[nodiscard]] RunRecord run(const LandingSetup& setup, BrakePort& brakes) const;
 };
 

@@ -195,7 +195,7 @@ class EmbeddedRungeKutta {
 
 /// The run loop, for one integrator.
 template <class Stepper>
-RunRecord runReduced(const LandingSetup& sc, BrakePort& brakes, OutputSink& rows, Stepper& stepper,
+RunRecord runReduced(const LandingSetup& sc, BrakePort& brakes, OutputSink& rows, ControlSink& samples, Stepper& stepper,
                      const char* integrator_name) {
   const AircraftParams& ac = sc.aircraft;
   ac.validate();  // a set-up built in code is checked as strictly as one read from a file
@@ -204,7 +204,7 @@ RunRecord runReduced(const LandingSetup& sc, BrakePort& brakes, OutputSink& rows
     throw InputError("the reduced model starts on the ground; touchdown starts need model: multibody");
 
   RunRecord rec;
-  RunRecorder recorder(rec, rows);
+  RunRecorder recorder(rec, rows, samples);
   rec.integrator = integrator_name;
   // The wheel's spin equation is the stiff one (its time constant J v / (dmu/dslip Fz r^2) shrinks with v and
   // J), then the friction law's slope, then a tolerance set too tight.
@@ -350,15 +350,15 @@ RunRecord runReduced(const LandingSetup& sc, BrakePort& brakes, OutputSink& rows
 
 }  // namespace
 
-RunRecord ReducedModel::run(const LandingSetup& sc, BrakePort& brakes, OutputSink& rows) const {
+RunRecord ReducedModel::run(const LandingSetup& sc, BrakePort& brakes, OutputSink& rows, ControlSink& samples) const {
   const ReducedModelOptions& o = sc.reduced;
   if (o.integrator == "dopri5") {
     EmbeddedRungeKutta<DormandPrince54> stepper(o.abs_tolerance, o.rel_tolerance);
-    return runReduced(sc, brakes, rows, stepper, "dopri5");
+    return runReduced(sc, brakes, rows, samples, stepper, "dopri5");
   }
   if (o.integrator == "bs3") {
     EmbeddedRungeKutta<BogackiShampine32> stepper(o.abs_tolerance, o.rel_tolerance);
-    return runReduced(sc, brakes, rows, stepper, "bs3");
+    return runReduced(sc, brakes, rows, samples, stepper, "bs3");
   }
   throw InputError("unknown reduced-model integrator '" + o.integrator + "' (one of reducedIntegratorNames())");
 }

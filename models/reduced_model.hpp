@@ -40,7 +40,8 @@ class ReducedModel final : public LandingModel {
  public:
   [[nodiscard]] std::string name() const override { return "reduced"; }
   using LandingModel::run;
-  [[nodiscard]] RunRecord run(const LandingSetup& setup, BrakePort& brakes, OutputSink& rows) const override;
+  [[nodiscard]] RunRecord run(const LandingSetup& setup, BrakePort& brakes, OutputSink& rows,
+                              ControlSink& samples) const override;
 };
 
 }  // namespace lgsim

@@ -1,5 +1,6 @@
-// What a model run leaves behind: the sampled time series, the controller samples the metrics are
-// computed from, and how the run ended. Both models fill the same record.
+// What a model run leaves behind: how the run ended, and, when asked, the sampled time series and the controller
+// samples the metrics are computed from (a run streams both through sinks: models/output_sink.hpp,
+// models/control_sink.hpp). Both models fill the same record.
 #pragma once
 
 #include <string>
@@ -50,8 +51,8 @@ enum class EndReason { EndSpeed, TimeLimit };
 
 struct RunRecord {
   std::vector<std::string> extra_columns;
-  std::vector<OutputRow> rows;
-  std::vector<ControlSample> control;
+  std::vector<OutputRow> rows;          ///< only when kept (LandingModel::run without an OutputSink)
+  std::vector<ControlSample> control;  ///< only when kept (LandingModel::run without a ControlSink)
   EndReason end_reason = EndReason::TimeLimit;
   double t_end_s = 0.0;
   double x_end_m = 0.0;

@@ -1,11 +1,14 @@
-// What both landing-roll models do the same way around their equations: sample the brake port and record
-// the control sample, note the brake application, add output rows, and end the run where the speed crosses
+// What both landing-roll models do the same way around their equations: sample the brake port and hand the
+// control sample on, note the brake application, add output rows, and end the run where the speed crosses
 // the end speed (interpolated between two samples). One definition, so the two models' records agree.
 #pragma once
 
+#include <cstddef>
 #include <utility>
+#include <vector>
 
 #include "models/brake_port.hpp"
+#include "models/control_sink.hpp"
 #include "models/landing_setup.hpp"
 #include "models/output_sink.hpp"
 #include "models/run_record.hpp"
@@ -27,8 +30,22 @@ struct EndCrossing {
 /// Fills a RunRecord as a model runs.
 class RunRecorder {
  public:
-  /// The rows go to `rows` (the record keeps the control samples and how the run ended).
-  RunRecorder(RunRecord& record, OutputSink& rows) : rec_(record), rows_(rows) {}
+  /// The rows go to `rows`, the control samples to `samples` (the record keeps how the run ended).
+  RunRecorder(RunRecord& record, OutputSink& rows, ControlSink& samples) : rec_(record), rows_(rows), samples_(samples) {}
+
+  /// From now on the samples are held until flushSamples(), so that the model can still correct them (the multirate
+  /// coupling interpolates the plant's values inside a macro step); otherwise each is handed on at once.
+  void holdSamples() { hold_ = true; }
+  [[nodiscard]] std::size_t heldSampleCount() const { return held_.size(); }
+  [[nodiscard]] ControlSample& heldSample(std::size_t i) { return held_.at(i).sample; }
+  /// Hands the held samples on, in order (the brake application before its sample).
+  void flushSamples() {
+    for (const Held& h : held_) {
+      if (h.brake_applied) samples_.brakeApplied(h.sample.t_s);
+      samples_.sample(h.sample);
+    }
+    held_.clear();
+  }
 
   /// The pilot's pressure the port gets at a sample at t (LandingSetup::pilotPressureAt): the ramp starts at the
   /// brake application, the first sample at which the port is armed (t = 0 on the ground, after spin-up at
@@ -55,12 +72,14 @@ class RunRecorder {
                     truth.friction_coefficient,
                     truth.brake_pressure_Pa,
                     command};
-    rec_.control.push_back(c);
-    if (!was_armed_ && port.isArmed()) {
+    const bool applied = !was_armed_ && port.isArmed();
+    if (applied) {
       rec_.t_brake_s = truth.t_s;
       rec_.x_brake_m = x_m;
     }
     was_armed_ = port.isArmed();
+    held_.push_back({c, applied});
+    if (!hold_) flushSamples();
     return command;
   }
   /// One time-series row; the first one is preceded by the record's extra_columns (set before it).
@@ -78,13 +97,21 @@ class RunRecorder {
 
  private:
   void end(EndReason why, double t, double x, double v) {
+    flushSamples();
     rec_.end_reason = why;
     rec_.t_end_s = t;
     rec_.x_end_m = x;
     rec_.v_end_mps = v;
   }
+  struct Held {
+    ControlSample sample;
+    bool brake_applied = false;  ///< the brake was applied at this sample
+  };
   RunRecord& rec_;
   OutputSink& rows_;
+  ControlSink& samples_;
+  std::vector<Held> held_;
+  bool hold_ = false;
   long row_count_ = 0;
   double last_row_t_s_ = 0.0;
   bool was_armed_ = false;

@@ -45,6 +45,7 @@ lgsim_test(test_resume)
 lgsim_test(test_tune_presets)
 lgsim_test(test_progress_budget)
 lgsim_test(test_output_streaming)
+lgsim_test(test_metrics_streaming)
 
 # The layering rule of docs/architecture.md: no file includes a header of a higher layer.
 add_test(NAME layering COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh)

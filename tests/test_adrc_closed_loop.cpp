@@ -45,7 +45,7 @@ TEST(AdrcMixedRunway, SlipReturnsToTheBandWithin300msOfEachHighToLowSwitch) {
   // that only crosses the band on its way down does not count.
   const Scenario sc = adrcOn("mixed");
   const RunResult r = runScenario(sc);
-  const std::vector<double> recoveries = switchRecoveryTimes(sc, r.record);
+  const std::vector<double>& recoveries = r.metrics.switch_recoveries_s;
   ASSERT_EQ(recoveries.size(), 2u);  // dry -> wet, wet -> ice
   for (double t : recoveries) EXPECT_LE(t, 0.3);
 }
@@ -67,7 +67,7 @@ TEST_P(AdrcTargetsMultibody, MeetsTheSlipBandEfficiencyAndSkidTargets) {
     // what the oracle reaches on the same model, and the slip must recover after each switch.
     const RunResult oracle = runScenario(landingOn(GetParam(), "multibody"));
     EXPECT_GE(oracle.metrics.stop_distance_m / r.metrics.stop_distance_m, 0.95);
-    for (double t : switchRecoveryTimes(sc, r.record)) EXPECT_LE(t, 0.3);
+    for (double t : r.metrics.switch_recoveries_s) EXPECT_LE(t, 0.3);
   } else {
     EXPECT_GE(*r.metrics.braking_efficiency, 0.95);
   }

@@ -263,7 +263,7 @@ TEST(RandomScenarios, EveryDrawnScenarioRunsOrFailsWithAMessage) {
     g_started_s.store(t0);
     try {
       const Scenario sc = loadScenarioFile(file);
-      const RunResult r = runScenario(sc);
+      const RunResult r = runScenarioKeepingSamples(sc);
       checkCompleted(sc, r, text);
       ++o.ok;
       if (r.metrics.stopped) ++o.ok_stopped;

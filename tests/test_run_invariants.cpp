@@ -18,7 +18,7 @@ namespace {
 RunResult shortRun() {
   Scenario sc = test::landing(test::uniformRunway("dry"));
   sc.setup.end.time_max_s = 1.0;
-  return runScenario(sc);
+  return runScenarioKeepingSamples(sc);
 }
 
 TEST(RunInvariants, AnOrdinaryRunPassesAndReportsItsLowestSlip) {

@@ -20,7 +20,7 @@ namespace {
 
 struct Touchdown {
   Scenario sc = test::touchdown(test::uniformRunway("dry"), "touchdown_dry");  // the oracle after spin-up
-  RunResult r = runScenario(sc);
+  RunResult r = runScenarioKeepingSamples(sc);
 
   [[nodiscard]] std::size_t column(const std::string& name) const {
     const auto& cols = r.record.extra_columns;

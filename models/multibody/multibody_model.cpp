@@ -279,10 +279,12 @@ double hermite(double f0, double d0, double f1, double d1, double H, double tau)
 
 class MultirateRun {
  public:
-  MultirateRun(const LandingSetup& sc, LandingSystem& sys, BrakePort& brakes, RunRecord& rec, OutputSink& rows)
-      : sc_(sc), sys_(sys), brakes_(brakes), rec_(rec), recorder_(rec, rows), valve_(sc.aircraft.brake.delay_s, 0.0),
-        h_(brakes.samplePeriod()), k_(sc.multibody.macro_step_ticks), n_sub_(sc.multibody.wheel_substeps),
-        weight_N_(sc.aircraft.weight_N()) {
+  MultirateRun(const LandingSetup& sc, LandingSystem& sys, BrakePort& brakes, RunRecord& rec, OutputSink& rows,
+               ControlSink& samples)
+      : sc_(sc), sys_(sys), brakes_(brakes), rec_(rec), recorder_(rec, rows, samples),
+        valve_(sc.aircraft.brake.delay_s, 0.0), h_(brakes.samplePeriod()), k_(sc.multibody.macro_step_ticks),
+        n_sub_(sc.multibody.wheel_substeps), weight_N_(sc.aircraft.weight_N()) {
+    recorder_.holdSamples();  // a macro step's samples get the plant's interpolated values before they are final
     for (Leg leg : {Leg::Main, Leg::Nose}) {
       WheelSubmodelParams& p = params_[int(leg)];
       p.spin_inertia_kgm2 = sys.lumpedWheel(leg).spin_inertia_kgm2;
@@ -361,7 +363,7 @@ class MultirateRun {
             spin_up_drag_peak_N_ =
                 std::max(spin_up_drag_peak_N_, std::abs(frictionAt(Leg::Main, forceSlip(Leg::Main, tau), tau) *
                                                         loadAt(A, Leg::Main, tau)));
-          ticks_.push_back({t, tau, rec_.control.size() - 1, wheel_[0], wheel_[1], held_command_Pa_});
+          ticks_.push_back({t, tau, recorder_.heldSampleCount() - 1, wheel_[0], wheel_[1], held_command_Pa_});
           advanceWheels(t0, tau, acc);
           ++done;
         }
@@ -402,7 +404,7 @@ class MultirateRun {
         const Snapshot B = snapshot(s1);
         // The record's samples: the plant's values, Hermite-interpolated inside the macro step.
         for (const TickInfo& ti : ticks_) {
-          ControlSample& c = rec_.control[ti.control_ix];
+          ControlSample& c = recorder_.heldSample(ti.control_ix);
           const double H = t1 - t0;
           if (ti.tau > tol && H > 0.0) {
             c.x_m = hermite(A.cg_x, A.cg_v, B.cg_x, B.cg_v, H, ti.tau);
@@ -422,6 +424,7 @@ class MultirateRun {
           prev_v = c.v_mps;
           have_prev = true;
         }
+        recorder_.flushSamples();  // final now
         tick += done;
         if (ended) {
           const EndCrossing at = interpolateEndCrossing(prev_t, prev_x, prev_v, B.t, B.cg_x, B.cg_v, sc_.end.speed_mps);
@@ -454,7 +457,7 @@ class MultirateRun {
  private:
   struct TickInfo {
     double t, tau;
-    size_t control_ix;
+    size_t control_ix;              // in the recorder's held samples
     WheelSubmodelState main, nose;  // at t, before the sub-model advanced past it
     double command_Pa;              // held after the sample
   };
@@ -687,9 +690,10 @@ class MultirateRun {
 
 }  // namespace
 
-RunRecord MultibodyModel::run(const LandingSetup& sc, BrakePort& brakes, OutputSink& rows) const {
+RunRecord MultibodyModel::run(const LandingSetup& sc, BrakePort& brakes, OutputSink& rows,
+                              ControlSink& samples) const {
   const MultibodyOptions& opt = sc.multibody;
-  if (opt.coupling == "multirate") return runMultirate(sc, brakes, rows);
+  if (opt.coupling == "multirate") return runMultirate(sc, brakes, rows, samples);
   // Touchdown starts: the lift at the touchdown attitude is the scenario's fraction of the weight (spec 10,
   // 14 CFR 25.473); ground starts keep the ground-roll lift of spec 3.
   const double lift_slope =
@@ -701,7 +705,7 @@ RunRecord MultibodyModel::run(const LandingSetup& sc, BrakePort& brakes, OutputS
   rec.extra_columns = {"strut_stroke_main_m", "strut_stroke_nose_m", "strut_force_main_gear_N",
                        "strut_force_nose_gear_N", "tire_load_main_gear_N", "tire_load_nose_gear_N",
                        "pitch_deg", "pitch_rate_degps", "cg_height_m"};
-  RunContext ctx{sc, sys, brakes, rec, RunRecorder(rec, rows), CommandDelayLine(sc.aircraft.brake.delay_s, 0.0)};
+  RunContext ctx{sc, sys, brakes, rec, RunRecorder(rec, rows, samples), CommandDelayLine(sc.aircraft.brake.delay_s, 0.0)};
 
   const double h = brakes.samplePeriod();
   // Handlers are owned by the system (addEventHandler takes ownership).
@@ -771,7 +775,8 @@ RunRecord MultibodyModel::run(const LandingSetup& sc, BrakePort& brakes, OutputS
   return rec;
 }
 
-RunRecord MultibodyModel::runMultirate(const LandingSetup& sc, BrakePort& brakes, OutputSink& rows) const {
+RunRecord MultibodyModel::runMultirate(const LandingSetup& sc, BrakePort& brakes, OutputSink& rows,
+                                       ControlSink& samples) const {
   const double lift_slope =
       sc.initial.touchdown ? touchdownLiftSlope(sc.aircraft, sc.initial.speed_mps, sc.initial.pitch_deg * SimTK::Pi / 180.0,
                                                 sc.initial.lift_fraction)
@@ -786,7 +791,7 @@ RunRecord MultibodyModel::runMultirate(const LandingSetup& sc, BrakePort& brakes
                                          sc.initial.pitch_deg * SimTK::Pi / 180.0, sc.initial.height_m)
                 : sys.makeTrimmedState(sc.initial.speed_mps);
   sys.setRunwayOrigin(s);  // spec 10: from_m is the main contact's travel since the start
-  MultirateRun(sc, sys, brakes, rec, rows).run(s);
+  MultirateRun(sc, sys, brakes, rec, rows, samples).run(s);
   return rec;
 }
 

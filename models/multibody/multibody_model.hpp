@@ -11,11 +11,13 @@ class MultibodyModel final : public LandingModel {
  public:
   [[nodiscard]] std::string name() const override { return "multibody"; }
   using LandingModel::run;
-  [[nodiscard]] RunRecord run(const LandingSetup& setup, BrakePort& brakes, OutputSink& rows) const override;
+  [[nodiscard]] RunRecord run(const LandingSetup& setup, BrakePort& brakes, OutputSink& rows,
+                              ControlSink& samples) const override;
 
  private:
   /// multibody.coupling: multirate (multibody_model.cpp).
-  [[nodiscard]] RunRecord runMultirate(const LandingSetup& setup, BrakePort& brakes, OutputSink& rows) const;
+  [[nodiscard]] RunRecord runMultirate(const LandingSetup& setup, BrakePort& brakes, OutputSink& rows,
+                                       ControlSink& samples) const;
 };
 
 }  // namespace lgsim

@@ -3,31 +3,26 @@
 #include <algorithm>
 #include <cmath>
 
-#include "gear_dynamics/release_bound.hpp"
 #include "scenarios/run/metrics.hpp"
 #include "scenarios/scenario.hpp"
 
 namespace lgsim {
 
-std::vector<SlipExcursion> slipExcursions(const RunRecord& rec, double threshold, bool inclusive) {
-  std::vector<SlipExcursion> out;
-  SlipExcursion open;
-  auto close = [&]() {
-    if (open.samples > 0) out.push_back(open);
-    open = {};
-  };
-  for (const ControlSample& c : rec.control) {
-    if (c.t_s < rec.t_brake_s) continue;
-    const bool above = inclusive ? c.slip >= threshold : c.slip > threshold;
-    if (!c.braking || !above) {
-      close();
-      continue;
-    }
-    if (open.samples == 0) open.t_start_s = c.t_s;
-    ++open.samples;
-  }
-  close();
-  return out;
+std::optional<SlipExcursion> SlipExcursionTracker::add(const ControlSample& c) {
+  const bool above = inclusive_ ? c.slip >= threshold_ : c.slip > threshold_;
+  if (!c.braking || !above) return close();
+  if (open_.samples == 0) open_.t_start_s = c.t_s;
+  ++open_.samples;
+  return std::nullopt;
+}
+
+std::optional<SlipExcursion> SlipExcursionTracker::finish() { return close(); }
+
+std::optional<SlipExcursion> SlipExcursionTracker::close() {
+  if (open_.samples == 0) return std::nullopt;
+  const SlipExcursion done = open_;
+  open_ = {};
+  return done;
 }
 
 namespace {
@@ -36,103 +31,106 @@ bool tireRelaxation(const Scenario& sc) {
   return sc.model == "multibody" ? sc.setup.multibody.tire_relaxation : sc.setup.reduced.tire_relaxation;
 }
 
-/// The bound from control sample i (the first on the lower segment), for the run's plant.
-ReleaseBoundResult boundAt(const Scenario& sc, const RunRecord& rec, std::size_t i, const PacejkaCoefficients& tire) {
-  const AircraftParams& ac = sc.setup.aircraft;
-  const ControlSample& c = rec.control[i];
+/// Times are compared with this slack [s] (the samples' times are sums of periods).
+constexpr double kTimeSlack_s = 1e-9;
+
+}  // namespace
+
+FrictionStepAccumulator::FrictionStepAccumulator(const Scenario& sc)
+    : sc_(sc), h_(sc.brakes.controller.sample_time_s) {}
+
+void FrictionStepAccumulator::brakeApplied() {
+  report_ = {};
+  skid_used_.clear();
+  lock_used_.clear();
+  open_windows_.clear();
+}
+
+ReleaseBoundResult FrictionStepAccumulator::boundAt(const ControlSample& c, const ControlSample& previous,
+                                                    const PacejkaCoefficients& tire) const {
+  const AircraftParams& ac = sc_.setup.aircraft;
   ReleaseBoundInput in;
   in.wheel.spin_inertia_kgm2 = ac.mainWheel().spin_inertia_kgm2;
   in.wheel.bearing_damping_Nms = ac.mainWheel().bearing_damping_Nms;
   in.wheel.tire_law = ac.mainTire().relaxedSlipLaw();
-  in.wheel.relaxation = tireRelaxation(sc);
+  in.wheel.relaxation = tireRelaxation(sc_);
   in.wheel.brake = ac.brake;  // the plant's valve and torque gain (a valve variation is the plant's)
   in.tire = tire;
   in.speed_mps = c.hub_speed_mps;
-  in.accel_mps2 = i > 0 && c.t_s > rec.control[i - 1].t_s
-                      ? (c.hub_speed_mps - rec.control[i - 1].hub_speed_mps) / (c.t_s - rec.control[i - 1].t_s)
-                      : 0.0;
+  in.accel_mps2 = c.t_s > previous.t_s ? (c.hub_speed_mps - previous.hub_speed_mps) / (c.t_s - previous.t_s) : 0.0;
   in.omega_radps = c.wheel_omega_radps;
   in.kappa = c.force_slip;
   in.pressure_Pa = c.brake_pressure_Pa;
   in.radius_m = c.rolling_radius_m;
   in.load_N = c.Fz_main_N;
-  // The delay line at t_i: the command at the valve is the latest one issued at least `delay` before; those
-  // issued since are still on their way.
+  // The delay line at t: the command at the valve is the latest one issued at least `delay` before (the front of
+  // delay_line_ when it is that old, else none yet: 0); those issued since are still on their way.
   const double delay = ac.brake.delay_s;
-  const double eps = 1e-9;
+  std::size_t first_pending = 0;
   in.command_at_valve_Pa = 0.0;
-  std::size_t first_pending = i;
-  for (std::size_t j = i; j-- > 0;) {
-    if (rec.control[j].t_s + delay <= c.t_s + eps) {
-      in.command_at_valve_Pa = rec.control[j].command_Pa;
-      break;
-    }
-    first_pending = j;
+  if (!delay_line_.empty() && delay_line_.front().t_s + delay <= c.t_s + kTimeSlack_s) {
+    in.command_at_valve_Pa = delay_line_.front().command_Pa;
+    first_pending = 1;
   }
-  for (std::size_t j = first_pending; j < i; ++j)
-    in.pending.emplace_back(rec.control[j].t_s + delay - c.t_s, rec.control[j].command_Pa);
+  for (std::size_t j = first_pending; j < delay_line_.size(); ++j)
+    in.pending.emplace_back(delay_line_[j].t_s + delay - c.t_s, delay_line_[j].command_Pa);
   in.horizon_s = kFrictionStepBoundHorizon_s;
   return releaseBound(in, kDeepSkidSlip, kLockedSlip);
 }
 
-}  // namespace
+void FrictionStepAccumulator::sample(const ControlSample& c, bool counting) {
+  // Only the latest command old enough to have reached the valve, and those after it, can still matter.
+  const double delay = sc_.setup.aircraft.brake.delay_s;
+  while (delay_line_.size() >= 2 && delay_line_[1].t_s + delay <= c.t_s + kTimeSlack_s) delay_line_.pop_front();
 
-FrictionStepReport frictionSteps(const Scenario& sc, const RunRecord& rec) {
-  FrictionStepReport report;
-  const auto& c = rec.control;
-  const double h = sc.brakes.controller.sample_time_s;
-  const Runway& runway = sc.setup.runway;
-  for (std::size_t i = 1; i < c.size(); ++i) {
-    if (!c[i].braking || !c[i - 1].braking || c[i].t_s < rec.t_brake_s) continue;
-    const RunwaySegment& before = runway.segmentAt(c[i - 1].wheel_x_m, c[i - 1].t_s);
-    const RunwaySegment& after = runway.segmentAt(c[i].wheel_x_m, c[i].t_s);
-    if (!(after.tire.peakMu() < before.tire.peakMu())) continue;
-    FrictionStep s;
-    s.t_s = c[i].t_s;
-    s.x_m = c[i].wheel_x_m;
-    s.v_mps = c[i].hub_speed_mps;
-    s.from = before.condition;
-    s.to = after.condition;
-    // A record without the wheel's state (synthetic records of tests, say) has no bound to compute.
-    const bool has_state = c[i].rolling_radius_m > 0.0 && c[i].hub_speed_mps > 1.0;
-    const ReleaseBoundResult b = has_state ? boundAt(sc, rec, i, after.tire) : ReleaseBoundResult{};
-    s.bound_peak_slip = b.peak_slip;
-    s.bound_time_above_0p3_s = b.time_above_deep_s;
-    s.bound_lock_s = b.lock_s;
-    // The run over the window, and to the end of a stretch above 0.3 that runs past it.
-    for (std::size_t j = i; j < c.size() && c[j].braking; ++j) {
-      if (c[j].t_s > s.t_s + kFrictionStepWindow_s + 1e-9 && c[j].slip <= kDeepSkidSlip) break;
-      s.run_peak_slip = std::max(s.run_peak_slip, c[j].slip);
-      if (c[j].slip > kDeepSkidSlip) s.run_time_above_0p3_s += h;
-      if (c[j].slip >= kLockedSlip) s.run_lock_s += h;
+  if (counting && previous_ && c.braking && previous_->braking) {
+    const Runway& runway = sc_.setup.runway;
+    const RunwaySegment& before = runway.segmentAt(previous_->wheel_x_m, previous_->t_s);
+    const RunwaySegment& after = runway.segmentAt(c.wheel_x_m, c.t_s);
+    if (after.tire.peakMu() < before.tire.peakMu()) {
+      FrictionStep s;
+      s.t_s = c.t_s;
+      s.x_m = c.wheel_x_m;
+      s.v_mps = c.hub_speed_mps;
+      s.from = before.condition;
+      s.to = after.condition;
+      // A record without the wheel's state (synthetic records of tests, say) has no bound to compute.
+      const bool has_state = c.rolling_radius_m > 0.0 && c.hub_speed_mps > 1.0;
+      const ReleaseBoundResult b = has_state ? boundAt(c, *previous_, after.tire) : ReleaseBoundResult{};
+      s.bound_peak_slip = b.peak_slip;
+      s.bound_time_above_0p3_s = b.time_above_deep_s;
+      s.bound_lock_s = b.lock_s;
+      report_.steps.push_back(s);
+      skid_used_.push_back(0);
+      lock_used_.push_back(0);
+      open_windows_.push_back(report_.steps.size() - 1);
     }
-    report.steps.push_back(s);
   }
-
-  // A step excuses at most one deep skid and one lock: the first that starts in its window. A second one there is
-  // the controller's (it did not recover).
-  std::vector<char> skid_used(report.steps.size(), 0), lock_used(report.steps.size(), 0);
-  auto unavoidable = [&](double t_start, bool lock) {
-    for (std::size_t k = 0; k < report.steps.size(); ++k) {
-      const FrictionStep& s = report.steps[k];
-      char& used = lock ? lock_used[k] : skid_used[k];
-      if (used || t_start < s.t_s - 1e-9 || t_start > s.t_s + kFrictionStepWindow_s + 1e-9) continue;
-      if (lock ? s.bound_peak_slip >= kLockedSlip : s.bound_time_above_0p3_s > kDeepSkidMinDuration_s) {
-        used = 1;
-        return true;
-      }
-    }
+  // The run over each step's window, and to the end of a stretch above 0.3 that runs past it; a window ends with
+  // the braking.
+  std::erase_if(open_windows_, [&](std::size_t k) {
+    FrictionStep& s = report_.steps[k];
+    if (!c.braking || (c.t_s > s.t_s + kFrictionStepWindow_s + kTimeSlack_s && c.slip <= kDeepSkidSlip)) return true;
+    s.run_peak_slip = std::max(s.run_peak_slip, c.slip);
+    if (c.slip > kDeepSkidSlip) s.run_time_above_0p3_s += h_;
+    if (c.slip >= kLockedSlip) s.run_lock_s += h_;
     return false;
-  };
-  // Deep skids exactly as the metrics count them (spec 8: longer than 50 ms, counted in samples).
-  const long min_skid_samples = std::lround(kDeepSkidMinDuration_s / h);
-  for (const SlipExcursion& e : slipExcursions(rec, kDeepSkidSlip, false)) {
-    if (e.samples <= min_skid_samples) continue;
-    ++(unavoidable(e.t_start_s, false) ? report.deep_skids_unavoidable : report.deep_skids_avoidable);
+  });
+  delay_line_.push_back({c.t_s, c.command_Pa});
+  previous_ = c;
+}
+
+bool FrictionStepAccumulator::excused(double t_start, bool lock) {
+  for (std::size_t k = 0; k < report_.steps.size(); ++k) {
+    const FrictionStep& s = report_.steps[k];
+    char& used = lock ? lock_used_[k] : skid_used_[k];
+    if (used || t_start < s.t_s - kTimeSlack_s || t_start > s.t_s + kFrictionStepWindow_s + kTimeSlack_s) continue;
+    if (lock ? s.bound_peak_slip >= kLockedSlip : s.bound_time_above_0p3_s > kDeepSkidMinDuration_s) {
+      used = 1;
+      return true;
+    }
   }
-  for (const SlipExcursion& e : slipExcursions(rec, kLockedSlip, true))
-    ++(unavoidable(e.t_start_s, true) ? report.wheel_locks_unavoidable : report.wheel_locks_avoidable);
-  return report;
+  return false;
 }
 
 }  // namespace lgsim

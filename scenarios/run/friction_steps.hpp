@@ -11,9 +11,14 @@
 // avoidable (all others).
 #pragma once
 
+#include <cstddef>
+#include <deque>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "gear_dynamics/pacejka.hpp"
+#include "gear_dynamics/release_bound.hpp"
 #include "models/run_record.hpp"
 
 namespace lgsim {
@@ -45,9 +50,23 @@ struct SlipExcursion {
   long samples = 0;
 };
 
-/// Every stretch of braking samples with slip above `threshold` (at or above it when `inclusive`); the metrics'
-/// deep skids are those longer than 50 ms (spec 8), the locks every stretch at or above 0.95.
-[[nodiscard]] std::vector<SlipExcursion> slipExcursions(const RunRecord& record, double threshold, bool inclusive);
+/// Follows the stretches of braking samples with slip above `threshold` (at or above it when `inclusive`) as the
+/// samples arrive; the metrics' deep skids are those longer than 50 ms (spec 8), the locks every stretch at or
+/// above 0.95.
+class SlipExcursionTracker {
+ public:
+  SlipExcursionTracker(double threshold, bool inclusive) : threshold_(threshold), inclusive_(inclusive) {}
+  /// A sample from the brake application on: the stretch it ends, if it ends one.
+  [[nodiscard]] std::optional<SlipExcursion> add(const ControlSample& c);
+  /// The end of the samples: the stretch still open, if any.
+  [[nodiscard]] std::optional<SlipExcursion> finish();
+
+ private:
+  [[nodiscard]] std::optional<SlipExcursion> close();
+  double threshold_;
+  bool inclusive_;
+  SlipExcursion open_;
+};
 
 struct FrictionStepReport {
   std::vector<FrictionStep> steps;
@@ -57,6 +76,40 @@ struct FrictionStepReport {
   int wheel_locks_avoidable = 0;
 };
 
-[[nodiscard]] FrictionStepReport frictionSteps(const Scenario& scenario, const RunRecord& record);
+/// The friction-step report as the samples arrive (see the top of this file). It keeps the steps met, the windows
+/// still open after them and the commands still in the valve's delay line, nothing that grows with simulated time.
+class FrictionStepAccumulator {
+ public:
+  explicit FrictionStepAccumulator(const Scenario& scenario);
+  /// The brake is applied at the next sample: steps and skids before it do not count.
+  void brakeApplied();
+  /// Every sample in time order; `counting` from the brake application on.
+  void sample(const ControlSample& c, bool counting);
+  /// A deep skid (longer than 50 ms) or a lock of the run, once it has ended: counted as unavoidable when a step
+  /// before it excuses it, else as avoidable.
+  void countDeepSkid(const SlipExcursion& skid) { ++(excused(skid.t_start_s, false) ? report_.deep_skids_unavoidable : report_.deep_skids_avoidable); }
+  void countLock(const SlipExcursion& lock) { ++(excused(lock.t_start_s, true) ? report_.wheel_locks_unavoidable : report_.wheel_locks_avoidable); }
+  [[nodiscard]] const FrictionStepReport& report() const { return report_; }
+
+ private:
+  struct IssuedCommand {
+    double t_s = 0.0;
+    double command_Pa = 0.0;
+  };
+  /// The bound from sample `c`, the first on the lower segment (`previous` the one before it).
+  [[nodiscard]] ReleaseBoundResult boundAt(const ControlSample& c, const ControlSample& previous,
+                                           const PacejkaCoefficients& tire) const;
+  /// A step excuses at most one deep skid and one lock: the first that starts in its window (a second one there is
+  /// the controller's: it did not recover).
+  [[nodiscard]] bool excused(double t_start_s, bool lock);
+
+  const Scenario& sc_;
+  double h_;
+  FrictionStepReport report_;
+  std::vector<char> skid_used_, lock_used_;  ///< per step
+  std::vector<std::size_t> open_windows_;    ///< steps whose window is still being followed
+  std::deque<IssuedCommand> delay_line_;     ///< the latest command at the valve, and those issued since
+  std::optional<ControlSample> previous_;
+};
 
 }  // namespace lgsim

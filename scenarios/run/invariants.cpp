@@ -24,28 +24,31 @@ void checkRowInvariants(const OutputRow& r) {
     if (!std::isfinite(v)) broken(r.t_s, "a non-finite value in the time series");
 }
 
+void checkSampleInvariants(const Scenario& sc, const ControlSample& c) {
+  const bool reduced = sc.model == "reduced";
+  for (double v : {c.t_s, c.x_m, c.v_mps, c.slip, c.Fz_main_N, c.Fz_nose_N}) {
+    if (!std::isfinite(v)) broken(c.t_s, "a non-finite value in the controller sample");
+  }
+  if (reduced && c.Fz_main_N < 0.0) {
+    std::ostringstream w;
+    w << "main-gear load " << c.Fz_main_N << " N < 0 (the aircraft would leave the ground on its mains)";
+    broken(c.t_s, w.str());
+  }
+  if (reduced && c.Fz_nose_N < 0.0) {
+    std::ostringstream w;
+    w << "nose-gear load " << c.Fz_nose_N << " N < 0 (the aircraft would tip onto its tail)";
+    broken(c.t_s, w.str());
+  }
+  if (c.slip > kSlipCeiling || c.slip < kSlipFloor) {
+    std::ostringstream w;
+    w << "braked-wheel slip " << c.slip << " outside [" << kSlipFloor << ", " << kSlipCeiling << "]";
+    broken(c.t_s, w.str());
+  }
+}
+
 void checkRunInvariants(const Scenario& sc, const RunRecord& rec, const RunMetrics& m) {
   const bool reduced = sc.model == "reduced";
-  for (const ControlSample& c : rec.control) {
-    for (double v : {c.t_s, c.x_m, c.v_mps, c.slip, c.Fz_main_N, c.Fz_nose_N}) {
-      if (!std::isfinite(v)) broken(c.t_s, "a non-finite value in the controller sample");
-    }
-    if (reduced && c.Fz_main_N < 0.0) {
-      std::ostringstream w;
-      w << "main-gear load " << c.Fz_main_N << " N < 0 (the aircraft would leave the ground on its mains)";
-      broken(c.t_s, w.str());
-    }
-    if (reduced && c.Fz_nose_N < 0.0) {
-      std::ostringstream w;
-      w << "nose-gear load " << c.Fz_nose_N << " N < 0 (the aircraft would tip onto its tail)";
-      broken(c.t_s, w.str());
-    }
-    if (c.slip > kSlipCeiling || c.slip < kSlipFloor) {
-      std::ostringstream w;
-      w << "braked-wheel slip " << c.slip << " outside [" << kSlipFloor << ", " << kSlipCeiling << "]";
-      broken(c.t_s, w.str());
-    }
-  }
+  for (const ControlSample& c : rec.control) checkSampleInvariants(sc, c);
   for (const OutputRow& r : rec.rows) checkRowInvariants(r);
   if (reduced && m.braking_efficiency && *m.braking_efficiency > 1.0 + kEfficiencyTolerance) {
     std::ostringstream w;

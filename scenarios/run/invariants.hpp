@@ -2,6 +2,7 @@
 // names the time and the quantity (exit 1), never a silent wrong number.
 #pragma once
 
+#include "models/control_sink.hpp"
 #include "models/output_sink.hpp"
 #include "models/run_record.hpp"
 #include "scenarios/run/metrics.hpp"
@@ -19,10 +20,14 @@ inline constexpr double kSlipCeiling = 1.1;
 /// How far a stop in the reduced model may beat its own physical limit S_ideal (integration tolerance) [-].
 inline constexpr double kEfficiencyTolerance = 1e-3;
 
-/// Throws SimulationError at the first broken invariant: a non-finite sample; in the reduced model (no lift-off)
-/// a negative gear load; a slip outside [kSlipFloor, kSlipCeiling]; a reduced-model stop shorter than S_ideal.
-/// The record's rows are checked as checkRowInvariants does (they are empty when they were streamed).
+/// Throws SimulationError at the first broken invariant: a reduced-model stop shorter than S_ideal; the record's
+/// samples and rows as checkSampleInvariants and checkRowInvariants check them (when it kept them: a run checks
+/// them as they pass, CheckedSamples and CheckedRows).
 void checkRunInvariants(const Scenario& scenario, const RunRecord& record, const RunMetrics& metrics);
+
+/// Throws SimulationError when a controller sample breaks an invariant: a non-finite value; in the reduced model
+/// (no lift-off) a negative gear load; a slip outside [kSlipFloor, kSlipCeiling].
+void checkSampleInvariants(const Scenario& scenario, const ControlSample& sample);
 
 /// Throws SimulationError when a time-series row holds a non-finite value.
 void checkRowInvariants(const OutputRow& row);
@@ -40,6 +45,23 @@ class CheckedRows final : public OutputSink {
 
  private:
   OutputSink& next_;
+};
+
+/// Checks each controller sample as it passes (checkSampleInvariants) and hands it on, so a run that breaks one
+/// ends at that sample, naming its time.
+class CheckedSamples final : public ControlSink {
+ public:
+  /// `scenario` must outlive this.
+  CheckedSamples(const Scenario& scenario, ControlSink& next) : sc_(scenario), next_(next) {}
+  void brakeApplied(double t_s) override { next_.brakeApplied(t_s); }
+  void sample(const ControlSample& c) override {
+    checkSampleInvariants(sc_, c);
+    next_.sample(c);
+  }
+
+ private:
+  const Scenario& sc_;
+  ControlSink& next_;
 };
 
 }  // namespace lgsim

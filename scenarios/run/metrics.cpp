@@ -8,134 +8,160 @@
 
 namespace lgsim {
 
-std::vector<double> switchRecoveryTimes(const Scenario& sc, const RunRecord& rec) {
-  std::vector<double> out;
-  const auto& c = rec.control;
-  auto inBand = [](double slip) { return slip >= kSlipBandLow && slip <= kSlipBandHigh; };
-  for (std::size_t i = 1; i < c.size(); ++i) {
-    if (!c[i].braking) continue;
-    const PacejkaCoefficients& before = sc.setup.runway.segmentAt(c[i - 1].wheel_x_m, c[i - 1].t_s).tire;
-    const PacejkaCoefficients& after = sc.setup.runway.segmentAt(c[i].wheel_x_m, c[i].t_s).tire;
-    if (!(after.peakMu() < before.peakMu())) continue;
-    const double t_switch = c[i].t_s;
-    // The start of the first stretch in band, lasting kSettleTime_s, after the slip has left the band.
-    bool left = false;
-    double settled_from = -1.0;
-    double recovery = -1.0;
-    for (std::size_t j = i; j < c.size() && c[j].braking; ++j) {
-      if (!inBand(c[j].slip)) {
-        left = true;
-        settled_from = -1.0;
-        continue;
-      }
-      if (settled_from < 0.0) settled_from = c[j].t_s;
-      if (c[j].t_s - settled_from >= kSettleTime_s - 1e-9) {
-        recovery = left ? settled_from - t_switch : 0.0;
-        break;
-      }
-    }
-    // Never settled before braking ended: the whole remaining braking time.
-    if (recovery < 0.0) recovery = (left ? rec.t_end_s - t_switch : 0.0);
-    out.push_back(recovery);
-  }
-  return out;
+namespace {
+bool inBand(double slip) { return slip >= kSlipBandLow && slip <= kSlipBandHigh; }
+}  // namespace
+
+RunMetricsAccumulator::RunMetricsAccumulator(const Scenario& sc)
+    : sc_(sc),
+      h_(sc.brakes.controller.sample_time_s),
+      slip_ref_(sc.brakes.controller.slip_ref),
+      // "Longer than 50 ms" counted in samples, so that rounding of the sample times cannot decide it.
+      min_skid_samples_(std::lround(kDeepSkidMinDuration_s / sc.brakes.controller.sample_time_s)),
+      steps_(sc) {}
+
+void RunMetricsAccumulator::brakeApplied(double t_s) {
+  // Everything measured from the brake application starts here; the switch recoveries follow the braking itself.
+  t_brake_s_ = t_s;
+  m_ = {};
+  braking_ = in_band_ = load_samples_ = 0;
+  load_sum_nose_ = load_sum_main_ = friction_ratio_sum_ = 0.0;
+  v_brake_mps_.reset();
+  stop_crossing_t_s_.reset();
+  stop_crossing_x_m_.reset();
+  skid_ = SlipExcursionTracker(kDeepSkidSlip, false);
+  lock_ = SlipExcursionTracker(kLockedSlip, true);
+  steps_.brakeApplied();
 }
 
+void RunMetricsAccumulator::followSwitches(const ControlSample& c) {
+  if (previous_ && c.braking) {
+    const PacejkaCoefficients& before = sc_.setup.runway.segmentAt(previous_->wheel_x_m, previous_->t_s).tire;
+    const PacejkaCoefficients& after = sc_.setup.runway.segmentAt(c.wheel_x_m, c.t_s).tire;
+    if (after.peakMu() < before.peakMu()) {
+      switches_.push_back({c.t_s});
+      open_switches_.push_back(switches_.size() - 1);
+    }
+  }
+  // From the switch on, while braking: the start of the first stretch in band, lasting kSettleTime_s, after the
+  // slip has left the band. A switch whose braking ends first is settled by the run's end (finish).
+  std::erase_if(open_switches_, [&](std::size_t k) {
+    SwitchRecovery& s = switches_[k];
+    if (!c.braking) return true;
+    if (!inBand(c.slip)) {
+      s.left = true;
+      s.settled_from_s = -1.0;
+      return false;
+    }
+    if (s.settled_from_s < 0.0) s.settled_from_s = c.t_s;
+    if (c.t_s - s.settled_from_s >= kSettleTime_s - 1e-9) {
+      s.recovery_s = s.left ? s.settled_from_s - s.t_switch_s : 0.0;
+      return true;
+    }
+    return false;
+  });
+}
 
-RunMetrics computeMetrics(const Scenario& sc, const RunRecord& rec) {
-  RunMetrics m;
+void RunMetricsAccumulator::closeSkid(const std::optional<SlipExcursion>& skid) {
+  if (!skid || skid->samples <= min_skid_samples_) return;
+  ++m_.deep_skid_count;
+  m_.deep_skid_longest_s = std::max(m_.deep_skid_longest_s, skid->samples * h_);
+  steps_.countDeepSkid(*skid);
+}
+
+void RunMetricsAccumulator::closeLock(const std::optional<SlipExcursion>& lock) {
+  if (!lock) return;
+  m_.wheel_lock_longest_s = std::max(m_.wheel_lock_longest_s, static_cast<double>(lock->samples) * h_);
+  steps_.countLock(*lock);
+}
+
+void RunMetricsAccumulator::sample(const ControlSample& c) {
+  followSwitches(c);
+  // Every sample so far counts from the brake application (brakeApplied restarts them); all do when it never came.
+  steps_.sample(c, true);
+  if (!v_brake_mps_) v_brake_mps_ = c.v_mps;
+  // Spec 8: the stop is at v <= v_off. A run that goes on below v_off (end.speed_mps < off_speed_mps) is measured at
+  // the v_off crossing, interpolated between the two controller samples around it (finish decides whether it does).
+  const double v_stop = sc_.stopSpeed();
+  if (previous_ && !stop_crossing_t_s_ && !(c.v_mps > v_stop)) {
+    const ControlSample& a = *previous_;
+    const double f = a.v_mps > c.v_mps ? (a.v_mps - v_stop) / (a.v_mps - c.v_mps) : 1.0;
+    stop_crossing_t_s_ = a.t_s + f * (c.t_s - a.t_s);
+    stop_crossing_x_m_ = a.x_m + f * (c.x_m - a.x_m);
+  }
+  previous_ = c;
+
+  m_.nose_load_peak_N = std::max(m_.nose_load_peak_N, c.Fz_nose_N);
+  m_.main_load_peak_N = std::max(m_.main_load_peak_N, c.Fz_main_N);
+  load_sum_nose_ += c.Fz_nose_N;
+  load_sum_main_ += c.Fz_main_N;
+  ++load_samples_;
+  closeSkid(skid_.add(c));
+  closeLock(lock_.add(c));
+  if (!c.braking) return;
+  ++braking_;
+  // mu used over the peak available under the wheel (D > 0 for every segment: PacejkaCoefficients::validate).
+  friction_ratio_sum_ += c.mu / sc_.setup.runway.segmentAt(c.wheel_x_m, c.t_s).tire.peakMu();
+  if (inBand(c.slip)) ++in_band_;
+  if (c.slip >= kLockedSlip) m_.wheel_locked = true;
+  m_.peak_slip = std::max(m_.peak_slip, c.slip);
+  m_.slip_min = braking_ == 1 ? c.slip : std::min(m_.slip_min, c.slip);
+  const double err = std::abs(slip_ref_ - c.slip);
+  m_.itae += (c.t_s - t_brake_s_) * err * h_;  // Eq. 28
+  m_.iae += err * h_;
+}
+
+RunMetrics RunMetricsAccumulator::finish(const RunRecord& rec) {
+  closeSkid(skid_.finish());
+  closeLock(lock_.finish());
+  RunMetrics m = m_;
   m.stopped = rec.end_reason == EndReason::EndSpeed;
   m.stop_time_s = rec.t_end_s - rec.t_brake_s;
   m.stop_distance_m = rec.x_end_m - rec.x_brake_m;
   m.speed_at_end_mps = rec.v_end_mps;
-  // Spec 8: the stop is at v <= v_off. A run that goes on below v_off (end.speed_mps < off_speed_mps) is
-  // measured at the v_off crossing, interpolated between the two controller samples around it.
-  const double v_stop = sc.stopSpeed();
-  if (m.stopped && v_stop > rec.v_end_mps) {
-    for (std::size_t i = 1; i < rec.control.size(); ++i) {
-      const ControlSample& a = rec.control[i - 1];
-      const ControlSample& b = rec.control[i];
-      if (b.t_s < rec.t_brake_s || b.v_mps > v_stop) continue;
-      const double f = a.v_mps > b.v_mps ? (a.v_mps - v_stop) / (a.v_mps - b.v_mps) : 1.0;
-      m.stop_time_s = a.t_s + f * (b.t_s - a.t_s) - rec.t_brake_s;
-      m.stop_distance_m = a.x_m + f * (b.x_m - a.x_m) - rec.x_brake_m;
-      break;
-    }
+  if (m.stopped && sc_.stopSpeed() > rec.v_end_mps && stop_crossing_t_s_) {
+    m.stop_time_s = *stop_crossing_t_s_ - rec.t_brake_s;
+    m.stop_distance_m = *stop_crossing_x_m_ - rec.x_brake_m;
   }
-
-  const double h = sc.brakes.controller.sample_time_s;
-  const double slip_ref = sc.brakes.controller.slip_ref;
-  long braking = 0;
-  long in_band = 0;
-  long skid_samples = 0;  // length of the current run of samples with slip > 0.3
-  // "Longer than 50 ms" counted in samples, so that rounding of the sample times cannot decide it.
-  const long min_skid_samples = std::lround(kDeepSkidMinDuration_s / h);
-  double load_sum_nose = 0.0;
-  double load_sum_main = 0.0;
-  long load_samples = 0;
-  double friction_ratio_sum = 0.0;  // sum of mu / D over braking samples
-  auto closeSkid = [&]() {
-    if (skid_samples > min_skid_samples) {
-      ++m.deep_skid_count;
-      m.deep_skid_longest_s = std::max(m.deep_skid_longest_s, skid_samples * h);
-    }
-    skid_samples = 0;
-  };
-  for (const ControlSample& c : rec.control) {
-    if (c.t_s < rec.t_brake_s) continue;
-    m.nose_load_peak_N = std::max(m.nose_load_peak_N, c.Fz_nose_N);
-    m.main_load_peak_N = std::max(m.main_load_peak_N, c.Fz_main_N);
-    load_sum_nose += c.Fz_nose_N;
-    load_sum_main += c.Fz_main_N;
-    ++load_samples;
-    if (!c.braking) {
-      closeSkid();
-      continue;
-    }
-    ++braking;
-    // mu used over the peak available under the wheel (D > 0 for every segment: PacejkaCoefficients::validate).
-    friction_ratio_sum += c.mu / sc.setup.runway.segmentAt(c.wheel_x_m, c.t_s).tire.peakMu();
-    if (c.slip >= kSlipBandLow && c.slip <= kSlipBandHigh) ++in_band;
-    if (c.slip >= kLockedSlip) m.wheel_locked = true;
-    m.peak_slip = std::max(m.peak_slip, c.slip);
-    m.slip_min = braking == 1 ? c.slip : std::min(m.slip_min, c.slip);
-    const double err = std::abs(slip_ref - c.slip);
-    m.itae += (c.t_s - rec.t_brake_s) * err * h;  // Eq. 28
-    m.iae += err * h;
-    if (c.slip > kDeepSkidSlip) {
-      ++skid_samples;
-    } else {
-      closeSkid();
-    }
-  }
-  closeSkid();
-  const auto n = static_cast<double>(std::max<long>(load_samples, 1));
-  m.nose_load_mean_N = load_sum_nose / n;
-  m.main_load_mean_N = load_sum_main / n;
-  m.braking_time_s = braking * h;
-  m.slip_in_band_fraction = braking > 0 ? static_cast<double>(in_band) / braking : 0.0;
-  if (braking > 0) m.friction_efficiency = friction_ratio_sum / static_cast<double>(braking);
-  for (const SlipExcursion& e : slipExcursions(rec, kLockedSlip, true))
-    m.wheel_lock_longest_s = std::max(m.wheel_lock_longest_s, static_cast<double>(e.samples) * h);
-  const AircraftParams& ac = sc.setup.aircraft;
+  const auto n = static_cast<double>(std::max<long>(load_samples_, 1));
+  m.nose_load_mean_N = load_sum_nose_ / n;
+  m.main_load_mean_N = load_sum_main_ / n;
+  m.braking_time_s = braking_ * h_;
+  m.slip_in_band_fraction = braking_ > 0 ? static_cast<double>(in_band_) / braking_ : 0.0;
+  if (braking_ > 0) m.friction_efficiency = friction_ratio_sum_ / static_cast<double>(braking_);
+  const AircraftParams& ac = sc_.setup.aircraft;
   m.nose_load_transfer = m.nose_load_peak_N / (ac.weight_N() * ac.staticNoseShare());
 
   // S_ideal from the state at brake application.
-  double v_brake = sc.setup.initial.speed_mps;
-  for (const ControlSample& c : rec.control) {
-    if (c.t_s >= rec.t_brake_s) {
-      v_brake = c.v_mps;
-      break;
-    }
-  }
-  const PhysicalLimit limit = physicalLimit(sc.setup, sc.stopSpeed(), v_brake, rec.x_brake_m, rec.t_brake_s);
+  const double v_brake = v_brake_mps_.value_or(sc_.setup.initial.speed_mps);
+  const PhysicalLimit limit = physicalLimit(sc_.setup, sc_.stopSpeed(), v_brake, rec.x_brake_m, rec.t_brake_s);
   m.ideal_stop_distance_m = limit.stop_distance_m;
   m.ideal_stop_time_s = limit.stop_time_s;
   if (m.stopped && m.stop_distance_m > 0.0) m.braking_efficiency = limit.stop_distance_m / m.stop_distance_m;
-  const std::vector<double> recoveries = switchRecoveryTimes(sc, rec);
-  if (!recoveries.empty()) m.switch_recovery_max_s = *std::max_element(recoveries.begin(), recoveries.end());
-  m.friction_steps = frictionSteps(sc, rec);
+  // A switch that never settled before the braking ended: the whole remaining time to the end.
+  for (const SwitchRecovery& s : switches_)
+    m.switch_recoveries_s.push_back(s.recovery_s >= 0.0 ? s.recovery_s : (s.left ? rec.t_end_s - s.t_switch_s : 0.0));
+  if (!m.switch_recoveries_s.empty())
+    m.switch_recovery_max_s = *std::max_element(m.switch_recoveries_s.begin(), m.switch_recoveries_s.end());
+  m.friction_steps = steps_.report();
   return m;
+}
+
+RunMetrics computeMetrics(const Scenario& sc, const RunRecord& rec) {
+  RunMetricsAccumulator acc(sc);
+  bool applied = false;
+  for (const ControlSample& c : rec.control) {
+    if (!applied && c.t_s >= rec.t_brake_s) {
+      acc.brakeApplied(rec.t_brake_s);
+      applied = true;
+    }
+    acc.sample(c);
+  }
+  return acc.finish(rec);
+}
+
+std::vector<double> switchRecoveryTimes(const Scenario& sc, const RunRecord& rec) {
+  return computeMetrics(sc, rec).switch_recoveries_s;
 }
 
 }  // namespace lgsim

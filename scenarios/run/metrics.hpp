@@ -1,9 +1,12 @@
-// The metrics of a landing run (spec section 8), computed from a run record.
+// The metrics of a landing run (spec section 8), computed from the controller samples as they arrive
+// (RunMetricsAccumulator, a ControlSink: a run keeps no samples, issue "Reliability") or from a record that kept them.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <vector>
 
+#include "models/control_sink.hpp"
 #include "models/run_record.hpp"
 #include "scenarios/run/friction_steps.hpp"
 
@@ -50,6 +53,7 @@ struct RunMetrics {
   /// [0.08, 0.12] for kSettleTime_s (0 if it never left); the largest over the run's switches. Empty when
   /// the run has no such switch while braking.
   std::optional<double> switch_recovery_max_s;
+  std::vector<double> switch_recoveries_s;  ///< each switch's recovery, in the order met
   /// The causal bound at each high-to-low friction step and the avoidable/unavoidable counts (friction_steps.hpp).
   FrictionStepReport friction_steps;
 };
@@ -57,10 +61,53 @@ struct RunMetrics {
 /// How long the slip must stay in the band to count as recovered after a switch [s].
 inline constexpr double kSettleTime_s = 0.100;
 
-/// Recovery times after each high-to-low friction switch met while braking (see RunMetrics).
+/// Computes the metrics from the samples as the model hands them on; finish() gives them once the run has ended.
+/// What it holds does not grow with simulated time: sums and peaks, the sample before, the open stretches, the
+/// friction switches and steps met (FrictionStepAccumulator), nothing per sample.
+class RunMetricsAccumulator final : public ControlSink {
+ public:
+  /// `scenario` must outlive the accumulator.
+  explicit RunMetricsAccumulator(const Scenario& scenario);
+  void brakeApplied(double t_s) override;
+  void sample(const ControlSample& c) override;
+  /// Every metric, from the record's end (time, distance, speed, brake application); the physical limit is
+  /// integrated from the speed at brake application. Call once, after the last sample.
+  [[nodiscard]] RunMetrics finish(const RunRecord& record);
+
+ private:
+  /// Recovery after one high-to-low switch (RunMetrics::switch_recovery_max_s).
+  struct SwitchRecovery {
+    double t_switch_s = 0.0;
+    bool left = false;           ///< the slip has left the band since the switch
+    double settled_from_s = -1;  ///< start of the present stretch in band (< 0: none)
+    double recovery_s = -1;      ///< < 0 until known (the run's end decides one that never settled)
+  };
+  void followSwitches(const ControlSample& c);
+  void closeSkid(const std::optional<SlipExcursion>& skid);
+  void closeLock(const std::optional<SlipExcursion>& lock);
+
+  const Scenario& sc_;
+  double h_, slip_ref_;
+  long min_skid_samples_;
+  std::optional<ControlSample> previous_;
+  std::vector<SwitchRecovery> switches_;
+  std::vector<std::size_t> open_switches_;
+  // From the brake application on (brakeApplied starts them afresh).
+  double t_brake_s_ = 0.0;
+  RunMetrics m_;
+  long braking_ = 0, in_band_ = 0, load_samples_ = 0;
+  double load_sum_nose_ = 0.0, load_sum_main_ = 0.0;
+  double friction_ratio_sum_ = 0.0;  // sum of mu / D over braking samples
+  std::optional<double> v_brake_mps_;
+  std::optional<double> stop_crossing_t_s_, stop_crossing_x_m_;  // where the speed first fell to the stop speed
+  SlipExcursionTracker skid_{kDeepSkidSlip, false}, lock_{kLockedSlip, true};
+  FrictionStepAccumulator steps_;
+};
+
+/// Recovery times after each high-to-low friction switch met while braking, for a record that kept its samples.
 [[nodiscard]] std::vector<double> switchRecoveryTimes(const Scenario& scenario, const RunRecord& record);
 
-/// Computes every metric; the physical limit is integrated from the speed at brake application.
+/// Every metric, for a record that kept its samples (RunRecord::control): the accumulator fed from it.
 [[nodiscard]] RunMetrics computeMetrics(const Scenario& scenario, const RunRecord& record);
 
 }  // namespace lgsim

@@ -90,7 +90,8 @@ std::vector<RobustnessOutcome> evaluateRobustness(const std::vector<RobustnessCa
     const std::size_t c = t % cases.size(), i = t / cases.size();
     RobustnessOutcome& o = out[c * n + i];
     try {
-      o = robustnessOutcomeOf(runScenario(loader(c, samples[i])).summary);
+      DiscardRows rows;  // the summary is all a case reports: no row and no sample kept
+      o = robustnessOutcomeOf(runScenario(loader(c, samples[i]), rows).summary);
     } catch (const InputError& e) {
       o = RobustnessOutcome{};
       o.error = std::string("bad input: ") + e.what();

@@ -18,19 +18,48 @@ RunResult runScenario(const Scenario& sc) {
   return r;
 }
 
+RunResult runScenarioKeepingSamples(const Scenario& sc) {
+  std::vector<OutputRow> rows;
+  RowsInMemory memory(rows);
+  std::vector<ControlSample> samples;
+  ControlSamplesInMemory kept(samples);
+  RunResult r = runScenario(sc, memory, kept);
+  r.record.rows = std::move(rows);
+  r.record.control = std::move(samples);
+  return r;
+}
+
+namespace {
+/// Counts nothing: the samples' consumer of a run that only needs its metrics.
+class NoFurtherSamples final : public ControlSink {
+ public:
+  void brakeApplied(double) override {}
+  void sample(const ControlSample&) override {}
+};
+}  // namespace
+
 RunResult runScenario(const Scenario& sc, OutputSink& rows) {
+  NoFurtherSamples none;
+  return runScenario(sc, rows, none);
+}
+
+RunResult runScenario(const Scenario& sc, OutputSink& rows, ControlSink& samples) {
   const auto model = makeLandingModel(sc.model);
   AntiSkidBrakeSystem brakes = assembleBrakeSystem(sc.brakes);
   const auto start = std::chrono::steady_clock::now();
   RunResult r;
   CheckedRows checked(rows);
-  r.record = model->run(sc.setup, brakes, checked);
+  // Each sample is checked, then counted by the metrics, then handed to `samples`.
+  RunMetricsAccumulator metrics(sc);
+  ControlSinkPair counted(metrics, samples);
+  CheckedSamples checked_samples(sc, counted);
+  r.record = model->run(sc.setup, brakes, checked, checked_samples);
   // The brake system's own event counts (protection_activations), read through the port after the run.
   const BrakePort& port = brakes;
   for (const BrakePortCounter& c : port.counters()) r.record.extra_summary[c.name] = c.count;
   for (const BrakePortDuration& d : port.durations()) r.record.extra_summary[d.name] = d.seconds;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  r.metrics = computeMetrics(sc, r.record);
+  r.metrics = metrics.finish(r.record);
   checkRunInvariants(sc, r.record, r.metrics);
   r.summary = makeSummary(sc, r.record, r.metrics, wall);
   r.drawing = makeDrawing(sc);
