@@ -131,6 +131,11 @@ int runSweepCommand(const SweepOptions& given_options) {
   if (!o.resume_dir.empty() && group.size() > 1)
     throw InputError("--resume: not under mpirun (checkpoints are written by single-process sweeps; resume with one process)");
   const bool checkpointing = group.size() == 1;
+  // Under mpirun each rank holds its own samples' rows until the final gather, so there is no checkpoint to write:
+  // said once, so that nobody counts on one.
+  if (!checkpointing && group.isRoot())
+    std::cerr << "lgsim sweep: under mpirun the sweep is not checkpointed (an interrupted one starts again; run it "
+                 "with one process and --threads to be able to --resume)\n";
   const CheckpointFolder checkpoint(o.out_dir);
   const nlohmann::json recorded_options = {
       {"scenario", {{"path", std::filesystem::absolute(o.scenario).lexically_normal().string()},

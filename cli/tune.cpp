@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
+#include <span>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -53,9 +55,10 @@ const char* kTuneHelp =
     "  paper    the paper's literal set-up (Table 3, Eq. 28): --bounds table3 (printed compensation) --fitness itae\n"
     "           --combine sum, no penalties, one tire law, --particles 50 --iterations 50, the scenarios as written\n"
     "           (its best controllers brake timidly: efficiency about 0.5 on dry)\n"
-    "Checkpoints: after each iteration the swarm is saved in DIR.partial/; on SIGINT or SIGTERM the run stops after\n"
-    "the current iteration (exit 130 or 143) and prints the command that continues it (--resume DIR, same options;\n"
-    "one process only, not under mpirun, not with --compare-algorithms).";
+    "Checkpoints: after each iteration the swarm is saved in DIR.partial/ (with --compare-algorithms also the runs\n"
+    "finished); on SIGINT or SIGTERM the run stops after the current iteration (exit 130 or 143) and prints the\n"
+    "command that continues it (--resume DIR, same options). Under mpirun rank 0 saves it; a run resumes with any\n"
+    "number of processes.";
 
 }  // namespace
 
@@ -317,7 +320,41 @@ nlohmann::json checkpointOptions(const TuneOptions& o, const std::string& compen
           {"controller", o.controller},
           {"robust_samples", o.robust_samples},
           {"robust_seed", o.robust_seed},
-          {"robust_combine", o.robust_combine}};
+          {"robust_combine", o.robust_combine},
+          {"compare_algorithms", o.compare_algorithms},
+          {"seeds", o.compare_algorithms ? o.seeds : 0}};
+}
+
+/// The runs of `--compare-algorithms` a checkpoint holds: the global-best curve of each finished run (all that the
+/// comparison's statistics read), standard over seeds 1..S first, then improved.
+nlohmann::json finishedRunsToJson(const std::vector<PsoResult>& runs) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const PsoResult& r : runs) {
+    nlohmann::json curve = nlohmann::json::array();
+    for (const PsoIterationRecord& h : r.history) curve.push_back(h.global_best);
+    out.push_back(curve);
+  }
+  return out;
+}
+
+std::vector<PsoResult> finishedRunsFromJson(const nlohmann::json& j, int iterations, const std::string& file) {
+  std::vector<PsoResult> runs;
+  try {
+    for (const auto& curve : j) {
+      PsoResult r;
+      for (const auto& g : curve) {
+        PsoIterationRecord h;
+        h.iteration = static_cast<int>(r.history.size());
+        h.global_best = g.get<double>();
+        r.history.push_back(h);
+      }
+      if (r.history.size() != static_cast<std::size_t>(iterations)) throw std::invalid_argument("a run's length");
+      runs.push_back(std::move(r));
+    }
+  } catch (const std::exception& e) {
+    throw InputError(file + ": not the checkpoint of an lgsim tune --compare-algorithms run (" + e.what() + ")");
+  }
+  return runs;
 }
 
 }  // namespace
@@ -374,21 +411,24 @@ int runTuneCommand(const TuneOptions& given_options) {
 
   // Under mpirun: every rank has loaded the same scenarios; rank 0 runs the swarm, the others evaluate.
   const ProcessGroup& group = ProcessGroup::get();
-  // Checkpoints are one process's: under mpirun the swarm would have to be resumed by the same group of ranks.
-  if (!o.resume_dir.empty() && group.size() > 1)
-    throw InputError("--resume: not under mpirun (checkpoints are written by single-process runs; resume with one process)");
-  if (!o.resume_dir.empty() && o.compare_algorithms)
-    throw InputError("--resume: a --compare-algorithms run is not checkpointed");
-  const bool checkpointing = group.size() == 1 && !o.compare_algorithms;
+  // Checkpoints: rank 0 holds the whole swarm (the other ranks only evaluate the positions it broadcasts), so it
+  // alone writes them, and a run resumes from one with any number of processes (the result never depends on it).
+  const bool checkpointing = group.isRoot();
   const CheckpointFolder checkpoint(o.out_dir);
   const nlohmann::json recorded_options = checkpointOptions(o, compensation);
   std::optional<PsoCheckpoint> resume_from;
-  if (!o.resume_dir.empty()) {
+  std::vector<PsoResult> finished_runs;  // --compare-algorithms: the runs a checkpoint holds
+  if (!o.resume_dir.empty() && group.isRoot()) {
     const nlohmann::json j = checkpoint.read(CheckpointFolder::kMainFile);
     const std::string file = (checkpoint.path() / CheckpointFolder::kMainFile).string();
     if (j.value("command", "") != "tune") throw InputError(file + ": not the checkpoint of an lgsim tune run");
     requireSameOptions(j.at("options"), recorded_options, file);
-    resume_from = psoCheckpointFromJson(j.at("state"), file);
+    if (o.compare_algorithms) {
+      finished_runs = finishedRunsFromJson(j.at("finished_runs"), o.iterations, file);
+      if (!j.at("state").is_null()) resume_from = psoCheckpointFromJson(j.at("state"), file);
+    } else {
+      resume_from = psoCheckpointFromJson(j.at("state"), file);
+    }
   } else if (checkpointing && checkpoint.exists()) {
     throw InputError(checkpoint.path().string() + " holds the checkpoint of an interrupted run: continue it with --resume " +
                      o.out_dir + " (same options), or delete that folder to start afresh");
@@ -406,6 +446,9 @@ int runTuneCommand(const TuneOptions& given_options) {
   if (group.size() > 1) {
     distributed.emplace(group, objective, threads);
     if (!group.isRoot()) {
+      // A signal reaches every rank of an mpirun launch: these ones go on serving until rank 0 has written its
+      // checkpoint and releases them.
+      installStopRequestHandlers();
       distributed->serve();
       return 0;
     }
@@ -421,13 +464,67 @@ int runTuneCommand(const TuneOptions& given_options) {
   const std::filesystem::path& staging = folder.staging();
   const std::filesystem::path& out = folder.target();
 
+  const auto stopped = [&](int signal, const std::string& where) {
+    if (::isatty(STDERR_FILENO)) std::cerr << "\n";
+    std::cerr << "lgsim tune: stopped by " << signalName(signal) << " after " << where << "; checkpoint in "
+              << checkpoint.path().string() << "\n  to continue: "
+              << (o.command_line.empty() ? std::string("lgsim tune ... (the same options)") : o.command_line)
+              << (given_options.resume_dir.empty() ? " --resume " + o.out_dir : std::string()) << "\n";
+    return exitCodeForSignal(signal);
+  };
+  if (checkpointing) installStopRequestHandlers();
+
   if (o.compare_algorithms) {
-    std::vector<std::uint64_t> seeds;
-    for (int k = 1; k <= o.seeds; ++k) seeds.push_back(static_cast<std::uint64_t>(k));
+    // Both algorithms over seeds 1..S, one run after the other (standard first), each evaluated like a tuning run.
+    // The checkpoint holds the finished runs' curves and the running one's swarm after each iteration.
+    const std::size_t n_seeds = static_cast<std::size_t>(o.seeds), n_runs = 2 * n_seeds;
     std::cerr << "comparing standard and improved PSO over " << o.seeds << " seeds (" << o.particles << " particles, "
               << o.iterations << " iterations each)\n";
-    const PsoAlgorithmComparison cmp = comparePsoAlgorithms(fn, bounds, ps, seeds, batch_hooks);
+    ProgressLine line("iteration", n_runs * static_cast<std::size_t>(o.iterations), ProgressLine::wanted(o.progress));
+    const auto started = std::chrono::steady_clock::now();
+    const auto saveCheckpoint = [&](const std::optional<PsoCheckpoint>& running) {
+      const nlohmann::json j = {{"command", "tune"}, {"version", 1}, {"options", recorded_options},
+                                {"finished_runs", finishedRunsToJson(finished_runs)},
+                                {"state", running ? psoCheckpointToJson(*running) : nlohmann::json()}};
+      checkpoint.write(CheckpointFolder::kMainFile, j.dump() + "\n");
+    };
+    while (finished_runs.size() < n_runs) {
+      const std::size_t k = finished_runs.size();
+      PsoSettings run_settings = ps;
+      run_settings.algorithm = k < n_seeds ? PsoAlgorithm::Standard : PsoAlgorithm::Improved;
+      run_settings.seed = static_cast<std::uint64_t>(k % n_seeds + 1);
+      const std::string run_name = std::string(k < n_seeds ? "standard" : "improved") + " seed " +
+                                   std::to_string(k % n_seeds + 1);
+      PsoHooks hooks = batch_hooks;
+      hooks.progress = [&](const PsoIterationRecord& h) {
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        line.update(k * static_cast<std::size_t>(o.iterations) + static_cast<std::size_t>(h.iteration + 1), elapsed,
+                    run_name);
+      };
+      hooks.checkpoint = [&](const PsoCheckpoint& c) {
+        saveCheckpoint(c);
+        return stopRequested() == 0;
+      };
+      const PsoResult r = resume_from ? resumePso(fn, bounds, run_settings, *resume_from, hooks)
+                                      : runPso(fn, bounds, run_settings, hooks);
+      resume_from.reset();
+      if (!r.completed) {
+        stopOtherRanks();
+        return stopped(stopRequested(), "iteration " + std::to_string(r.history.size()) + " of " + run_name);
+      }
+      finished_runs.push_back(r);
+      if (finished_runs.size() < n_runs) {
+        saveCheckpoint(std::nullopt);
+        if (stopRequested() != 0) {
+          stopOtherRanks();
+          return stopped(stopRequested(), run_name);
+        }
+      }
+    }
     stopOtherRanks();
+    PsoAlgorithmComparison cmp;
+    cmp.standard.global_best = summariseGlobalBest(std::span<const PsoResult>(finished_runs.data(), n_seeds));
+    cmp.improved.global_best = summariseGlobalBest(std::span<const PsoResult>(finished_runs.data() + n_seeds, n_seeds));
     std::ostringstream csv;
     csv << std::setprecision(10)
         << "iteration,standard_mean,standard_std,standard_min,standard_max,improved_mean,improved_std,improved_min,"
@@ -451,6 +548,7 @@ int runTuneCommand(const TuneOptions& given_options) {
     writeFileAtomically(staging / "summary.json", j.dump(2) + "\n");
     if (o.plot) renderFolder(staging);
     folder.commit();
+    checkpoint.remove();  // the results are complete: nothing left to continue
     std::cout << "final best fitness, mean +- std over " << o.seeds << " seeds: standard " << s.mean.back() << " +- "
               << s.std_dev.back() << ", improved " << i.mean.back() << " +- " << i.std_dev.back() << "\n"
               << "  results: " << (out / "algorithm_comparison.csv").string() << ", " << (out / "summary.json").string()
@@ -468,7 +566,6 @@ int runTuneCommand(const TuneOptions& given_options) {
   };
   if (checkpointing) {
     // After each move: the whole swarm to DIR.partial (atomically); a stop request ends the run there.
-    installStopRequestHandlers();
     hooks.checkpoint = [&](const PsoCheckpoint& c) {
       const nlohmann::json j = {{"command", "tune"}, {"version", 1}, {"options", recorded_options},
                                 {"state", psoCheckpointToJson(c)}};
@@ -478,15 +575,8 @@ int runTuneCommand(const TuneOptions& given_options) {
   }
   const PsoResult r = resume_from ? resumePso(fn, bounds, ps, *resume_from, hooks) : runPso(fn, bounds, ps, hooks);
   stopOtherRanks();
-  if (!r.completed) {
-    const int signal = stopRequested();
-    if (::isatty(STDERR_FILENO)) std::cerr << "\n";
-    std::cerr << "lgsim tune: stopped by " << signalName(signal) << " after iteration " << r.history.size() << " of "
-              << o.iterations << "; checkpoint in " << checkpoint.path().string() << "\n  to continue: "
-              << (o.command_line.empty() ? std::string("lgsim tune ... (the same options)") : o.command_line)
-              << (given_options.resume_dir.empty() ? " --resume " + o.out_dir : std::string()) << "\n";
-    return exitCodeForSignal(signal);
-  }
+  if (!r.completed)
+    return stopped(stopRequested(), "iteration " + std::to_string(r.history.size()) + " of " + std::to_string(o.iterations));
 
   std::ostringstream how;
   how << "tuned by: lgsim tune " << o.scenario << " --preset " << o.preset;

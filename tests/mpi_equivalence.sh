@@ -27,4 +27,25 @@ fi
 strip() { grep -vE '"(wall_time_s|threads|processes)"' "$1"; }
 if diff <(strip "$work/tune1/summary.json") <(strip "$work/tune2/summary.json"); then echo "tune: summary identical"; else fail=1; fi
 grep -q '"processes": 2' "$work/tune2/summary.json" || { echo "tune: the MPI run did not use 2 processes"; fail=1; }
+# A checkpoint is rank 0's (it holds the whole swarm): a single-process run interrupted after its first iteration
+# resumes under mpirun -np 2 to the uninterrupted result.
+tune3=(tune "$src/scenarios/dry.yaml" --particles 5 --iterations 4 --seed 4 --bounds wide --threads 1)
+"$lgsim" "${tune3[@]}" --out "$work/tune3" >/dev/null
+"$lgsim" "${tune3[@]}" --out "$work/tune4" >/dev/null 2>&1 &
+pid=$!
+for _ in $(seq 1 3000); do [ -e "$work/tune4.partial/checkpoint.json" ] && break; sleep 0.01; done
+kill -INT $pid 2>/dev/null || true
+wait $pid && code=0 || code=$?
+if [ "$code" = 130 ]; then
+  "${mpi[@]}" "$lgsim" "${tune3[@]}" --resume "$work/tune4" >/dev/null
+  if cmp "$work/tune3/best_gains.yaml" "$work/tune4/best_gains.yaml" &&
+     diff <(cut -d, -f1-6 "$work/tune3/convergence.csv") <(cut -d, -f1-6 "$work/tune4/convergence.csv"); then
+    echo "tune: resumed under mpirun to the uninterrupted result"
+  else
+    fail=1
+  fi
+  [ ! -e "$work/tune4.partial" ] || { echo "tune: the checkpoint outlived the result"; fail=1; }
+else
+  echo "tune: the interrupted run ended with $code, not 130"; fail=1
+fi
 exit $fail

@@ -109,6 +109,70 @@ TEST(Resume, AnInterruptedTuneResumesToTheUninterruptedResult) {
   EXPECT_EQ(withoutKeys(readText(dir / "a" / "summary.json"), keys), withoutKeys(readText(b / "summary.json"), keys));
 }
 
+// --compare-algorithms (both algorithms over several seeds, run after run): the checkpoint holds the finished runs'
+// curves and the running swarm; interrupted in its first run and again later, it resumes to the same comparison.
+TEST(Resume, AnInterruptedAlgorithmComparisonResumesToTheUninterruptedResult) {
+  TempDir dir("resume_compare");
+  const std::string file =
+      dir.write("tune.yaml", scenarioYaml("resume_compare", "runway: {segments: [{from_m: 0, condition: wet}]}\n"
+                                                            "controller: {type: adrc}\n"));
+  const std::string args =
+      "tune " + file + " --compare-algorithms --seeds 2 --particles 3 --iterations 4 --model reduced --threads 1";
+  const auto whole = runLgsim(args + " --out " + (dir / "a").string());
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+
+  const fs::path b = dir / "b";
+  const fs::path checkpoint = dir / "b.partial" / "checkpoint.json";
+  const Interrupted first = interruptOnceCheckpointed(args + " --out " + b.string(), checkpoint, SIGINT, dir / "b1.log");
+  ASSERT_EQ(first.exit_code, 130) << first.output;
+  EXPECT_NE(first.output.find("--resume " + b.string()), std::string::npos) << first.output;
+  EXPECT_FALSE(fs::exists(b)) << "an interrupted run left something that looks like a result";
+  // A plain tuning of the same scenario is not this run: refused, naming the option.
+  const std::string plain = "tune " + file + " --particles 3 --iterations 4 --model reduced --threads 1";
+  const auto other_mode = runLgsim(plain + " --resume " + b.string());
+  EXPECT_EQ(other_mode.exit_code, 2) << other_mode.output;
+  EXPECT_NE(other_mode.output.find("compare_algorithms"), std::string::npos) << other_mode.output;
+
+  // Interrupted again once it has moved on (a later checkpoint), then resumed to the end.
+  const std::string before = readText(checkpoint);
+  const std::string resume = args + " --resume " + b.string();
+  Interrupted second;
+  {
+    // The resumed run's first checkpoint replaces the file; wait for different contents, then interrupt.
+    const std::string cmd = "exec " + std::string(LGSIM_EXE) + " " + resume + " >" + (dir / "b2.log").string() + " 2>&1";
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    int status = 0;
+    bool ended = false;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+    while (std::chrono::steady_clock::now() < deadline) {
+      if (::waitpid(pid, &status, WNOHANG) == pid) {
+        ended = true;
+        break;
+      }
+      if (fs::exists(checkpoint) && readText(checkpoint) != before) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    if (!ended) {
+      ::kill(pid, SIGINT);
+      ::waitpid(pid, &status, 0);
+    }
+    second.exit_code = ended ? -2 : (WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+    second.output = readText(dir / "b2.log");
+  }
+  ASSERT_EQ(second.exit_code, 130) << second.output;
+  const auto resumed = runLgsim(resume);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_FALSE(fs::exists(dir / "b.partial")) << "the checkpoint outlived the complete result";
+  const std::string csv = readText(dir / "a" / "algorithm_comparison.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5) << csv;  // header and four iterations
+  EXPECT_EQ(csv, readText(b / "algorithm_comparison.csv"));
+  EXPECT_EQ(readText(dir / "a" / "summary.json"), readText(b / "summary.json"));
+}
+
 TEST(Resume, AnInterruptedSweepResumesToTheUninterruptedResult) {
   TempDir dir("resume_sweep");
   const std::string file =
