@@ -1,5 +1,7 @@
 #include "cli/loads.hpp"
 
+#include "cli/progress.hpp"
+
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -87,6 +89,7 @@ CLI::App* addLoadsCommand(CLI::App& app, LoadsOptions& o) {
       ->allow_extra_args(false);
   c->add_option("--set", o.overrides, "override a key: key.path=value (repeatable)")->take_all()->allow_extra_args(false);
   c->add_option("--out", o.out_dir, "output folder")->required();
+  c->add_flag("--progress", o.progress, "with --vary: show the progress line also when stderr is not a terminal");
   return c;
 }
 
@@ -134,8 +137,12 @@ int runLoadsCommand(const LoadsOptions& o) {
         "f (zeta) | f pitch | f nose | 25.493 V_N [kN] |\n|";
   for (std::size_t j = 0; j < axes.size() + 10; ++j) md << "---:|";
   md << "\n";
+  // Each point's summary is a result: it goes to stdout as it comes; the progress line (stderr) sits below it.
+  ProgressLine line("point", scenarios.size(), ProgressLine::wanted(o.progress));
+  line.update(0);
   for (std::size_t k = 0; k < scenarios.size(); ++k) {
     const LoadsStudy s = runLoadsStudy(scenarios[k]);
+    line.clear();
     writeStudy(s, folder.staging() / ("point_" + std::to_string(k)));
     std::vector<std::string> values;
     for (const auto& ov : points[k]) values.push_back(ov.substr(ov.find('=') + 1));
@@ -155,6 +162,8 @@ int runLoadsCommand(const LoadsOptions& o) {
     for (const auto& ov : points[k]) std::cout << " " << ov;
     std::cout << "\n";
     printSummary(m);
+    std::cout << std::flush;
+    line.update(k + 1);
   }
   writeFileAtomically(folder.staging() / "loads_vary.csv", csv.str());
   writeFileAtomically(folder.staging() / "loads_vary.md", md.str());

@@ -15,6 +15,7 @@ struct LoadsOptions {
   std::vector<std::string> vary;       ///< KEY=v1,v2,...
   std::vector<std::string> overrides;  ///< --set, applied to every point before its values
   std::string out_dir;
+  bool progress = false;               ///< --progress: with --vary, the progress line also when stderr is not a terminal
 };
 
 CLI::App* addLoadsCommand(CLI::App& app, LoadsOptions& options);

@@ -31,8 +31,19 @@ void ProgressLine::update(std::size_t done, const std::string& detail) {
 void ProgressLine::update(std::size_t done, double elapsed_s, const std::string& detail) {
   if (!enabled_) return;
   // Trailing blanks clear what a longer earlier line left on the terminal.
-  std::cerr << "\r" << format(label_, done, total_, elapsed_s, detail) << "   " << std::flush;
-  if (done >= total_) std::cerr << "\n" << std::flush;
+  const std::string text = format(label_, done, total_, elapsed_s, detail);
+  std::cerr << "\r" << text << "   " << std::flush;
+  drawn_ = text.size() + 3;
+  if (done >= total_) {
+    std::cerr << "\n" << std::flush;
+    drawn_ = 0;
+  }
+}
+
+void ProgressLine::clear() {
+  if (!enabled_ || drawn_ == 0) return;
+  std::cerr << "\r" << std::string(drawn_, ' ') << "\r" << std::flush;
+  drawn_ = 0;
 }
 
 }  // namespace lgsim::cli

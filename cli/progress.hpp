@@ -1,4 +1,5 @@
-// One progress line on stderr for the commands that can run longer than a few seconds (tune, sweep, compare):
+// One progress line on stderr for the commands that can run longer than a few seconds (tune, sweep, compare,
+// robustness, validate, loads --vary):
 // "\r  LABEL done/total  elapsed 12 s  left ~30 s  DETAIL", redrawn in place, ended with a newline when done.
 // Shown only when stderr is a terminal, or when the user asks (--progress), so a pipe or a log stays clean.
 #pragma once
@@ -25,6 +26,9 @@ class ProgressLine {
   void update(std::size_t done, const std::string& detail = "");
   /// The same with the elapsed wall time given (tune's iterations carry their own clock).
   void update(std::size_t done, double elapsed_s, const std::string& detail);
+  /// Blanks the line drawn last (if any), so that a line the command prints on stdout to the same terminal starts
+  /// clean; the next update draws it again below.
+  void clear();
 
   /// The line's text (without the leading carriage return), for tests.
   [[nodiscard]] static std::string format(const std::string& label, std::size_t done, std::size_t total,
@@ -34,6 +38,7 @@ class ProgressLine {
   std::string label_;
   std::size_t total_;
   bool enabled_;
+  std::size_t drawn_ = 0;  ///< length of the line on the terminal (0: none)
   std::chrono::steady_clock::time_point start_;
 };
 

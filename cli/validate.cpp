@@ -1,5 +1,7 @@
 #include "cli/validate.hpp"
 
+#include "cli/progress.hpp"
+
 #include <algorithm>
 #include <filesystem>
 #include <iomanip>
@@ -60,6 +62,7 @@ CLI::App* addValidateCommand(CLI::App& app, ValidateOptions& o) {
       ->take_all()
       ->allow_extra_args(false);
   c->add_option("--out", o.out_dir, "output folder for validation.csv and validation.md")->capture_default_str();
+  c->add_flag("--progress", o.progress, "show the progress line also when stderr is not a terminal");
   return c;
 }
 
@@ -97,9 +100,13 @@ int runValidateCommand(const ValidateOptions& o) {
   OutputFolder folder(o.out_dir);
   std::vector<ValidationCase> cases;
   int run_failures = 0, failing = 0;
+  // Each case's verdict is a result: it goes to stdout as it comes; the progress line (stderr) sits below it.
+  ProgressLine line("case", jobs.size(), ProgressLine::wanted(o.progress));
+  line.update(0);
   for (const Job& j : jobs) {
     cases.push_back(validateCase(j.controller, j.reduced, j.multibody, tolerances));
     const ValidationCase& c = cases.back();
+    line.clear();
     if (!c.error.empty()) {
       std::cerr << "lgsim: run failed: " << c.scenario << " with " << c.controller << ": " << c.error << "\n";
       ++run_failures;
@@ -109,7 +116,8 @@ int runValidateCommand(const ValidateOptions& o) {
       if (!r.pass) fails += (fails.empty() ? "" : ", ") + r.comparison;
     if (!c.passed()) ++failing;
     std::cout << std::left << std::setw(22) << c.scenario << std::setw(19) << c.controller
-              << (c.error.empty() ? (fails.empty() ? "pass" : "FAIL: " + fails) : "run failed") << "\n";
+              << (c.error.empty() ? (fails.empty() ? "pass" : "FAIL: " + fails) : "run failed") << std::endl;
+    line.update(cases.size());
   }
   writeFileAtomically(folder.staging() / "validation.csv", validationCsv(cases));
   writeFileAtomically(folder.staging() / "validation.md", validationMarkdown(cases));

@@ -17,6 +17,7 @@ struct ValidateOptions {
   std::string tolerances;              ///< empty: the shipped scenarios/validation/tolerances.yaml
   std::vector<std::string> overrides;  ///< --set, applied to every run after validate's own
   std::string out_dir = "results/validate";
+  bool progress = false;               ///< --progress: the progress line also when stderr is not a terminal
 };
 
 /// Exit code of a validation with a failing comparison.

@@ -1,11 +1,13 @@
 // Time series streamed to disk (issue "Reliability": memory flat in simulated time): the model hands each row
 // to an OutputSink and keeps none; lgsim run and compare stream timeseries.csv into the staging folder, byte for
 // byte what the in-memory path writes; a failed run leaves no time series (and no .tmp) behind. And the progress
-// line of lgsim compare: quiet in a pipe, shown with --progress.
+// line of lgsim compare, validate and loads --vary: quiet in a pipe, shown with --progress.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "gear_dynamics/errors.hpp"
 #include "models/output_sink.hpp"
@@ -101,6 +103,25 @@ TEST(ProgressLine, CompareIsQuietInAPipeAndShowsDoneTotalAndEtaWhenAsked) {
   EXPECT_NE(shown.output.find("run 1/2"), std::string::npos) << shown.output;
   EXPECT_NE(shown.output.find("left ~"), std::string::npos) << shown.output;  // the ETA, once a run is done
   EXPECT_NE(shown.output.find("run 2/2"), std::string::npos) << shown.output;
+}
+
+// validate and loads --vary run case after case (each a multibody and a reduced run, or a multibody study): their
+// per-case lines are results and stay on stdout; the progress line is on stderr on a terminal or with --progress.
+TEST(ProgressLine, ValidateAndLoadsVaryAreQuietInAPipeAndShowDoneTotalWhenAsked) {
+  test::TempDir dir("lgsim_stream");
+  const std::string f = shortScenario(dir, "");
+  const std::vector<std::pair<std::string, std::string>> commands = {
+      {"validate " + f + " --controller oracle,constant_pressure --out " + (dir / "val").string(), "case 2/2"},
+      {"loads " + f + " --vary end.time_max_s=0.5,0.6 --out " + (dir / "loads").string(), "point 2/2"}};
+  for (const auto& [command, done] : commands) {
+    const test::CliOutcome quiet = test::runLgsim(command);
+    ASSERT_TRUE(quiet.exit_code == 0 || quiet.exit_code == 3) << quiet.output;  // validate: 3 is a failing comparison
+    EXPECT_EQ(quiet.output.find("elapsed"), std::string::npos) << quiet.output;
+    const test::CliOutcome shown = test::runLgsim(command + " --progress");
+    ASSERT_EQ(shown.exit_code, quiet.exit_code) << shown.output;
+    EXPECT_NE(shown.output.find(done), std::string::npos) << shown.output;
+    EXPECT_NE(shown.output.find("left ~"), std::string::npos) << shown.output;  // the ETA, once a case is done
+  }
 }
 
 }  // namespace
