@@ -117,7 +117,8 @@ TEST(Resume, AnInterruptedAlgorithmComparisonResumesToTheUninterruptedResult) {
       dir.write("tune.yaml", scenarioYaml("resume_compare", "runway: {segments: [{from_m: 0, condition: wet}]}\n"
                                                             "controller: {type: adrc}\n"));
   const std::string args =
-      "tune " + file + " --compare-algorithms --seeds 2 --particles 3 --iterations 4 --model reduced --threads 1";
+      "tune " + file + " --compare-algorithms --seeds 2 --particles 3 --iterations 4 --model reduced --one-tire-law "
+      "--threads 1";
   const auto whole = runLgsim(args + " --out " + (dir / "a").string());
   ASSERT_EQ(whole.exit_code, 0) << whole.output;
 
@@ -128,7 +129,7 @@ TEST(Resume, AnInterruptedAlgorithmComparisonResumesToTheUninterruptedResult) {
   EXPECT_NE(first.output.find("--resume " + b.string()), std::string::npos) << first.output;
   EXPECT_FALSE(fs::exists(b)) << "an interrupted run left something that looks like a result";
   // A plain tuning of the same scenario is not this run: refused, naming the option.
-  const std::string plain = "tune " + file + " --particles 3 --iterations 4 --model reduced --threads 1";
+  const std::string plain = "tune " + file + " --particles 3 --iterations 4 --model reduced --one-tire-law --threads 1";
   const auto other_mode = runLgsim(plain + " --resume " + b.string());
   EXPECT_EQ(other_mode.exit_code, 2) << other_mode.output;
   EXPECT_NE(other_mode.output.find("compare_algorithms"), std::string::npos) << other_mode.output;
