@@ -38,7 +38,7 @@ namespace {
 /// The options a preset sets (and the command line can override).
 const std::vector<std::string> kPresetOptions = {"--particles", "--iterations", "--fitness", "--combine", "--bounds",
                                                  "--skid-penalty", "--lock-penalty", "--recovery-penalty",
-                                                 "--both-tire-laws"};
+                                                 "--both-tire-laws", "--stability-penalty"};
 
 /// `--preset default`'s low-speed overrides: tuning down to 4 m/s, where the relaxation-length tire's lag sigma/v
 /// is largest, keeps the gains stable to the end of the roll (README "The shipped ADRC defaults").
@@ -117,6 +117,14 @@ CLI::App* addTuneCommand(CLI::App& app, TuneOptions& o) {
   c->add_option("--recovery-penalty", o.recovery_penalty,
                 "fitness added per second of recovery after a high-to-low switch beyond 0.3 s (paper preset: 0)")
       ->check(CLI::NonNegativeNumber);
+  c->add_option("--stability-penalty", o.stability_penalty,
+                "adrc: fitness added, times (1 + 100 x excess), when the candidate's linearised loop (lgsim stability's "
+                "grid) has |z|max above 1 - margin; 0: off (paper preset: 0)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  c->add_option("--stability-margin", o.stability_margin, "required margin 1 - |z|max of the linearised loop")
+      ->check(CLI::Range(0.0, 0.5))
+      ->capture_default_str();
   c->add_option("--base-gains", o.base_gains, "gains file whose other ADRC parameters are kept");
   c->add_option("--out", o.out_dir, "output folder (required, unless --resume names it)");
   c->add_option("--resume", o.resume_dir,
@@ -151,6 +159,7 @@ void applyTunePreset(TuneOptions& o) {
   if (!given("--skid-penalty")) o.skid_penalty = 0.0;
   if (!given("--lock-penalty")) o.lock_penalty = 0.0;
   if (!given("--recovery-penalty")) o.recovery_penalty = 0.0;
+  if (!given("--stability-penalty")) o.stability_penalty = 0.0;
   if (!given("--both-tire-laws")) o.both_tire_laws = false;
 }
 
@@ -313,6 +322,8 @@ nlohmann::json checkpointOptions(const TuneOptions& o, const std::string& compen
           {"skid_penalty", o.skid_penalty},
           {"lock_penalty", o.lock_penalty},
           {"recovery_penalty", o.recovery_penalty},
+          {"stability_penalty", o.stability_penalty},
+          {"stability_margin", o.stability_margin},
           {"base_gains", o.base_gains.empty() ? std::string() : fileFingerprint(o.base_gains)},
           {"controller", o.controller},
           {"robust_samples", o.robust_samples},
@@ -342,6 +353,8 @@ int runTuneCommand(const TuneOptions& given_options) {
     if (o.bounds_given && o.bounds != "wide") throw InputError("--bounds " + o.bounds + ": only for --controller adrc");
     if (!o.compensation.empty()) throw InputError("--compensation: only for --controller adrc");
     if (!o.base_gains.empty()) throw InputError("--base-gains: only for --controller adrc (use --set controller.KEY=...)");
+    if (std::find(o.given.begin(), o.given.end(), "--stability-penalty") != o.given.end())
+      throw InputError("--stability-penalty: only for --controller adrc (the linearisation is the ADRC's)");
   }
   const std::string compensation = type != "adrc"          ? std::string()  // only the ADRC has a compensation form
                                    : !o.compensation.empty() ? o.compensation
@@ -349,7 +362,8 @@ int runTuneCommand(const TuneOptions& given_options) {
   const std::vector<Scenario> scenarios = loadScenarios(o, compensation);
 
   for (const auto& [name, value] : {std::pair<const char*, double>{"--skid-penalty", o.skid_penalty},
-                                    {"--lock-penalty", o.lock_penalty}, {"--recovery-penalty", o.recovery_penalty}}) {
+                                    {"--lock-penalty", o.lock_penalty}, {"--recovery-penalty", o.recovery_penalty},
+                                    {"--stability-penalty", o.stability_penalty}}) {
     if (!std::isfinite(value) || value < 0.0) throw InputError(std::string(name) + ": must be a finite number >= 0");
   }
   TuningObjectiveSettings ts;
@@ -358,6 +372,8 @@ int runTuneCommand(const TuneOptions& given_options) {
   ts.deep_skid_penalty = o.skid_penalty;
   ts.lock_penalty = o.lock_penalty;
   ts.recovery_penalty_per_s = o.recovery_penalty;
+  ts.stability_penalty = type == "adrc" ? o.stability_penalty : 0.0;
+  ts.stability_margin = o.stability_margin;
   ts.log_scale = o.bounds == "wide" || type != "adrc";
   ts.robust_cases = o.robust_samples;
   ts.robust_combine = o.robust_combine == "worst" ? TuningRobustCombine::Worst : TuningRobustCombine::Mean;
@@ -499,6 +515,7 @@ int runTuneCommand(const TuneOptions& given_options) {
   if (type == "adrc") how << " --bounds " << o.bounds << " --compensation " << compensation;
   how << " --skid-penalty " << o.skid_penalty << " --lock-penalty " << o.lock_penalty;
   how << " --recovery-penalty " << o.recovery_penalty;
+  if (type == "adrc") how << " --stability-penalty " << o.stability_penalty << " --stability-margin " << o.stability_margin;
   if (!o.model.empty()) how << " --model " << o.model;
   for (const auto& kv : o.overrides) how << " --set " << kv;
   how << (o.both_tire_laws ? " --both-tire-laws" : " --one-tire-law");
@@ -521,6 +538,12 @@ int runTuneCommand(const TuneOptions& given_options) {
   j["best_gains"] = nlohmann::json::object();
   for (std::size_t k = 0; k < g.size(); ++k) j["best_gains"][tunableParameters(type)[k].key] = g[k];
   j["robust_samples"] = o.robust_samples;
+  if (type == "adrc") {
+    j["stability_penalty"] = o.stability_penalty;
+    j["stability_margin"] = o.stability_margin;
+    // The best gains over `lgsim stability`'s grid (the first scenario's plant), whether or not the term was on.
+    j["best_stability_radius"] = objective.stabilityRadius(r.best_position);
+  }
   j["best_position"] = r.best_position;
   j["log_scale"] = ts.log_scale;
   j["compensation"] = compensation;

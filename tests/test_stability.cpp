@@ -9,6 +9,7 @@
 #include "controller/adrc_linearisation.hpp"
 #include "scenarios/io/adrc_gains_file.hpp"
 #include "scenarios/run/stability_grid.hpp"
+#include "scenarios/run/tuning_objective.hpp"
 #include "tests/support/files.hpp"
 #include "tests/support/setups.hpp"
 
@@ -152,6 +153,50 @@ TEST(AdrcLinearisation, AFasterObserverWithSlowerTrackingIsStableAtEveryGridPoin
   const StabilityReport r = stabilityGrid(sc, g, stabilitySpeedGrid());
   EXPECT_TRUE(r.stable());
   EXPECT_LT(r.worst_radius, 0.999);
+}
+
+TEST(AdrcLinearisation, TheTuningStabilityTermIsTheStepAndSlopeOfTheGridRadius) {
+  // The tuner's stability term (scenarios/run/tuning_objective.hpp): P (1 + 100 (|z|max - (1 - margin))) above the
+  // margin, 0 below it, with |z|max the `lgsim stability` grid's over the first scenario's plant.
+  AdrcParams stable_gains;
+  stable_gains.beta01 = 1000.0;
+  stable_gains.k1 = 300.0;
+  stable_gains.k2 = 1000.0;
+  const AdrcParams unstable_gains;  // see TheShippedDefaults... above: beta01 402 with these beta02, beta03
+  const auto position = [](const AdrcParams& g) {
+    return std::vector<double>{std::log10(g.k1), std::log10(g.k2), std::log10(g.beta01), std::log10(g.beta02),
+                               std::log10(g.beta03)};
+  };
+  const Scenario sc = test::with(test::landingOn("mixed"), test::adrc());
+  TuningObjectiveSettings s;
+  s.log_scale = true;
+  s.stability_penalty = 10.0;
+  for (double margin : {0.0, 0.05}) {
+    s.stability_margin = margin;
+    const TuningObjective objective({sc}, s);
+    for (const AdrcParams& g : {stable_gains, unstable_gains}) {
+      // The position holds log10 of the gains: the grid at the gains the objective reads back from it.
+      const double radius = stabilityGrid(sc, objective.paramsFor(position(g)), stabilitySpeedGrid()).worst_radius;
+      EXPECT_NEAR(radius, stabilityGrid(sc, g, stabilitySpeedGrid()).worst_radius, 1e-6);
+      EXPECT_EQ(objective.stabilityRadius(position(g)), radius);
+      const double excess = radius - (1.0 - margin);
+      const double expected = excess > 0.0 ? 10.0 * (1.0 + 100.0 * excess) : 0.0;
+      EXPECT_NEAR(objective.stabilityPenalty(position(g)), expected, 1e-9) << g.beta01 << " margin " << margin;
+      // operator() is the landings' combination plus the term.
+      const std::vector<TuningCaseResult> cases = {TuningCaseResult{2.5}};
+      EXPECT_NEAR(objective.fitness(position(g), cases), 2.5 + expected, 1e-9);
+    }
+    EXPECT_GT(objective.stabilityPenalty(position(unstable_gains)), 10.0);
+  }
+  // Off: no term, whatever the gains.
+  s.stability_penalty = 0.0;
+  EXPECT_EQ(TuningObjective({sc}, s).stabilityPenalty(position(unstable_gains)), 0.0);
+  // The stable set's margin is small (about 0.005): a 0.05 margin makes it pay, 0 does not.
+  s.stability_penalty = 10.0;
+  s.stability_margin = 0.0;
+  EXPECT_EQ(TuningObjective({sc}, s).stabilityPenalty(position(stable_gains)), 0.0);
+  s.stability_margin = 0.05;
+  EXPECT_GT(TuningObjective({sc}, s).stabilityPenalty(position(stable_gains)), 10.0);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "controller/tuning/pso_bounds.hpp"
 #include "models/landing_model.hpp"
 #include "scenarios/run/metrics.hpp"
+#include "scenarios/run/stability_grid.hpp"
 #include "scenarios/run/tunable_controller.hpp"
 
 namespace lgsim {
@@ -110,7 +111,24 @@ double TuningObjective::combine(const std::vector<TuningCaseResult>& cases) cons
   return total + robust;
 }
 
-double TuningObjective::operator()(const std::vector<double>& gains) const { return combine(evaluate(gains)); }
+double TuningObjective::stabilityRadius(const std::vector<double>& position) const {
+  if (type() != "adrc") return 0.0;
+  return stabilityGrid(scenarios_.front(), paramsFor(position), stabilitySpeedGrid()).worst_radius;
+}
+
+double TuningObjective::stabilityPenalty(const std::vector<double>& position) const {
+  if (settings_.stability_penalty <= 0.0 || type() != "adrc") return 0.0;
+  const double excess = stabilityRadius(position) - (1.0 - settings_.stability_margin);
+  // A step, so that a stable candidate always beats an unstable one of similar landings, and a slope, so that the
+  // swarm is led toward the stable region from wherever it starts.
+  return excess > 0.0 ? settings_.stability_penalty * (1.0 + 100.0 * excess) : 0.0;
+}
+
+double TuningObjective::fitness(const std::vector<double>& position, const std::vector<TuningCaseResult>& cases) const {
+  return combine(cases) + stabilityPenalty(position);
+}
+
+double TuningObjective::operator()(const std::vector<double>& gains) const { return fitness(gains, evaluate(gains)); }
 
 TuningBatchEvaluator::TuningBatchEvaluator(const TuningObjective& objective, std::size_t threads)
     : objective_(objective), pool_(threads) {}
@@ -176,7 +194,14 @@ void TuningBatchEvaluator::evaluate(const std::vector<std::vector<double>>& posi
       results.push_back(c.result);
     }
     if (e.failed) continue;
-    const double f = objective_.combine(results);
+    double f = 0.0;
+    try {
+      f = objective_.fitness(positions[i], results);
+    } catch (const std::exception& ex) {
+      e.failed = true;
+      e.failure = std::string("exception: ") + ex.what();
+      continue;
+    }
     if (std::isfinite(f)) {
       e.fitness = f;
     } else {

@@ -34,6 +34,12 @@ struct TuningObjectiveSettings {
   /// robust_combine and added to the combination of the others (the nominal scenarios).
   std::size_t robust_cases = 0;
   TuningRobustCombine robust_combine = TuningRobustCombine::Mean;
+  /// Stability term (issue 10 item 5, adrc only): each candidate's loop is linearised over the `lgsim stability`
+  /// grid of the first scenario (scenarios/run/stability_grid.hpp: 72-4 m/s on dry, wet and ice, at the peak slip,
+  /// both tire laws). When its |z|max exceeds 1 - stability_margin the candidate pays
+  /// stability_penalty * (1 + 100 * excess); 0: no stability term.
+  double stability_penalty = 0.0;  ///< [fitness units], >= 0
+  double stability_margin = 0.0;   ///< required 1 - |z|max [-], in [0, 1)
 };
 
 /// The fitness of one landing's metrics (without the time-limit penalty's dependence on anything else).
@@ -65,8 +71,14 @@ class TuningObjective {
   [[nodiscard]] std::vector<TuningCaseResult> evaluate(const std::vector<double>& gains) const;
   /// What evaluate() gives for scenarios()[scenario] alone. Thread-safe; throws as operator() does.
   [[nodiscard]] TuningCaseResult evaluateCase(const std::vector<double>& gains, std::size_t scenario) const;
-  /// The fitness of a candidate's cases, in scenario order: what operator() returns for them.
+  /// The fitness of a candidate's cases, in scenario order, without the stability term.
   [[nodiscard]] double combine(const std::vector<TuningCaseResult>& cases) const;
+  /// What operator() returns for a position whose cases are `cases`: combine(cases) plus the stability term.
+  [[nodiscard]] double fitness(const std::vector<double>& position, const std::vector<TuningCaseResult>& cases) const;
+  /// |z|max of the candidate's linearised loop over the stability grid (adrc only; 0 for other controllers).
+  [[nodiscard]] double stabilityRadius(const std::vector<double>& position) const;
+  /// The stability term alone (0 when the term is off or the candidate meets the margin).
+  [[nodiscard]] double stabilityPenalty(const std::vector<double>& position) const;
 
   /// The controller.type being tuned.
   [[nodiscard]] const std::string& type() const { return scenarios_.front().brakes.controller.type(); }
