@@ -119,7 +119,7 @@ CLI::App* addTuneCommand(CLI::App& app, TuneOptions& o) {
       ->check(CLI::NonNegativeNumber);
   c->add_option("--stability-penalty", o.stability_penalty,
                 "adrc: fitness added, times (1 + 100 x excess), when the candidate's linearised loop (lgsim stability's "
-                "grid) has |z|max above 1 - margin; 0: off (paper preset: 0)")
+                "grid) has |z|max above 1 - margin; 0: off (both presets)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   c->add_option("--stability-margin", o.stability_margin, "required margin 1 - |z|max of the linearised loop")
@@ -159,7 +159,6 @@ void applyTunePreset(TuneOptions& o) {
   if (!given("--skid-penalty")) o.skid_penalty = 0.0;
   if (!given("--lock-penalty")) o.lock_penalty = 0.0;
   if (!given("--recovery-penalty")) o.recovery_penalty = 0.0;
-  if (!given("--stability-penalty")) o.stability_penalty = 0.0;
   if (!given("--both-tire-laws")) o.both_tire_laws = false;
 }
 

@@ -33,7 +33,7 @@ struct TuneOptions {
   double skid_penalty = 1.0;
   double lock_penalty = 10.0;
   double recovery_penalty = 10.0;
-  double stability_penalty = 10.0;  // --stability-penalty (adrc): step of the linearised-stability term, 0 = off
+  double stability_penalty = 0.0;  // --stability-penalty (adrc): step of the linearised-stability term, 0 = off
   double stability_margin = 0.01;   // --stability-margin: required 1 - |z|max over the `lgsim stability` grid
   std::string base_gains;
   std::string out_dir;
