@@ -6,6 +6,8 @@ add_library(lgsim_laws STATIC
   brake_actuator.cpp
   oleo_strut.cpp
   tire_radial.cpp
+  tire_lateral.cpp
+  pilot_steering.cpp
   wheel_brake.cpp
   release_bound.cpp
 )

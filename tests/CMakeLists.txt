@@ -13,6 +13,8 @@ function(lgsim_test name)
 endfunction()
 
 lgsim_test(test_pacejka)
+lgsim_test(test_tire_lateral)
+lgsim_test(test_pilot_steering)
 lgsim_test(test_brake_actuator)
 lgsim_test(test_ground_loads)
 lgsim_test(test_reduced_model)
