@@ -19,6 +19,7 @@ mkdir -p "$refs"
 cd "$here"
 for scenario in scenarios/*.yaml; do
   name="$(basename "$scenario" .yaml)"
+  grep -q '^model: multibody3d' "$scenario" && continue  # split-mu runways: the planar multibody model refuses them
   for controller in oracle adrc pbm; do
     common=(--set model=multibody --set controller.type="$controller")
     if [[ ! -f "$refs/$name-$controller-ref/summary.json" ]]; then

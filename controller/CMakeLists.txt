@@ -8,6 +8,8 @@ add_library(lgsim_control STATIC
   anti_skid.cpp
   basic_controllers.cpp
   brake_system.cpp
+  channel_combiner.cpp
+  channelled_brake_system.cpp
   linear_adrc.cpp
   pbm.cpp
   pid.cpp

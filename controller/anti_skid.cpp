@@ -42,6 +42,15 @@ void AntiSkidBrakeSystem::reset(const PlantTruth& truth, double pilot_pressure_P
 }
 
 double AntiSkidBrakeSystem::sample(const PlantTruth& truth, double pilot_pressure_Pa) {
+  return commitCommand(requestCommand(truth, pilot_pressure_Pa));
+}
+
+double AntiSkidBrakeSystem::commitCommand(double applied_Pa) {
+  controller_->onCommandApplied(applied_Pa);
+  return applied_Pa;
+}
+
+double AntiSkidBrakeSystem::requestCommand(const PlantTruth& truth, double pilot_pressure_Pa) {
   const ControllerInput in = makeInput(truth, pilot_pressure_Pa);
   const double v = in.sensors.ground_speed_mps;
   if (!armed_ && in.sensors.wheel_omega_radps * context_.wheel_radius_m >= settings_.spin_up_fraction * v) armed_ = true;
@@ -71,7 +80,6 @@ double AntiSkidBrakeSystem::sample(const PlantTruth& truth, double pilot_pressur
   }
   if (v <= settings_.off_speed_mps) applied = pilot_pressure_Pa;  // anti-skid off: the pilot's pressure
   if (!armed_) applied = 0.0;                                      // touchdown protection
-  controller_->onCommandApplied(applied);
   return applied;
 }
 

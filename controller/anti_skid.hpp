@@ -32,8 +32,14 @@ class AntiSkidBrakeSystem final : public BrakePort {
   [[nodiscard]] double samplePeriod() const override { return context_.sample_time_s; }
   /// Fresh state for a run. `wheels_rolling`: false for touchdown starts (brakes held until spin-up).
   void reset(const PlantTruth& truth, double pilot_pressure_Pa, bool wheels_rolling) override;
-  /// One sample: the command pressure held until the next sample [Pa].
+  /// One sample: the command pressure held until the next sample [Pa]. It is commitCommand(requestCommand(...)).
   [[nodiscard]] double sample(const PlantTruth& truth, double pilot_pressure_Pa) override;
+  /// One sample's command after the anti-skid logic, before another layer changes it (a channel combiner,
+  /// controller/channel_combiner.hpp) [Pa]; the controller is told what was applied by commitCommand.
+  [[nodiscard]] double requestCommand(const PlantTruth& truth, double pilot_pressure_Pa);
+  /// The command actually sent to the valve at this sample [Pa], for the controller's internal state
+  /// (Controller::onCommandApplied); returns it.
+  double commitCommand(double applied_Pa);
   /// Armed and above the anti-skid's off speed v_off.
   [[nodiscard]] bool isBraking(double ground_speed_mps) const override {
     return armed_ && ground_speed_mps > settings_.off_speed_mps;

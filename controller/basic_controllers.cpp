@@ -2,13 +2,28 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "gear_dynamics/param_check.hpp"
 #include "models/runway.hpp"
 
 namespace lgsim {
 
-void ConstantPressureParams::validate() const { requireInRange("pressure", "Pa", pressure_Pa, 0.0, 1e9); }
+void ConstantPressureParams::validate() const {
+  requireInRange("pressure", "Pa", pressure_Pa, 0.0, 1e9);
+  if (left_Pa) requireInRange("left", "Pa", *left_Pa, 0.0, 1e9);
+  if (right_Pa) requireInRange("right", "Pa", *right_Pa, 0.0, 1e9);
+}
+
+double ConstantPressureParams::pressureFor(int channel) const {
+  if (channel == kLeftChannel) return left_Pa.value_or(pressure_Pa);
+  if (channel == kRightChannel) return right_Pa.value_or(pressure_Pa);
+  if (channel != kLumpedChannel) throw std::invalid_argument("constant_pressure: no command for channel " + std::to_string(channel));
+  if (sidesDiffer())
+    throw std::invalid_argument("constant_pressure: the left and right commands differ; the lumped main gear has one");
+  return left_Pa.value_or(pressure_Pa);
+}
 
 void BangBangParams::validate() const {
   requireInRange("release_slip", "", release_slip, 0.0, 1.0, true, true);
@@ -46,8 +61,10 @@ double OracleController::update(const ControllerInput& in) {
   // The segment under the wheel when this command takes effect; a slipperier one ahead wins.
   // Lead: the valve's delay plus about two lags (the rate-limited ramp and the lag itself).
   const double lead_s = ctx_.brake.delay_s + 2.0 * ctx_.brake.lag_s;
-  const PacejkaCoefficients& now = s.runway->segmentAt(s.wheel_x_m, s.t_s).tire;
-  const PacejkaCoefficients& ahead = s.runway->segmentAt(s.wheel_x_m + v * lead_s, s.t_s + lead_s).tire;
+  // The runway on this wheel's side (the planar models' lumped wheel: either side, they are equal).
+  const RunwaySide side = channelRunwaySide(ctx_.channel);
+  const PacejkaCoefficients& now = s.runway->segmentAt(s.wheel_x_m, s.t_s, side).tire;
+  const PacejkaCoefficients& ahead = s.runway->segmentAt(s.wheel_x_m + v * lead_s, s.t_s + lead_s, side).tire;
   const PacejkaCoefficients& target_tire = ahead.peakMu() < now.peakMu() ? ahead : now;
   const double slip_target = target_tire.peakSlip() - p_.slip_margin;
   const double r = s.rolling_radius_m;

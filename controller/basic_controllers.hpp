@@ -2,6 +2,8 @@
 // Reference: spec section 6 (baselines, oracle).
 #pragma once
 
+#include <optional>
+
 #include "controller/controller.hpp"
 
 namespace lgsim {
@@ -11,10 +13,17 @@ struct PilotPressureParams {
   void validate() const {}
 };
 
-/// `constant_pressure`: the fixed command.
+/// `constant_pressure`: the fixed command, the same on both main wheels unless a side says otherwise.
 struct ConstantPressureParams {
   double pressure_Pa = 0.0;  ///< the command [Pa], >= 0 (the brake system caps it at the pilot's pressure)
+  std::optional<double> left_Pa;   ///< the left main wheel's command (kLeftChannel) [Pa], >= 0; none: pressure_Pa
+  std::optional<double> right_Pa;  ///< the right main wheel's command (kRightChannel) [Pa], >= 0; none: pressure_Pa
   void validate() const;
+  /// The command of a channel (models/brake_port.hpp). The lumped channel of the planar models stands for both
+  /// wheels: it takes their common command, and throws std::invalid_argument when the sides differ.
+  [[nodiscard]] double pressureFor(int channel) const;
+  /// True when the left and right commands differ (only a model with a left and a right wheel can apply them).
+  [[nodiscard]] bool sidesDiffer() const { return left_Pa.value_or(pressure_Pa) != right_Pa.value_or(pressure_Pa); }
 };
 
 /// `none`: the pilot's metered pressure, no anti-skid action.
@@ -29,7 +38,9 @@ class PilotPressureController final : public Controller {
 /// `constant_pressure`: a fixed command (open loop), capped by the pilot's pressure.
 class ConstantPressureController final : public Controller {
  public:
-  explicit ConstantPressureController(ConstantPressureParams p) : pressure_Pa_(p.pressure_Pa) { p.validate(); }
+  /// `channel`: the braked wheel it commands (ControllerContext::channel).
+  explicit ConstantPressureController(ConstantPressureParams p, int channel = kLumpedChannel)
+      : pressure_Pa_((p.validate(), p.pressureFor(channel))) {}
   [[nodiscard]] std::string type() const override { return "constant_pressure"; }
   void reset(const ControllerInput&) override {}
   [[nodiscard]] double update(const ControllerInput&) override { return pressure_Pa_; }

@@ -1,5 +1,6 @@
 #include "controller/brake_system.hpp"
 
+#include <stdexcept>
 #include <type_traits>
 
 #include "gear_dynamics/param_check.hpp"
@@ -35,7 +36,7 @@ std::unique_ptr<Controller> makeController(const ControllerConfig& config, const
       [&](const auto& p) -> std::unique_ptr<Controller> {
         using P = std::decay_t<decltype(p)>;
         if constexpr (std::is_same_v<P, PilotPressureParams>) return std::make_unique<PilotPressureController>();
-        if constexpr (std::is_same_v<P, ConstantPressureParams>) return std::make_unique<ConstantPressureController>(p);
+        if constexpr (std::is_same_v<P, ConstantPressureParams>) return std::make_unique<ConstantPressureController>(p, ctx.channel);
         if constexpr (std::is_same_v<P, BangBangParams>) return std::make_unique<BangBangController>(p);
         if constexpr (std::is_same_v<P, OracleParams>) return std::make_unique<OracleController>(p, ctx);
         if constexpr (std::is_same_v<P, AdrcParams>) return std::make_unique<AdrcController>(p, ctx);
@@ -46,9 +47,22 @@ std::unique_ptr<Controller> makeController(const ControllerConfig& config, const
       config.params);
 }
 
-AntiSkidBrakeSystem assembleBrakeSystem(const BrakeSystemSpec& spec) {
-  const ControllerContext ctx = spec.context();
+AntiSkidBrakeSystem assembleBrakeSystem(const BrakeSystemSpec& spec, int channel) {
+  ControllerContext ctx = spec.context();
+  ctx.channel = channel;
   return AntiSkidBrakeSystem(makeController(spec.controller, ctx), spec.anti_skid, ctx, spec.sensors);
+}
+
+ChannelledBrakeSystem assembleChannelledBrakeSystem(const BrakeSystemSpec& spec, int channels) {
+  if (channels < 1) throw std::invalid_argument("assembleChannelledBrakeSystem: at least one channel");
+  std::vector<AntiSkidBrakeSystem> systems;
+  systems.reserve(static_cast<std::size_t>(channels));
+  for (int i = 0; i < channels; ++i) {
+    BrakeSystemSpec own = spec;
+    own.sensors.seed = spec.sensors.seed + static_cast<std::uint64_t>(i);
+    systems.push_back(assembleBrakeSystem(own, i));
+  }
+  return ChannelledBrakeSystem(std::move(systems), spec.channels);
 }
 
 }  // namespace lgsim

@@ -36,6 +36,9 @@ struct ControllerContext {
   double wheel_inertia_kgm2 = 3.6;  ///< Jw: braked-wheel spin inertia [kg m^2]
   double wheel_bearing_damping_Nms = 1.0;  ///< Bw [N m s]
   BrakeActuatorParams brake;        ///< the valve and brake (for the torque-pressure law, and valve models)
+  /// The braked wheel this controller serves: kLumpedChannel (the planar models' one channel), or kLeftChannel /
+  /// kRightChannel of a port that brakes wheels apart (models/brake_port.hpp; set by the assembler).
+  int channel = kLumpedChannel;
 };
 
 /// The design context of an aircraft's anti-skid: its braked main wheel (the one source of r, Jw, Bw:

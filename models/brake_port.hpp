@@ -6,9 +6,24 @@
 #include <string>
 #include <vector>
 
+#include "models/runway.hpp"
+
 namespace lgsim {
 
-class Runway;
+/// The channels of a port that brakes wheels apart (spec 12): 0 the left main wheel, 1 the right one.
+inline constexpr int kLeftChannel = 0;
+inline constexpr int kRightChannel = 1;
+/// The one channel of the planar models, which stands for both main wheels lumped on the centreline (spec 10).
+inline constexpr int kLumpedChannel = -1;
+/// The runway side a channel's wheel rolls on: the right side for kRightChannel, else the left (the lumped channel's
+/// runway is the same on both sides: Runway::isSplit() is false on every runway a planar model accepts).
+[[nodiscard]] inline RunwaySide channelRunwaySide(int channel) {
+  return channel == kRightChannel ? RunwaySide::Right : RunwaySide::Left;
+}
+/// "left", "right", or "channel<i>" beyond them: the suffix of a channel's own counters.
+[[nodiscard]] inline std::string channelName(int channel) {
+  return channel == kLeftChannel ? "left" : channel == kRightChannel ? "right" : "channel" + std::to_string(channel);
+}
 
 /// The model's true state at a sample. The anti-skid's sensor models turn it into measurements; only a
 /// controller that declares it reads the plant (the oracle, controller/controller.hpp) sees it whole.

@@ -25,7 +25,7 @@ class LandingModel {
   [[nodiscard]] RunRecord run(const LandingSetup& setup, BrakePort& brakes) const;
 };
 
-/// The model names: "reduced", "multibody".
+/// The model names: "reduced", "multibody", "multibody3d" (spec 12; makeLandingModel says when a build lacks it).
 [[nodiscard]] const std::vector<std::string>& modelNames();
 
 /// "reduced" or "multibody"; InputError otherwise.

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "gear_dynamics/pilot_steering.hpp"
 #include "models/aircraft.hpp"
 #include "models/progress_budget.hpp"
 #include "models/runway.hpp"
@@ -77,6 +78,18 @@ struct MultibodyOptions {
   ProgressBudgetLimits budget{2e5, 120.0};
 };
 
+/// The nose wheel's steering in the 3D model (scenario section `nose_steering:`, spec 12). The planar models have no
+/// lateral motion: they accept only the caster.
+enum class NoseSteeringMode {
+  Caster,  ///< the nose wheel swivels to its velocity and carries no side force (spec 12's default)
+  Pilot,   ///< steered by the pilot law of gear_dynamics/pilot_steering.hpp
+};
+
+struct NoseSteeringSettings {
+  NoseSteeringMode mode = NoseSteeringMode::Caster;
+  PilotSteeringParams pilot;  ///< mode Pilot: the law's gains and limits (the pilot's, not the anti-skid's)
+};
+
 struct LandingSetup {
   AircraftParams aircraft;          ///< the plant (its brake valve may differ from the controllers' model)
   Runway runway;
@@ -90,6 +103,7 @@ struct LandingSetup {
   double output_sample_time_s = 0.01;  ///< time-series rows every this [s]
   ReducedModelOptions reduced;
   MultibodyOptions multibody;
+  NoseSteeringSettings nose_steering;  ///< the 3D model's nose wheel: caster or the pilot's steering (spec 12)
 
   /// The pilot's metered pressure `since_application_s` after brake application (< 0: before it) [Pa]:
   /// P_pilot min(1, t / rise_time), a step when rise_time is 0. Both models get it through RunRecorder.

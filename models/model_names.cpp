@@ -5,7 +5,7 @@
 namespace lgsim {
 
 const std::vector<std::string>& modelNames() {
-  static const std::vector<std::string> names = {"reduced", "multibody"};
+  static const std::vector<std::string> names = {"reduced", "multibody", "multibody3d"};
   return names;
 }
 

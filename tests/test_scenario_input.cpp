@@ -106,6 +106,54 @@ TEST_F(BadInput, SegmentsOutOfOrder) {
   expectBadInput(runLgsim("run " + run(f)), "scenario.yaml:8: key 'runway.segments[1].from_m'");
 }
 
+TEST_F(BadInput, ASplitMuRunwayNeedsTheThreeDModel) {
+  // Dry left, ice right, then wet on both from 300 m.
+  const std::string f = writeScenario(
+      withLine(7, "    - {from_m: 0, condition: dry, side: left}\n    - {from_m: 0, condition: ice, side: right}"));
+  expectBadInput(runLgsim("run " + run(f)), "scenario.yaml:7: key 'runway.segments[0].side': the left and right sides "
+                                            "differ from 0 m on: a split-mu runway needs model: multibody3d");
+  // From 300 m on only.
+  const std::string g = writeScenario(withLine(8, "    - {from_m: 300, condition: wet, side: right}"));
+  expectBadInput(runLgsim("run " + run(g, "--set model=multibody")),
+                 "scenario.yaml:8: key 'runway.segments[1].side': the left and right sides differ from 300 m on");
+}
+
+TEST_F(BadInput, EachSideNeedsItsSegments) {
+  std::string text = withLine(7, "    - {from_m: 0, condition: dry, side: left}");
+  const std::string f = writeScenario(text);
+  expectBadInput(runLgsim("run " + run(f)), "key 'runway.segments[1].from_m': the right side's first segment must start at 0");
+  const std::string g = writeScenario(withLine(8, "    - {from_m: 300, condition: wet, side: left}"));
+  expectBadInput(runLgsim("run " + run(g, "--set runway.segments[0].side=left")), "no segment covers the right side");
+}
+
+TEST_F(BadInput, ChannelsOtherThanIndependentNeedTheThreeDModel) {
+  const std::string f = writeScenario(withLine(10, "end: {speed_mps: 7, time_max_s: 120}\nanti_skid: {channels: low_select}"));
+  expectBadInput(runLgsim("run " + run(f)), "scenario.yaml:11: key 'anti_skid.channels': channels: low_select needs model: multibody3d");
+}
+
+TEST_F(BadInput, AYawLimitRateOnlyWithYawLimitedChannels) {
+  const std::string f = writeScenario(withLine(10, "end: {speed_mps: 7}\nanti_skid: {yaw_limit_rate_MPa_per_s: 3}"));
+  expectBadInput(runLgsim("run " + run(f, "--set model=multibody3d")),
+                 "key 'anti_skid.yaw_limit_rate_MPa_per_s': only applies to channels: yaw_limited");
+  const std::string g = writeScenario(withLine(10, "end: {speed_mps: 7}\nanti_skid: {channels: yaw_limited, yaw_limit_rate_MPa_per_s: 0}"));
+  expectBadInput(runLgsim("run " + run(g, "--set model=multibody3d")), "key 'anti_skid.yaw_limit_rate_MPa_per_s'");
+}
+
+TEST_F(BadInput, SidePressuresThatDifferNeedTheThreeDModel) {
+  const std::string f = writeScenario(withLine(9, "controller: {type: constant_pressure, pressure_MPa: 4, right_MPa: 6}"));
+  expectBadInput(runLgsim("run " + run(f)), "scenario.yaml:9: key 'controller.right_MPa': left and right commands that differ need model: multibody3d");
+}
+
+TEST_F(BadInput, PilotSteeringNeedsTheThreeDModelAndItsKeysThePilot) {
+  const std::string f = writeScenario(withLine(10, "end: {speed_mps: 7}\nnose_steering: {mode: pilot}"));
+  expectBadInput(runLgsim("run " + run(f)), "scenario.yaml:11: key 'nose_steering.mode': mode: pilot needs model: multibody3d");
+  const std::string g = writeScenario(withLine(10, "end: {speed_mps: 7}\nnose_steering: {heading_gain: 0.5}"));
+  expectBadInput(runLgsim("run " + run(g, "--set model=multibody3d")),
+                 "key 'nose_steering.heading_gain': only applies to mode: pilot");
+  const std::string h = writeScenario(withLine(10, "end: {speed_mps: 7}\nnose_steering: {mode: pilot, max_angle_deg: 95}"));
+  expectBadInput(runLgsim("run " + run(h, "--set model=multibody3d")), "key 'nose_steering.max_angle_deg': max_angle_deg = 95 is out of range (0, 90)");
+}
+
 TEST_F(BadInput, UnknownRunwayCondition) {
   const std::string f = writeScenario(withLine(8, "    - {from_m: 300, condition: slush}"));
   expectBadInput(runLgsim("run " + run(f)), "key 'runway.segments[1].condition'");

@@ -34,8 +34,15 @@ EsoFeed readEsoFeed(YamlMap& m) {
 ControllerParams readTypeKeys(YamlMap& m, const std::string& type, const ControllerConfig& shared,
                               const BrakeActuatorParams& valve) {
   if (type == "none") return PilotPressureParams{};
-  if (type == "constant_pressure")
-    return ConstantPressureParams{m.number("pressure_MPa", 0.0, valve.pressure_max_Pa * 1e-6) * 1e6};
+  if (type == "constant_pressure") {
+    // One command, or one per main wheel (spec 12; only a model with a left and a right wheel applies them apart).
+    const double pmax_MPa = valve.pressure_max_Pa * 1e-6;
+    ConstantPressureParams p;
+    p.pressure_Pa = m.number("pressure_MPa", 0.0, pmax_MPa) * 1e6;
+    if (const auto left = m.optionalNumber("left_MPa", 0.0, pmax_MPa)) p.left_Pa = *left * 1e6;
+    if (const auto right = m.optionalNumber("right_MPa", 0.0, pmax_MPa)) p.right_Pa = *right * 1e6;
+    return p;
+  }
   if (type == "bang_bang") {
     BangBangParams p;
     p.release_slip = m.number("release_slip", shared.slip_ref + 0.03, -kAny, kAny);

@@ -70,6 +70,9 @@ RunwaySegment readSegment(YamlMap& m, bool& by_time, bool first) {
     seg.tire.D = m.number("D", -1e9, 1e9);
     m.validate(seg.tire);
   }
+  // Spec 12: a segment may cover one side of the centreline only (a split-mu runway is two lists).
+  if (m.has("side"))
+    seg.side = m.choice("side", "left", {"left", "right"}) == "left" ? RunwaySide::Left : RunwaySide::Right;
   m.finish();
   return seg;
 }
@@ -100,20 +103,45 @@ SensorSettings readSensorSettings(YamlMap m) {
   return s;
 }
 
-Runway readRunway(YamlMap m) {
+/// The `runway:` section. Each side's segments (those that name it, and those that name no side) start at 0 and
+/// increase, in file order. A runway whose sides differ (split-mu) needs a model with a left and a right main wheel.
+Runway readRunway(YamlMap m, const std::string& model) {
   auto list = m.listOfMaps("segments");
   if (list.empty()) throw m.error("segments", "a runway needs at least one segment");
   std::vector<RunwaySegment> segs;
   bool by_time = false;
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    segs.push_back(readSegment(list[i], by_time, i == 0));
-    const std::string key = by_time ? "from_s" : "from_m";
-    if (i == 0 && segs[0].from != 0.0) throw list[0].error(key, "the first segment must start at 0");
-    if (i > 0 && !(segs[i].from > segs[i - 1].from))
-      throw list[i].error(key, "segments must be in increasing order of their start");
+  for (std::size_t i = 0; i < list.size(); ++i) segs.push_back(readSegment(list[i], by_time, i == 0));
+  const std::string key = by_time ? "from_s" : "from_m";
+  for (RunwaySide side : {RunwaySide::Left, RunwaySide::Right}) {
+    const std::string which = std::string("the ") + runwaySideName(side) + " side's";
+    std::size_t previous = segs.size();
+    for (std::size_t i = 0; i < segs.size(); ++i) {
+      if (!segs[i].covers(side)) continue;
+      if (previous == segs.size() && segs[i].from != 0.0)
+        throw list[i].error(key, which + " first segment must start at 0");
+      if (previous != segs.size() && !(segs[i].from > segs[previous].from))
+        throw list[i].error(key, which + " segments must be in increasing order of their start");
+      previous = i;
+    }
+    if (previous == segs.size())
+      throw m.error("segments", std::string("no segment covers the ") + runwaySideName(side) +
+                                    " side (a segment without `side` covers both)");
   }
+  const double half_width_m = m.number("half_width_m", Runway::kDefaultHalfWidth_m, 0.5, 1000.0);
   m.finish();
-  return Runway(std::move(segs), by_time);
+  Runway runway(std::move(segs), by_time, half_width_m);
+  if (runway.isSplit() && model != "multibody3d") {
+    // Locate the error at the first segment that names a side and starts where the sides first differ.
+    const double from = runway.firstSplitFrom();
+    std::size_t at = 0;
+    for (std::size_t i = 0; i < runway.segments().size(); ++i)
+      if (runway.segments()[i].side && runway.segments()[i].from == from) { at = i; break; }
+    std::ostringstream w;
+    w << "the left and right sides differ from " << from << (by_time ? " s" : " m") << " on: a split-mu runway needs "
+      << "model: multibody3d (the " << model << " model has one lumped main wheel on the centreline)";
+    throw list[at].error(list[at].has("side") ? "side" : "", w.str());
+  }
+  return runway;
 }
 
 }  // namespace
@@ -190,7 +218,7 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   }
   init.finish();
 
-  setup.runway = readRunway(top.map("runway"));
+  setup.runway = readRunway(top.map("runway"), sc.model);
 
   YamlMap brakes = top.map("brakes", true);
   const double pmax_MPa = aircraft.brake.pressure_max_Pa * 1e-6;
@@ -217,11 +245,30 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   as.validate(brake_system.anti_skid);
   if (brake_system.anti_skid.off_speed_mps >= setup.initial.speed_mps)
     throw as.error("off_speed_mps", "the anti-skid's off speed must be below the initial speed (initial.speed_mps)");
+  // Spec 12: how the left and right wheels' channels combine (controller/channel_combiner.hpp).
+  const std::string channels = as.choice("channels", "independent", channelModeNames());
+  brake_system.channels.mode = static_cast<ChannelMode>(
+      std::find(channelModeNames().begin(), channelModeNames().end(), channels) - channelModeNames().begin());
+  if (brake_system.channels.mode != ChannelMode::Independent && sc.model != "multibody3d")
+    throw as.error("channels", "channels: " + channels + " needs model: multibody3d (the " + sc.model +
+                                   " model brakes both main wheels through one lumped channel: it would do nothing)");
+  if (as.has("yaw_limit_rate_MPa_per_s") && brake_system.channels.mode != ChannelMode::YawLimited)
+    throw as.error("yaw_limit_rate_MPa_per_s", "only applies to channels: yaw_limited");
+  brake_system.channels.yaw_limit_rate_Pa_per_s =
+      as.quantity("yaw_limit_rate_MPa_per_s", brake_system.channels.yaw_limit_rate_Pa_per_s, 1e6);
+  as.validate(brake_system.channels);
   as.finish();
 
   brake_system.sensors = readSensorSettings(top.map("sensors", true));
 
-  brake_system.controller = readControllerSection(top.map("controller", true), brake_system.nominal_valve);
+  const YamlMap controller_section = top.map("controller", true);
+  brake_system.controller = readControllerSection(controller_section, brake_system.nominal_valve);
+  if (const auto* cp = std::get_if<ConstantPressureParams>(&brake_system.controller.params);
+      cp != nullptr && cp->sidesDiffer() && sc.model != "multibody3d") {
+    const std::string key = controller_section.has("left_MPa") ? "left_MPa" : "right_MPa";
+    throw controller_section.error(key, "left and right commands that differ need model: multibody3d (the " + sc.model +
+                                            " model brakes both main wheels through one lumped channel)");
+  }
   brake_system.nominal_wheel = aircraft.mainWheel();
 
   YamlMap chute = top.map("chute", true);
@@ -270,6 +317,28 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   if (setup.multibody.coupling == "multirate" && !setup.multibody.tire_relaxation)
     throw mb.error("tire_relaxation", "multibody.tire_relaxation: false needs multibody.coupling: monolithic");
   mb.finish();
+
+  // Spec 12: the nose wheel castering (default), or steered by the pilot law (gear_dynamics/pilot_steering.hpp).
+  YamlMap ns = top.map("nose_steering", true);
+  const bool pilot = ns.choice("mode", "caster", {"caster", "pilot"}) == "pilot";
+  setup.nose_steering.mode = pilot ? NoseSteeringMode::Pilot : NoseSteeringMode::Caster;
+  if (pilot && sc.model != "multibody3d")
+    throw ns.error("mode", "mode: pilot needs model: multibody3d (the " + sc.model +
+                               " model has no lateral motion to steer)");
+  PilotSteeringParams& law = setup.nose_steering.pilot;
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  const char* pilot_keys[] = {"lateral_gain_rad_per_m", "heading_gain", "yaw_rate_gain_s", "max_angle_deg",
+                              "max_rate_degps"};
+  if (!pilot)
+    for (const char* k : pilot_keys)
+      if (ns.has(k)) throw ns.error(k, "only applies to mode: pilot");
+  law.lateral_gain_rad_per_m = ns.number("lateral_gain_rad_per_m", law.lateral_gain_rad_per_m, -1e9, 1e9);
+  law.heading_gain = ns.number("heading_gain", law.heading_gain, -1e9, 1e9);
+  law.yaw_rate_gain_s = ns.number("yaw_rate_gain_s", law.yaw_rate_gain_s, -1e9, 1e9);
+  law.max_angle_rad = ns.quantity("max_angle_deg", law.max_angle_rad, kDeg);
+  law.max_rate_radps = ns.quantity("max_rate_degps", law.max_rate_radps, kDeg);
+  ns.validate(law);
+  ns.finish();
   top.finish();
   checkQuasiStaticLoads(sc, top);
   return sc;

@@ -129,7 +129,7 @@ nlohmann::json makeDrawing(const Scenario& sc) {
   nlohmann::json segs = nlohmann::json::array();
   for (const auto& seg : sc.setup.runway.segments())
     segs.push_back({{"from", seg.from}, {"condition", seg.condition}, {"B", seg.tire.B}, {"C", seg.tire.C},
-                    {"D", seg.tire.D}});
+                    {"D", seg.tire.D}, {"side", seg.side ? runwaySideName(*seg.side) : "both"}});
   return {{"wheel_radius_main_m", ac.gear.main.wheel.rolling_radius_m},
           {"wheel_radius_nose_m", ac.gear.nose.wheel.rolling_radius_m},
           {"main_gear_aft_m", ac.geometry.main_gear_aft_m},
