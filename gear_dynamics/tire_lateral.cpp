@@ -18,7 +18,8 @@ void LateralPacejkaParams::validate() const {
 }
 
 double lateralMu(const LateralPacejkaParams& lateral, double peak_D, double x) {
-  return peak_D * std::sin(lateral.C_y * std::atan(lateral.B_y_per_rad * x));
+  // The longitudinal magic formula's shape with the lateral B_y, C_y (PacejkaCoefficients::mu is the one formula).
+  return PacejkaCoefficients{lateral.B_y_per_rad, lateral.C_y, peak_D}.mu(x);
 }
 
 double slipAngle(double v_lateral_mps, double v_heading_mps) {
@@ -42,8 +43,11 @@ CombinedSlipForce combinedSlipForce(double lambda, double tan_alpha, double Fz_N
     mu_x_over_s = longitudinal.D * longitudinal.C * longitudinal.B;
     mu_y_over_s = longitudinal.D * lateral.C_y * lateral.B_y_per_rad;
   } else {
-    mu_x_over_s = longitudinal.mu(s) / s;
-    mu_y_over_s = lateralMu(lateral, longitudinal.D, s) / s;
+    // max(0, mu(s)), a departure from spec 12 (docs/model.md section 15): with C > 2 (wet, ice) the longitudinal
+    // curve turns negative above s = tan(pi / C) / B (2.11 on ice, 8.15 on wet), which s reaches at large slip angles;
+    // a sliding tire's friction opposes the slide and never turns into drive, so a curve is held at 0 past there.
+    mu_x_over_s = std::max(0.0, longitudinal.mu(s)) / s;
+    mu_y_over_s = std::max(0.0, lateralMu(lateral, longitudinal.D, s)) / s;
   }
   f.Fx_N = -Fz_N * mu_x_over_s * lambda;
   f.Fy_N = -Fz_N * mu_y_over_s * tan_alpha;

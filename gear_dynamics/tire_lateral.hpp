@@ -52,7 +52,10 @@ struct CombinedSlipForce {
 /// each pure curve evaluated at the combined magnitude s, the directions taken from the slip components; both are 0
 /// at s = 0 (and take their linear limits -Fz mu'(0) lambda, -Fz mu_y'(0) tan alpha as s -> 0, used below s = 1e-9).
 /// mu_x is the runway's longitudinal curve (B, C, D), mu_y the lateral one with B_y, C_y and the same D.
-/// Pure longitudinal (alpha = 0) is the planar law -Fz mu(lambda); pure lateral (lambda = 0) is -Fz mu_y(tan alpha).
+/// Each curve is taken as max(0, mu(s)) (a departure from spec 12, docs/model.md section 15): with C > 2 (wet, ice)
+/// mu_x(s) turns negative above s = tan(pi / C) / B, and a sliding tire's friction never turns into drive.
+/// Pure longitudinal (alpha = 0) is the planar law -Fz mu(lambda) for |lambda| <= 1 (below every named runway's
+/// zero of mu); pure lateral (lambda = 0) is -Fz mu_y(tan alpha).
 /// The resultant never exceeds D Fz (both curves are bounded by D): the friction circle.
 /// @param lambda     the longitudinal slip the force is taken at (kinematic or relaxed, spec 10) [-]
 /// @param tan_alpha  tan of the slip angle the force is taken at (alpha or the relaxed alpha_r) [-]

@@ -151,6 +151,28 @@ TEST(CombinedSlip, IsOddInEachSlipComponent) {
   }
 }
 
+TEST(CombinedSlip, ASlidingTireNeverPushesTheWayItSlides) {
+  // With C > 2 (wet 2.0192, ice 2.0875) the pure longitudinal curve D sin(C atan(B s)) turns negative above
+  // s = tan(pi / C) / B (ice 2.11, wet 8.15), which the slip-vector magnitude reaches at large slip angles. Each curve
+  // is taken as max(0, mu(s)): the force opposes each slip component for every slip, up to tan alpha = 20.
+  const LateralPacejkaParams lat;
+  for (const char* r : {"dry", "wet", "ice"}) {
+    const PacejkaCoefficients c = named(r);
+    for (double lambda = -1.0; lambda <= 1.0 + 1e-12; lambda += 0.05) {
+      for (double t = -20.0; t <= 20.0 + 1e-12; t += 0.1) {
+        const CombinedSlipForce f = combinedSlipForce(lambda, t, 50e3, c, lat);
+        EXPECT_LE(f.Fx_N * lambda, 0.0) << r << " lambda " << lambda << " tan alpha " << t;
+        EXPECT_LE(f.Fy_N * t, 0.0) << r << " lambda " << lambda << " tan alpha " << t;
+      }
+    }
+  }
+  // The reviewer's case: ice, Fz 50 kN, a locked wheel (lambda 1) at tan alpha 3 has s = sqrt(10) = 3.16 > 2.11, where
+  // mu_x(s) < 0; clamped, the tire makes no longitudinal force there (it gave +145 N, a braked wheel driving).
+  const PacejkaCoefficients ice = named("ice");
+  ASSERT_LT(ice.mu(std::sqrt(10.0)), 0.0);
+  EXPECT_EQ(combinedSlipForce(1.0, 3.0, 50e3, ice, lat).Fx_N, 0.0);
+}
+
 TEST(CombinedSlip, TheResultantStaysInsideTheFrictionCircle) {
   // |F| = Fz sqrt(mu_x(s)^2 lambda^2 + mu_y(s)^2 tan^2 alpha) / s <= D Fz, since both curves are bounded by D;
   // it holds for every C_y in (0, 2], not only C_y <= C.
