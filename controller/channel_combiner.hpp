@@ -26,12 +26,15 @@ enum class ChannelMode {
 struct ChannelCombinerParams {
   ChannelMode mode = ChannelMode::Independent;
   /// yaw_limited: how fast a wheel's pressure may rise above the lowest channel's [Pa/s], > 0.
-  /// Default 5 MPa/s: the full metered pressure (10 MPa) as a difference between the two main wheels only after 2 s.
-  /// A difference of dP makes a yaw moment of (t/2) Kb dP / r = 1.2 m x 2 000 N m/MPa / 0.35 m = 6.9 kN m per MPa
-  /// (while each wheel holds its slip its tire force follows its brake torque), so the moment grows at most at
-  /// 34 kN m/s (a yaw acceleration growing by 0.25 rad/s^2 each second over Izz = 1.4e5 kg m^2): after a pilot's
-  /// reaction time (about 1 s; the nose steering's full travel, 10 deg at 20 deg/s, takes 0.5 s) the moment is half
-  /// its full value. A starting point for the study of spec 12, not a tuned figure.
+  /// Default 5 MPa/s. A difference of dP makes a yaw moment of (t/2) Kb dP / r = 1.2 m x 2 000 N m/MPa / 0.35 m
+  /// = 6.9 kN m per MPa (while each wheel holds its slip its tire force follows its brake torque), so the moment grows
+  /// at most at 34 kN m/s (a yaw acceleration growing by 0.25 rad/s^2 each second over Izz = 1.4e5 kg m^2). The
+  /// steady difference itself is far below the metered 10 MPa: at lambda = 0.1 with the loads of Eqs. 2-3 (chute
+  /// out, 72 -> 7 m/s) dP = r Fzm (mu_left - mu_right) / Kb is 4.8-5.7 MPa on dry/ice (33-39 kN m) and 3.1-3.7 MPa
+  /// on dry/wet (21-25 kN m). At 5 MPa/s the limiter is therefore done after about 1 s (0.6-0.7 s on dry/wet), a
+  /// pilot's reaction time (the nose steering's full travel, 10 deg at 20 deg/s, takes 0.5 s): it delays the nearly
+  /// full moment by about a second rather than halving it; 2.5 MPa/s would give half the dry/ice moment at 1 s. A
+  /// starting point for the study of spec 12 (the 3D model's study is measured with it), not a tuned figure.
   double yaw_limit_rate_Pa_per_s = 5e6;
   /// Throws FieldRangeError naming the field.
   void validate() const;
