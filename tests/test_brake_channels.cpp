@@ -287,6 +287,26 @@ TEST(ThreeDScenarioKeys, LandInTheScenarioForTheThreeDModel) {
   EXPECT_EQ(plain.setup.nose_steering.mode, NoseSteeringMode::Caster);
 }
 
+TEST(ThreeDScenarioKeys, BothSidePressuresNeedNoCommonOne) {
+  const test::TempDir dir("lgsim_3d_sides_pressure");
+  const std::string file = dir.write(
+      "both.yaml", test::scenarioYaml("both", "model: multibody3d\n"
+                                              "runway:\n"
+                                              "  half_width_m: 1.25\n"
+                                              "  segments: [{from_m: 0, condition: dry}]\n"
+                                              "controller: {type: constant_pressure, left_MPa: 2, right_MPa: 5}\n"));
+  const Scenario sc = loadScenarioFile(file);
+  const auto& cp = std::get<ConstantPressureParams>(sc.brakes.controller.params);
+  EXPECT_EQ(cp.pressureFor(kLeftChannel), 2e6);
+  EXPECT_EQ(cp.pressureFor(kRightChannel), 5e6);
+  EXPECT_EQ(sc.setup.runway.halfWidth_m(), 1.25);  // just over half the 2.4 m track
+  // Equal sides on a planar model: the lumped channel takes their common command.
+  const Scenario planar = loadScenarioFile(file, {"model=reduced", "runway={segments: [{from_m: 0, condition: dry}]}",
+                                                  "controller.right_MPa=2"});
+  EXPECT_EQ(std::get<ConstantPressureParams>(planar.brakes.controller.params).pressureFor(kLumpedChannel), 2e6);
+  EXPECT_THROW((void)loadScenarioFile(file, {"controller.pressure_MPa=3"}), InputError);
+}
+
 TEST(ThreeDScenarioKeys, SidesThatAgreeAreNotSplitAndThePlanarModelsTakeThem) {
   // The same friction written as two lists, one of them in two pieces: not split-mu; the reduced model accepts it.
   const test::TempDir dir("lgsim_3d_sides");

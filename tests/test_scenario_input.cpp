@@ -102,8 +102,15 @@ TEST_F(BadInput, SlipRefAboveOne) {
 }
 
 TEST_F(BadInput, SegmentsOutOfOrder) {
+  // No segment names a side: the messages speak of the runway's one list, as before runways had sides.
   const std::string f = writeScenario(withLine(8, "    - {from_m: 0, condition: wet}"));
-  expectBadInput(runLgsim("run " + run(f)), "scenario.yaml:8: key 'runway.segments[1].from_m'");
+  expectBadInput(runLgsim("run " + run(f)),
+                 "scenario.yaml:8: key 'runway.segments[1].from_m': segments must be in increasing order of their start");
+  EXPECT_EQ(runLgsim("run " + run(f)).output.find("side"), std::string::npos);
+  const std::string g = writeScenario(withLine(7, "    - {from_m: 5, condition: dry}"));
+  const Outcome o = runLgsim("run " + run(g));
+  expectBadInput(o, "scenario.yaml:7: key 'runway.segments[0].from_m': the first segment must start at 0");
+  EXPECT_EQ(o.output.find("side"), std::string::npos) << o.output;
 }
 
 TEST_F(BadInput, ASplitMuRunwayNeedsTheThreeDModel) {
@@ -142,6 +149,33 @@ TEST_F(BadInput, AYawLimitRateOnlyWithYawLimitedChannels) {
 TEST_F(BadInput, SidePressuresThatDifferNeedTheThreeDModel) {
   const std::string f = writeScenario(withLine(9, "controller: {type: constant_pressure, pressure_MPa: 4, right_MPa: 6}"));
   expectBadInput(runLgsim("run " + run(f)), "scenario.yaml:9: key 'controller.right_MPa': left and right commands that differ need model: multibody3d");
+}
+
+TEST_F(BadInput, TheSidePressureErrorNamesTheSideThatDiffers) {
+  // Both sides given (pressure_MPa not needed then) and the right one differs from the left: right_MPa is named.
+  const std::string f = writeScenario(withLine(9, "controller: {type: constant_pressure, left_MPa: 4, right_MPa: 6}"));
+  expectBadInput(runLgsim("run " + run(f)), "scenario.yaml:9: key 'controller.right_MPa': left and right commands that differ");
+  const std::string g = writeScenario(withLine(9, "controller: {type: constant_pressure, pressure_MPa: 4, left_MPa: 6}"));
+  expectBadInput(runLgsim("run " + run(g)), "scenario.yaml:9: key 'controller.left_MPa': left and right commands that differ");
+}
+
+TEST_F(BadInput, APressureBesideBothSidePressuresIsRefused) {
+  // It would command nothing: each wheel has its own.
+  const std::string f = writeScenario(withLine(9, "controller: {type: constant_pressure, pressure_MPa: 5, left_MPa: 4, right_MPa: 4}"));
+  expectBadInput(runLgsim("run " + run(f)), "scenario.yaml:9: key 'controller.pressure_MPa': does nothing when both");
+  // With one side only it is still required (the other side's command).
+  const std::string g = writeScenario(withLine(9, "controller: {type: constant_pressure, left_MPa: 4}"));
+  expectBadInput(runLgsim("run " + run(g)), "scenario.yaml:9: key 'controller.pressure_MPa'");
+}
+
+TEST_F(BadInput, AHalfWidthOnlyWithTheThreeDModelAndWiderThanHalfTheTrack) {
+  // The planar models never leave the centreline: the key would be read by nothing.
+  const std::string f = writeScenario(withLine(5, "runway:\n  half_width_m: 30"));
+  expectBadInput(runLgsim("run " + run(f)), "scenario.yaml:6: key 'runway.half_width_m': only applies to model: multibody3d");
+  // The main wheels are 1.2 m either side of the centreline: a half width of 1.2 m puts them on the edge.
+  const std::string g = writeScenario(withLine(5, "runway:\n  half_width_m: 1.2"));
+  expectBadInput(runLgsim("run " + run(g, "--set model=multibody3d")),
+                 "scenario.yaml:6: key 'runway.half_width_m': must be > 1.2 m, half the main-gear track");
 }
 
 TEST_F(BadInput, PilotSteeringNeedsTheThreeDModelAndItsKeysThePilot) {

@@ -38,9 +38,17 @@ ControllerParams readTypeKeys(YamlMap& m, const std::string& type, const Control
     // One command, or one per main wheel (spec 12; only a model with a left and a right wheel applies them apart).
     const double pmax_MPa = valve.pressure_max_Pa * 1e-6;
     ConstantPressureParams p;
-    p.pressure_Pa = m.number("pressure_MPa", 0.0, pmax_MPa) * 1e6;
+    // pressure_MPa is the default of a side not given: required unless both sides are, and refused then (it would
+    // command nothing).
     if (const auto left = m.optionalNumber("left_MPa", 0.0, pmax_MPa)) p.left_Pa = *left * 1e6;
     if (const auto right = m.optionalNumber("right_MPa", 0.0, pmax_MPa)) p.right_Pa = *right * 1e6;
+    if (p.left_Pa && p.right_Pa) {
+      if (m.has("pressure_MPa"))
+        throw m.error("pressure_MPa", "does nothing when both left_MPa and right_MPa are given: drop it");
+      p.pressure_Pa = *p.left_Pa;  // the lumped channel's command when the sides agree (pressureFor)
+    } else {
+      p.pressure_Pa = m.number("pressure_MPa", 0.0, pmax_MPa) * 1e6;
+    }
     return p;
   }
   if (type == "bang_bang") {

@@ -112,22 +112,36 @@ Runway readRunway(YamlMap m, const std::string& model) {
   bool by_time = false;
   for (std::size_t i = 0; i < list.size(); ++i) segs.push_back(readSegment(list[i], by_time, i == 0));
   const std::string key = by_time ? "from_s" : "from_m";
+  // Side wording only where a segment names a side: an ordinary runway's messages speak of its one list.
+  const bool any_side = std::any_of(segs.begin(), segs.end(), [](const RunwaySegment& s) { return s.side.has_value(); });
   for (RunwaySide side : {RunwaySide::Left, RunwaySide::Right}) {
-    const std::string which = std::string("the ") + runwaySideName(side) + " side's";
+    const std::string which = std::string("the ") + runwaySideName(side) + " side's ";
+    const std::string first_message = (any_side ? which : std::string("the ")) + "first segment must start at 0";
+    const std::string order_message = (any_side ? which : std::string()) + "segments must be in increasing order of their start";
     std::size_t previous = segs.size();
     for (std::size_t i = 0; i < segs.size(); ++i) {
       if (!segs[i].covers(side)) continue;
       if (previous == segs.size() && segs[i].from != 0.0)
-        throw list[i].error(key, which + " first segment must start at 0");
+        throw list[i].error(key, first_message);
       if (previous != segs.size() && !(segs[i].from > segs[previous].from))
-        throw list[i].error(key, which + " segments must be in increasing order of their start");
+        throw list[i].error(key, order_message);
       previous = i;
     }
     if (previous == segs.size())
       throw m.error("segments", std::string("no segment covers the ") + runwaySideName(side) +
                                     " side (a segment without `side` covers both)");
   }
-  const double half_width_m = m.number("half_width_m", Runway::kDefaultHalfWidth_m, 0.5, 1000.0);
+  // The pavement's edge matters only to a model that can leave the centreline (spec 12): the planar models roll on it.
+  if (m.has("half_width_m") && model != "multibody3d")
+    throw m.error("half_width_m", "only applies to model: multibody3d (the " + model +
+                                      " model rolls on the centreline and never reaches the pavement's edge)");
+  const double half_width_m = m.number("half_width_m", Runway::kDefaultHalfWidth_m, 0.0, 1000.0);
+  // Both main wheels start on the pavement: the half width must exceed half the main-gear track, 1.2 m (spec 12's
+  // 2.4 m track; the aircraft file does not carry the track on this branch, so spec 12's figure is the bound).
+  constexpr double kHalfMainGearTrack_m = 1.2;
+  if (!(half_width_m > kHalfMainGearTrack_m))
+    throw m.error("half_width_m", "must be > 1.2 m, half the main-gear track (2.4 m, spec 12): a narrower runway "
+                                  "puts the main wheels off the pavement at the start");
   m.finish();
   Runway runway(std::move(segs), by_time, half_width_m);
   if (runway.isSplit() && model != "multibody3d") {
@@ -265,7 +279,12 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   brake_system.controller = readControllerSection(controller_section, brake_system.nominal_valve);
   if (const auto* cp = std::get_if<ConstantPressureParams>(&brake_system.controller.params);
       cp != nullptr && cp->sidesDiffer() && sc.model != "multibody3d") {
-    const std::string key = controller_section.has("left_MPa") ? "left_MPa" : "right_MPa";
+    // Name the side key that departs from the common command: left_MPa when it differs from it (or only it is
+    // given), else right_MPa.
+    const double common_Pa = cp->left_Pa && cp->right_Pa ? *cp->left_Pa : cp->pressure_Pa;
+    const std::string key = cp->left_Pa && *cp->left_Pa != common_Pa   ? "left_MPa"
+                            : cp->right_Pa && *cp->right_Pa != common_Pa ? "right_MPa"
+                                                                         : "left_MPa";
     throw controller_section.error(key, "left and right commands that differ need model: multibody3d (the " + sc.model +
                                             " model brakes both main wheels through one lumped channel)");
   }
