@@ -8,6 +8,8 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "controller/brake_system.hpp"
 #include "controller/channel_combiner.hpp"
@@ -137,9 +139,18 @@ std::vector<PlantTruth> recordedTruths(const Scenario& sc) {
 }
 
 TEST(ChannelledBrakeSystem, IndependentChannelsOnIdenticalTruthsGiveTheOneChannelCommands) {
-  for (const ControllerConfig& controller :
-       {test::adrc(), test::controller(OracleParams{}), test::controller(BangBangParams{})}) {
-    const Scenario sc = test::with(test::landingOn("wet"), controller);
+  // A deliberately bad bang-bang on ice (release only at slip 0.9) locks the wheel again and again, so the
+  // locked-wheel protection (release at 0.5) fires: the counters below are compared on counts that are not 0.
+  BangBangParams late;
+  late.release_slip = 0.9;
+  late.reapply_slip = 0.8;
+  const std::vector<std::pair<Scenario, bool>> cases = {
+      {test::with(test::landingOn("wet"), test::adrc()), false},
+      {test::with(test::landingOn("wet"), test::controller(OracleParams{})), false},
+      {test::with(test::landingOn("wet"), test::controller(BangBangParams{})), false},
+      {test::with(test::landingOn("ice"), test::controller(late)), true}};
+  for (const auto& [sc, protection_fires] : cases) {
+    const ControllerConfig& controller = sc.brakes.controller;
     const std::vector<PlantTruth> truths = recordedTruths(sc);
     ASSERT_GT(truths.size(), 1000u);
     AntiSkidBrakeSystem single = assembleBrakeSystem(sc.brakes);
@@ -163,6 +174,10 @@ TEST(ChannelledBrakeSystem, IndependentChannelsOnIdenticalTruthsGiveTheOneChanne
     const BrakePort& port = two;
     const long activations = single.counters().at(0).count;
     const double released = single.durations().at(0).seconds;
+    if (protection_fires) {
+      EXPECT_GT(activations, 0) << controller.type();
+      EXPECT_GT(released, 0.0) << controller.type();
+    }
     const std::vector<BrakePortCounter> counters = port.counters();
     ASSERT_EQ(counters.size(), 3u);
     EXPECT_EQ(counters[0].name, "protection_activations");
@@ -170,11 +185,13 @@ TEST(ChannelledBrakeSystem, IndependentChannelsOnIdenticalTruthsGiveTheOneChanne
     EXPECT_EQ(counters[1].name, "protection_activations_left");
     EXPECT_EQ(counters[1].count, activations);
     EXPECT_EQ(counters[2].name, "protection_activations_right");
+    EXPECT_EQ(counters[2].count, activations);
     const std::vector<BrakePortDuration> durations = port.durations();
     ASSERT_EQ(durations.size(), 3u);
     EXPECT_EQ(durations[0].name, "protection_released_s");
     EXPECT_DOUBLE_EQ(durations[0].seconds, 2.0 * released);
     EXPECT_EQ(durations[1].name, "protection_released_left_s");
+    EXPECT_DOUBLE_EQ(durations[1].seconds, released);
     EXPECT_EQ(durations[2].name, "protection_released_right_s");
     EXPECT_DOUBLE_EQ(durations[2].seconds, released);
   }
