@@ -17,14 +17,21 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 struct BicycleRun {
   double y_end_m = 0.0, psi_end_rad = 0.0;
-  double y_min_m = 0.0;             // the deepest excursion past the centreline (an offset starts at y > 0)
+  double y_min_m = 0.0;             // the deepest excursion of the CG past the centreline (an offset starts at y > 0)
+  double main_axle_y_min_m = 0.0;   // the same for the main axle, whose motion the header's linear loop describes
+  double main_axle_first_zero_s = -1.0;  // when the main axle first crosses the centreline (-1: never)
   double max_abs_angle_rad = 0.0;
   double max_abs_rate_radps = 0.0;
+  int rate_limited_samples = 0;     // samples where the rate limit, not the law, set the angle
+  double psi_min_rad = 0.0;         // the heading's deepest value
+  double psi_back_inside_rad = 0.0;  // the heading when the command first returns inside the angle limit after it
+                                     // had left it (0: it never left)
+  double t_back_inside_s = 0.0, y_back_inside_m = 0.0;  // when that happened, and the CG's deviation then
 };
 
 /// The kinematic bicycle of the header's derivation, integrated exactly as written there (no small angles): main axle
 /// at (x_m, y_m) with heading psi, y_m' = v sin(psi), psi' = v tan(delta) / L; the pilot measures the CG, a ahead of the
-/// main axle, and the yaw rate, and sets delta every dt.
+/// main axle, and the yaw rate, and the library's pilotSteeringAngle sets delta every dt.
 BicycleRun runBicycle(const PilotSteeringParams& p, double v, double y0_m, double psi0_rad, double duration_s) {
   const AircraftParams ac = referenceAircraft();
   const double a = ac.geometry.main_gear_aft_m, L = a + ac.geometry.nose_gear_ahead_m;
@@ -32,20 +39,36 @@ BicycleRun runBicycle(const PilotSteeringParams& p, double v, double y0_m, doubl
   double y_m = y0_m - a * std::sin(psi0_rad), psi = psi0_rad, delta = 0.0;
   BicycleRun r;
   r.y_min_m = y0_m;
+  r.main_axle_y_min_m = y_m;
+  bool command_outside = false;
   for (double t = 0.0; t < duration_s; t += dt) {
     PilotSteeringMeasurement m;
     m.lateral_deviation_m = y_m + a * std::sin(psi);
     m.heading_rad = psi;
     m.yaw_rate_radps = v * std::tan(delta) / L;
+    const double command = pilotSteeringCommand(p, m);
+    if (std::abs(command) > p.max_angle_rad) command_outside = true;
+    if (command_outside && r.psi_back_inside_rad == 0.0 && std::abs(command) <= p.max_angle_rad)
+    {
+      r.psi_back_inside_rad = psi;
+      r.t_back_inside_s = t;
+      r.y_back_inside_m = m.lateral_deviation_m;
+    }
     const double next = pilotSteeringAngle(p, delta, m, dt);
+    if (std::abs(next - delta) >= p.max_rate_radps * dt * (1.0 - 1e-12)) ++r.rate_limited_samples;
     r.max_abs_rate_radps = std::max(r.max_abs_rate_radps, std::abs(next - delta) / dt);
     delta = next;
     r.max_abs_angle_rad = std::max(r.max_abs_angle_rad, std::abs(delta));
     // Midpoint step of the bicycle with delta held.
     const double psi_mid = psi + 0.5 * dt * v * std::tan(delta) / L;
+    const double y_m_before = y_m;
     y_m += dt * v * std::sin(psi_mid);
     psi += dt * v * std::tan(delta) / L;
+    if (r.main_axle_first_zero_s < 0.0 && y_m_before > 0.0 && y_m <= 0.0)
+      r.main_axle_first_zero_s = t + dt * y_m_before / (y_m_before - y_m);  // linear within the step
     r.y_min_m = std::min(r.y_min_m, y_m + a * std::sin(psi));
+    r.main_axle_y_min_m = std::min(r.main_axle_y_min_m, y_m);
+    r.psi_min_rad = std::min(r.psi_min_rad, psi);
   }
   r.y_end_m = y_m + a * std::sin(psi);
   r.psi_end_rad = psi;
@@ -53,32 +76,58 @@ BicycleRun runBicycle(const PilotSteeringParams& p, double v, double y0_m, doubl
 }
 
 /// The header's linearised closed loop: omega_n^2 = k_y v^2 / (L + k_r v), zeta = k_psi / (2 sqrt(k_y (L + k_r v))).
+/// `heading_gain` is the gain on psi in the main axle's loop: the header's k_psi, or k_psi + k_y a when the pilot
+/// measures the CG (y = y_m + a psi).
 struct Linear {
   double omega_radps, zeta;
 };
-Linear linearised(const PilotSteeringParams& p, double v) {
+Linear linearised(const PilotSteeringParams& p, double v, double heading_gain) {
   const AircraftParams ac = referenceAircraft();
   const double L = ac.geometry.main_gear_aft_m + ac.geometry.nose_gear_ahead_m;
   return {std::sqrt(p.lateral_gain_rad_per_m * v * v / (L + p.yaw_rate_gain_s * v)),
-          p.heading_gain / (2.0 * std::sqrt(p.lateral_gain_rad_per_m * (L + p.yaw_rate_gain_s * v)))};
+          heading_gain / (2.0 * std::sqrt(p.lateral_gain_rad_per_m * (L + p.yaw_rate_gain_s * v)))};
 }
+Linear linearised(const PilotSteeringParams& p, double v) { return linearised(p, v, p.heading_gain); }
 
-TEST(PilotSteering, DefaultsAreWellDampedFromTenToSeventyMetresPerSecond) {
+TEST(PilotSteering, DefaultsAreSpec12sLimits) {
   const PilotSteeringParams p;
   EXPECT_NEAR(p.max_angle_rad, 10.0 * kDeg, 1e-15);   // spec 12
   EXPECT_NEAR(p.max_rate_radps, 20.0 * kDeg, 1e-15);  // spec 12
-  for (double v : {10.0, 30.0, 50.0, 70.0}) {
-    const Linear l = linearised(p, v);
-    EXPECT_GE(l.zeta, 0.8) << v;
-    EXPECT_LE(l.zeta, 1.0) << v;
+}
+
+TEST(PilotSteering, TheClosedLoopOvershootsAndCrossesAsTheLinearisedLoopPredicts) {
+  // The library's law on the bicycle from 2 m left of the centreline, heading straight, against the header's second-
+  // order loop for the main axle (y_m(0) = y0, y_m'(0) = 0), with the CG measured (heading gain k_psi + k_y a):
+  //   first zero at omega_d t = pi - acos(zeta),   deepest excursion -y0 exp(-pi zeta / sqrt(1 - zeta^2)),
+  // omega_d = omega_n sqrt(1 - zeta^2). The rate limit sets the angle for the first 29-36 samples (k_y y0 = 0.92 deg
+  // is more than 0.02 deg a sample) and the bicycle is not linear; both cost under 1 % here (measured 0.2-0.8 %), so
+  // 3 % each way. From 30 m/s up zeta is clearly below 1 (at 10 m/s, zeta = 0.98: an overshoot of 1e-7 y0, no
+  // longer a figure the comparison can resolve).
+  const PilotSteeringParams p;
+  const AircraftParams ac = referenceAircraft();
+  const double a = ac.geometry.main_gear_aft_m;
+  const double y0 = 2.0;
+  for (double v : {30.0, 50.0, 70.0}) {
+    const Linear l = linearised(p, v, p.heading_gain + p.lateral_gain_rad_per_m * a);
+    ASSERT_LT(l.zeta, 1.0);
+    const double root = std::sqrt(1.0 - l.zeta * l.zeta);
+    const double first_zero_s = (std::numbers::pi - std::acos(l.zeta)) / (l.omega_radps * root);
+    const double overshoot_m = -y0 * std::exp(-std::numbers::pi * l.zeta / root);
+    const BicycleRun r = runBicycle(p, v, y0, 0.0, 1.5 * std::numbers::pi / (l.omega_radps * root));
+    EXPECT_GT(r.rate_limited_samples, 0) << v;  // the limiter did act at the start
+    EXPECT_LT(r.max_abs_angle_rad, p.max_angle_rad) << v;  // the angle limit never reached
+    EXPECT_NEAR(r.main_axle_first_zero_s, first_zero_s, 0.03 * first_zero_s) << v;
+    EXPECT_NEAR(r.main_axle_y_min_m, overshoot_m, 0.03 * std::abs(overshoot_m)) << v;
   }
-  EXPECT_NEAR(linearised(p, 70.0).omega_radps, 2.44, 0.01);
-  EXPECT_NEAR(linearised(p, 10.0).omega_radps, 0.41, 0.01);
+  // Without the CG's lever the damping is the header's figures: zeta = 0.97 at 10 m/s and 0.83 at 70 m/s.
+  EXPECT_NEAR(linearised(p, 10.0).zeta, 0.97, 0.005);
+  EXPECT_NEAR(linearised(p, 70.0).zeta, 0.83, 0.005);
 }
 
 TEST(PilotSteering, KinematicBicycleReturnsToTheCentrelineWithoutOvershoot) {
-  // From 2 m left of the centreline, heading straight: inside the limits the loop is the linear one, whose
-  // excursion past the centreline is at most y0 exp(-pi zeta / sqrt(1 - zeta^2)) (< 1 % at zeta >= 0.83); allowed 2 %.
+  // From 2 m left of the centreline, heading straight: after the first samples, where the rate limit sets the angle,
+  // the loop is the linear one, whose excursion past the centreline is at most y0 exp(-pi zeta / sqrt(1 - zeta^2))
+  // (< 1 % at zeta >= 0.83).
   const PilotSteeringParams p;
   for (double v : {10.0, 30.0, 50.0, 70.0}) {
     const Linear l = linearised(p, v);
@@ -87,9 +136,8 @@ TEST(PilotSteering, KinematicBicycleReturnsToTheCentrelineWithoutOvershoot) {
     const BicycleRun r = runBicycle(p, v, y0, 0.0, t_end);
     EXPECT_LT(std::abs(r.y_end_m), 0.01 * y0) << v;
     EXPECT_LT(std::abs(r.psi_end_rad), 0.01 * kDeg) << v;
-    const double bound = l.zeta < 1.0 ? std::exp(-std::numbers::pi * l.zeta / std::sqrt(1.0 - l.zeta * l.zeta)) : 0.0;
-    EXPECT_GT(r.y_min_m, -(bound + 0.01) * y0) << v;
-    EXPECT_LT(r.max_abs_angle_rad, p.max_angle_rad) << v;  // linear: the limits never reached
+    EXPECT_GT(r.y_min_m, -0.01 * y0) << v;
+    EXPECT_LT(r.max_abs_angle_rad, p.max_angle_rad) << v;  // the angle limit is never reached
   }
 }
 
@@ -106,15 +154,31 @@ TEST(PilotSteering, AHeadingErrorIsTakenOutAsWell) {
 TEST(PilotSteering, TheAngleAndRateLimitsHoldFromALargeOffset) {
   // 40 m off (beyond the runway's edge) asks for k_y y = 0.32 rad > 10 deg at once: the rate limit, then the angle
   // limit act; at 20 m/s the bicycle then turns toward the centreline until the heading term takes the command back
-  // inside the limit (psi about -22 deg) and the linear loop finishes.
+  // inside the limit (at 0.62 s, psi = -16.7 deg, y = 38.6 m); the heading goes on to peak at -34.5 deg while the
+  // loop, no longer limited, brings the aircraft back.
   const PilotSteeringParams p;
-  const BicycleRun r = runBicycle(p, 20.0, 40.0, 0.0, 40.0);
+  const AircraftParams ac = referenceAircraft();
+  const double v = 20.0, duration_s = 40.0;
+  const BicycleRun r = runBicycle(p, v, 40.0, 0.0, duration_s);
   EXPECT_LE(r.max_abs_angle_rad, p.max_angle_rad + 1e-15);
   EXPECT_NEAR(r.max_abs_angle_rad, p.max_angle_rad, 1e-12);  // it did saturate
   EXPECT_LE(r.max_abs_rate_radps, p.max_rate_radps * (1.0 + 1e-9));
   EXPECT_NEAR(r.max_abs_rate_radps, p.max_rate_radps, 1e-6 * p.max_rate_radps);
-  EXPECT_LT(std::abs(r.y_end_m), 0.4);  // and still comes back
-  EXPECT_GT(r.y_min_m, -0.1 * 40.0);
+  ASSERT_GT(r.t_back_inside_s, 0.0);
+  EXPECT_NEAR(r.psi_back_inside_rad, -16.7 * kDeg, 0.1 * kDeg);
+  EXPECT_NEAR(r.psi_min_rad, -34.5 * kDeg, 0.1 * kDeg);
+  // From there the loop is the linear one (zeta = 0.95 with the CG's lever, omega_n = 0.79 rad/s): its envelope,
+  // y_back / sqrt(1 - zeta^2) exp(-zeta omega_n (T - t_back)), is 2e-11 m at 40 s (measured 5e-12 m).
+  const Linear l = linearised(p, v, p.heading_gain + p.lateral_gain_rad_per_m * ac.geometry.main_gear_aft_m);
+  const double root = std::sqrt(1.0 - l.zeta * l.zeta);
+  EXPECT_LT(std::abs(r.y_end_m),
+            r.y_back_inside_m / root * std::exp(-l.zeta * l.omega_radps * (duration_s - r.t_back_inside_s)));
+  // It crosses the centreline (the loop is underdamped) by about the linear loop's overshoot from a start at rest at
+  // y_back, y_back exp(-pi zeta / sqrt(1 - zeta^2)) = 2.1 mm (measured 1.9 mm: the start is not at rest, and the
+  // heading's 34 deg is not small); allowed half as much again.
+  const double linear_overshoot_m = r.y_back_inside_m * std::exp(-std::numbers::pi * l.zeta / root);
+  EXPECT_LT(r.y_min_m, 0.0);
+  EXPECT_GT(r.y_min_m, -1.5 * linear_overshoot_m);
 }
 
 TEST(PilotSteering, OneStepIsTheRateLimitedThenAngleLimitedCommand) {
