@@ -52,7 +52,8 @@ class Runway {
     return segments_[segmentIndexAt(x_m, t_s, side)];
   }
   /// The planar models' lookup (one lumped main wheel on the centreline): the left side's segment, which is the
-  /// right side's too on every runway they accept (not isSplit()).
+  /// right side's too on every runway they accept (not isSplit()). On a split runway it is the left side's only: a
+  /// caller that may see one (the run's metrics and S_ideal in a multibody3d run) must name its side.
   [[nodiscard]] std::size_t segmentIndexAt(double x_m, double t_s) const {
     return segmentIndexAt(x_m, t_s, RunwaySide::Left);
   }
