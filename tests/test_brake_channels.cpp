@@ -8,6 +8,8 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "controller/brake_system.hpp"
 #include "controller/channel_combiner.hpp"
@@ -137,9 +139,18 @@ std::vector<PlantTruth> recordedTruths(const Scenario& sc) {
 }
 
 TEST(ChannelledBrakeSystem, IndependentChannelsOnIdenticalTruthsGiveTheOneChannelCommands) {
-  for (const ControllerConfig& controller :
-       {test::adrc(), test::controller(OracleParams{}), test::controller(BangBangParams{})}) {
-    const Scenario sc = test::with(test::landingOn("wet"), controller);
+  // A deliberately bad bang-bang on ice (release only at slip 0.9) locks the wheel again and again, so the
+  // locked-wheel protection (release at 0.5) fires: the counters below are compared on counts that are not 0.
+  BangBangParams late;
+  late.release_slip = 0.9;
+  late.reapply_slip = 0.8;
+  const std::vector<std::pair<Scenario, bool>> cases = {
+      {test::with(test::landingOn("wet"), test::adrc()), false},
+      {test::with(test::landingOn("wet"), test::controller(OracleParams{})), false},
+      {test::with(test::landingOn("wet"), test::controller(BangBangParams{})), false},
+      {test::with(test::landingOn("ice"), test::controller(late)), true}};
+  for (const auto& [sc, protection_fires] : cases) {
+    const ControllerConfig& controller = sc.brakes.controller;
     const std::vector<PlantTruth> truths = recordedTruths(sc);
     ASSERT_GT(truths.size(), 1000u);
     AntiSkidBrakeSystem single = assembleBrakeSystem(sc.brakes);
@@ -163,6 +174,10 @@ TEST(ChannelledBrakeSystem, IndependentChannelsOnIdenticalTruthsGiveTheOneChanne
     const BrakePort& port = two;
     const long activations = single.counters().at(0).count;
     const double released = single.durations().at(0).seconds;
+    if (protection_fires) {
+      EXPECT_GT(activations, 0) << controller.type();
+      EXPECT_GT(released, 0.0) << controller.type();
+    }
     const std::vector<BrakePortCounter> counters = port.counters();
     ASSERT_EQ(counters.size(), 3u);
     EXPECT_EQ(counters[0].name, "protection_activations");
@@ -170,11 +185,13 @@ TEST(ChannelledBrakeSystem, IndependentChannelsOnIdenticalTruthsGiveTheOneChanne
     EXPECT_EQ(counters[1].name, "protection_activations_left");
     EXPECT_EQ(counters[1].count, activations);
     EXPECT_EQ(counters[2].name, "protection_activations_right");
+    EXPECT_EQ(counters[2].count, activations);
     const std::vector<BrakePortDuration> durations = port.durations();
     ASSERT_EQ(durations.size(), 3u);
     EXPECT_EQ(durations[0].name, "protection_released_s");
     EXPECT_DOUBLE_EQ(durations[0].seconds, 2.0 * released);
     EXPECT_EQ(durations[1].name, "protection_released_left_s");
+    EXPECT_DOUBLE_EQ(durations[1].seconds, released);
     EXPECT_EQ(durations[2].name, "protection_released_right_s");
     EXPECT_DOUBLE_EQ(durations[2].seconds, released);
   }
@@ -285,6 +302,26 @@ TEST(ThreeDScenarioKeys, LandInTheScenarioForTheThreeDModel) {
   EXPECT_EQ(plain.setup.runway.halfWidth_m(), 22.5);
   EXPECT_EQ(plain.brakes.channels.mode, ChannelMode::Independent);
   EXPECT_EQ(plain.setup.nose_steering.mode, NoseSteeringMode::Caster);
+}
+
+TEST(ThreeDScenarioKeys, BothSidePressuresNeedNoCommonOne) {
+  const test::TempDir dir("lgsim_3d_sides_pressure");
+  const std::string file = dir.write(
+      "both.yaml", test::scenarioYaml("both", "model: multibody3d\n"
+                                              "runway:\n"
+                                              "  half_width_m: 1.25\n"
+                                              "  segments: [{from_m: 0, condition: dry}]\n"
+                                              "controller: {type: constant_pressure, left_MPa: 2, right_MPa: 5}\n"));
+  const Scenario sc = loadScenarioFile(file);
+  const auto& cp = std::get<ConstantPressureParams>(sc.brakes.controller.params);
+  EXPECT_EQ(cp.pressureFor(kLeftChannel), 2e6);
+  EXPECT_EQ(cp.pressureFor(kRightChannel), 5e6);
+  EXPECT_EQ(sc.setup.runway.halfWidth_m(), 1.25);  // just over half the 2.4 m track
+  // Equal sides on a planar model: the lumped channel takes their common command.
+  const Scenario planar = loadScenarioFile(file, {"model=reduced", "runway={segments: [{from_m: 0, condition: dry}]}",
+                                                  "controller.right_MPa=2"});
+  EXPECT_EQ(std::get<ConstantPressureParams>(planar.brakes.controller.params).pressureFor(kLumpedChannel), 2e6);
+  EXPECT_THROW((void)loadScenarioFile(file, {"controller.pressure_MPa=3"}), InputError);
 }
 
 TEST(ThreeDScenarioKeys, SidesThatAgreeAreNotSplitAndThePlanarModelsTakeThem) {
