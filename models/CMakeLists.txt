@@ -1,5 +1,6 @@
 # Layer 2, the models: aircraft parameters as plain data, runway, gear loads (Eqs. 2-3), the physical limit,
-# the landing setup and brake port, the reduced model and the multibody model (Simbody). Links the laws only.
+# the landing setup and brake port, the reduced model, the planar multibody model and the 3D
+# multibody model (Simbody). Links the laws only.
 add_library(lgsim_models STATIC
   aircraft.cpp
   ground_loads.cpp
@@ -12,6 +13,9 @@ add_library(lgsim_models STATIC
   multibody/force_elements.cpp
   multibody/landing_system.cpp
   multibody/multibody_model.cpp
+  multibody3d/force_elements_3d.cpp
+  multibody3d/landing_system_3d.cpp
+  multibody3d/multibody3d_model.cpp
 )
 lgsim_layer(lgsim_models)
 target_link_libraries(lgsim_models PUBLIC lgsim_laws Eigen3::Eigen nlohmann_json::nlohmann_json Boost::headers

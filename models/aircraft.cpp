@@ -32,6 +32,7 @@ void GeometryParams::validate() const {
   requireInRange("cg_height", "m", cg_height_m, 0.0, 100.0, true);
   requireInRange("chute_line_above_cg", "m", chute_line_above_cg_m, -100.0, 100.0);
   requireInRange("thrust_line_above_cg", "m", thrust_line_above_cg_m, -100.0, 100.0);
+  requireInRange("main_gear_track", "m", main_gear_track_m, 0.0, 100.0, true);
 }
 
 void GearLegParams::validate() const {
@@ -47,6 +48,8 @@ void AircraftParams::validate() const {
   requireInRange("air_density", "kgpm3", air_density_kgpm3, 0.0, 10.0);
   requireInRange("braked_wheels", "", braked_wheels, 1, 64);
   requireInRange("pitch_inertia", "kgm2", pitch_inertia_kgm2, 0.0, 1e9, true);
+  requireInRange("roll_inertia", "kgm2", roll_inertia_kgm2, 0.0, 1e9, true);
+  requireInRange("yaw_inertia", "kgm2", yaw_inertia_kgm2, 0.0, 1e9, true);
   aero.validate();
   chute.validate();
   thrust.validate();

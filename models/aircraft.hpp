@@ -43,6 +43,7 @@ struct GeometryParams {
   double cg_height_m = 1.6;             ///< hc: CG height above the runway [m], > 0
   double chute_line_above_cg_m = 0.4;   ///< hs: chute line above the CG [m]
   double thrust_line_above_cg_m = 0.1;  ///< ht: thrust line above the CG [m]
+  double main_gear_track_m = 2.4;       ///< t: lateral distance between the two main legs (3D model only) [m], > 0
   void validate() const;
 };
 
@@ -72,6 +73,8 @@ struct AircraftParams {
   double air_density_kgpm3 = 1.225;     ///< rho [kg/m^3], >= 0
   int braked_wheels = 2;                ///< n: braked main wheels, one per main leg, >= 1
   double pitch_inertia_kgm2 = 1.2e5;    ///< Iyy: fuselage pitch inertia [kg m^2], > 0 (multibody only)
+  double roll_inertia_kgm2 = 2.0e4;     ///< Ixx: fuselage roll inertia about the CG [kg m^2], > 0 (3D model only, spec 12)
+  double yaw_inertia_kgm2 = 1.4e5;      ///< Izz: fuselage yaw inertia about the CG [kg m^2], > 0 (3D model only, spec 12)
   AeroParams aero;
   ChuteParams chute;
   ThrustParams thrust;

@@ -1,6 +1,7 @@
 #include "models/landing_model.hpp"
 
 #include "models/multibody/multibody_model.hpp"
+#include "models/multibody3d/multibody3d_model.hpp"
 #include "models/reduced_model.hpp"
 
 namespace lgsim {
@@ -16,6 +17,7 @@ RunRecord LandingModel::run(const LandingSetup& setup, BrakePort& brakes) const 
 std::unique_ptr<LandingModel> makeLandingModel(const std::string& name) {
   if (name == "reduced") return std::make_unique<ReducedModel>();
   if (name == "multibody") return std::make_unique<MultibodyModel>();
+  if (name == "multibody3d") return std::make_unique<Multibody3dModel>();
   throw InputError("model '" + name + "' is not available in this build");
 }
 

@@ -51,7 +51,9 @@ enum class EndReason { EndSpeed, TimeLimit };
 struct RunRecord {
   std::vector<std::string> extra_columns;
   std::vector<OutputRow> rows;
-  std::vector<ControlSample> control;
+  std::vector<ControlSample> control;  ///< channel 0's samples (the planar models' one channel; the 3D model's left wheel)
+  /// A port with several channels (the 3D model, spec 12): channel i's samples are extra_channel_control[i - 1].
+  std::vector<std::vector<ControlSample>> extra_channel_control;
   EndReason end_reason = EndReason::TimeLimit;
   double t_end_s = 0.0;
   double x_end_m = 0.0;

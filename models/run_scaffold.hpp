@@ -3,7 +3,11 @@
 // the end speed (interpolated between two samples). One definition, so the two models' records agree.
 #pragma once
 
+#include <string>
 #include <utility>
+#include <vector>
+
+#include "gear_dynamics/errors.hpp"
 
 #include "models/brake_port.hpp"
 #include "models/landing_setup.hpp"
@@ -46,22 +50,32 @@ class RunRecorder {
   double samplePort(BrakePort& port, const PlantTruth& truth, const LandingSetup& setup, double x_m, double v_mps,
                     double Fz_nose_N) {
     const double command = port.sample(truth, pilotPressure(setup, truth.t_s));
-    ControlSample c{truth.t_s, x_m, v_mps, truth.slip, truth.main_load_per_wheel_N, Fz_nose_N, port.isBraking(v_mps),
-                    truth.wheel_x_m,
-                    truth.speed_mps,
-                    truth.wheel_omega_radps,
-                    truth.rolling_radius_m,
-                    truth.force_slip,
-                    truth.friction_coefficient,
-                    truth.brake_pressure_Pa,
-                    command};
-    rec_.control.push_back(c);
-    if (!was_armed_ && port.isArmed()) {
-      rec_.t_brake_s = truth.t_s;
-      rec_.x_brake_m = x_m;
-    }
-    was_armed_ = port.isArmed();
+    rec_.control.push_back(controlSample(port, truth, x_m, v_mps, Fz_nose_N, command));
+    noteArmed(port, truth.t_s, x_m);
     return command;
+  }
+  /// resetPort for a port with several channels: truths[i] is channel i's wheel (BrakePort::resetChannels).
+  void resetPortChannels(BrakePort& port, const std::vector<PlantTruth>& truths, const LandingSetup& setup,
+                         bool wheels_rolling) {
+    port.resetChannels(truths, pilotPressure(setup, truths.at(0).t_s), wheels_rolling);
+    rec_.extra_channel_control.assign(truths.size() - 1, {});
+  }
+  /// samplePort for every channel (BrakePort::sampleChannels): one command per channel, each channel's control
+  /// sample recorded (channel 0 in RunRecord::control, the others in extra_channel_control).
+  std::vector<double> samplePortChannels(BrakePort& port, const std::vector<PlantTruth>& truths,
+                                         const LandingSetup& setup, double x_m, double v_mps, double Fz_nose_N) {
+    const double t = truths.at(0).t_s;
+    std::vector<double> commands = port.sampleChannels(truths, pilotPressure(setup, t));
+    if (commands.size() != truths.size())
+      throw SimulationError("the brake port returned " + std::to_string(commands.size()) + " commands for " +
+                            std::to_string(truths.size()) + " channels");
+    for (std::size_t i = 0; i < truths.size(); ++i) {
+      ControlSample c = controlSample(port, truths[i], x_m, v_mps, Fz_nose_N, commands[i]);
+      if (i == 0) rec_.control.push_back(c);
+      else rec_.extra_channel_control.at(i - 1).push_back(c);
+    }
+    noteArmed(port, t, x_m);
+    return commands;
   }
   /// One time-series row; the first one is preceded by the record's extra_columns (set before it).
   void addRow(const OutputRow& row) {
@@ -77,6 +91,25 @@ class RunRecorder {
   void endAtTimeLimit(double t_s, double x_m, double v_mps) { end(EndReason::TimeLimit, t_s, x_m, v_mps); }
 
  private:
+  static ControlSample controlSample(const BrakePort& port, const PlantTruth& truth, double x_m, double v_mps,
+                                     double Fz_nose_N, double command) {
+    return ControlSample{truth.t_s, x_m, v_mps, truth.slip, truth.main_load_per_wheel_N, Fz_nose_N, port.isBraking(v_mps),
+                         truth.wheel_x_m,
+                         truth.speed_mps,
+                         truth.wheel_omega_radps,
+                         truth.rolling_radius_m,
+                         truth.force_slip,
+                         truth.friction_coefficient,
+                         truth.brake_pressure_Pa,
+                         command};
+  }
+  void noteArmed(const BrakePort& port, double t_s, double x_m) {
+    if (!was_armed_ && port.isArmed()) {
+      rec_.t_brake_s = t_s;
+      rec_.x_brake_m = x_m;
+    }
+    was_armed_ = port.isArmed();
+  }
   void end(EndReason why, double t, double x, double v) {
     rec_.end_reason = why;
     rec_.t_end_s = t;

@@ -23,7 +23,10 @@ geometry:
   cg_height_m: 1.6             # hc: CG above the runway
   chute_line_above_cg_m: 0.4   # hs
   thrust_line_above_cg_m: 0.1  # ht
+  main_gear_track_m: 2.4       # t: left to right main leg (3D model only, spec 12)
 pitch_inertia_kgm2: 1.2e5      # Iyy (multibody only)
+roll_inertia_kgm2: 2.0e4       # Ixx (3D model only, spec 12)
+yaw_inertia_kgm2: 1.4e5        # Izz (3D model only, spec 12)
 brake:                         # hydraulic actuator, per braked wheel (spec 4)
   delay_s: 0.005
   lag_s: 0.015

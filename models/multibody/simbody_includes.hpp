@@ -47,6 +47,7 @@ bool operator==(const Index& a, const Index& b) {
 #include <simbody/internal/Visualizer_Reporter.h>
 #include <simbody/internal/Force_Gravity.h>
 #include <simbody/internal/GeneralForceSubsystem.h>
+#include <simbody/internal/MobilizedBody_Free.h>
 #include <simbody/internal/MobilizedBody_Ground.h>
 #include <simbody/internal/MobilizedBody_Pin.h>
 #include <simbody/internal/MobilizedBody_Planar.h>

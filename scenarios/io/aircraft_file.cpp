@@ -82,6 +82,9 @@ AircraftParams loadAircraftFile(const std::string& file) {
   p.air_density_kgpm3 = top.quantity("air_density_kgpm3", p.air_density_kgpm3, 1.0);
   p.braked_wheels = top.integer("braked_wheels", 2, 1, 64);
   p.pitch_inertia_kgm2 = top.quantity("pitch_inertia_kgm2", 1.0);
+  // The 3D model's (spec 12); optional, so that a planar aircraft file needs none of them.
+  p.roll_inertia_kgm2 = top.quantity("roll_inertia_kgm2", p.roll_inertia_kgm2, 1.0);
+  p.yaw_inertia_kgm2 = top.quantity("yaw_inertia_kgm2", p.yaw_inertia_kgm2, 1.0);
 
   YamlMap aero = top.map("aero");
   p.aero.reference_area_m2 = aero.quantity("reference_area_m2", 1.0);
@@ -108,6 +111,7 @@ AircraftParams loadAircraftFile(const std::string& file) {
   p.geometry.cg_height_m = geo.quantity("cg_height_m", 1.0);
   p.geometry.chute_line_above_cg_m = geo.quantity("chute_line_above_cg_m", 1.0);
   p.geometry.thrust_line_above_cg_m = geo.quantity("thrust_line_above_cg_m", 1.0);
+  p.geometry.main_gear_track_m = geo.quantity("main_gear_track_m", p.geometry.main_gear_track_m, 1.0);
   geo.finish();
   geo.validate(p.geometry);
 

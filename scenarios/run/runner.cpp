@@ -10,6 +10,34 @@
 
 namespace lgsim {
 
+namespace {
+// TEMPORARY until models/brake_port.hpp's channelName is merged.
+std::string channelName(int channel) { return channel == 0 ? "left" : channel == 1 ? "right" : "channel" + std::to_string(channel); }
+/// A record with several brake channels (the 3D model): each main wheel's own skid and lock figures, from its own
+/// control samples (the common metrics are channel 0's, the left wheel's: README, "The 3D model").
+void addChannelMetrics(const Scenario& sc, RunRecord& rec) {
+  if (rec.extra_channel_control.empty()) return;
+  RunRecord one;  // the record without its rows, with one channel's samples in place of channel 0's
+  one.end_reason = rec.end_reason;
+  one.t_end_s = rec.t_end_s;
+  one.x_end_m = rec.x_end_m;
+  one.v_end_mps = rec.v_end_mps;
+  one.t_brake_s = rec.t_brake_s;
+  one.x_brake_m = rec.x_brake_m;
+  for (int channel = 0; channel <= int(rec.extra_channel_control.size()); ++channel) {
+    one.control = channel == 0 ? rec.control : rec.extra_channel_control[std::size_t(channel) - 1];
+    const RunMetrics m = computeMetrics(sc, one);
+    const std::string w = channelName(channel);
+    rec.extra_summary["deep_skid_count_" + w] = m.deep_skid_count;
+    rec.extra_summary["deep_skid_longest_" + w + "_s"] = m.deep_skid_longest_s;
+    rec.extra_summary["wheel_locked_" + w] = m.wheel_locked;
+    rec.extra_summary["wheel_lock_longest_" + w + "_s"] = m.wheel_lock_longest_s;
+    rec.extra_summary["peak_slip_" + w] = m.peak_slip;
+    rec.extra_summary["slip_in_band_fraction_" + w] = m.slip_in_band_fraction;
+  }
+}
+}  // namespace
+
 RunResult runScenario(const Scenario& sc) {
   std::vector<OutputRow> rows;
   RowsInMemory memory(rows);
@@ -30,6 +58,7 @@ RunResult runScenario(const Scenario& sc, OutputSink& rows) {
   for (const BrakePortCounter& c : port.counters()) r.record.extra_summary[c.name] = c.count;
   for (const BrakePortDuration& d : port.durations()) r.record.extra_summary[d.name] = d.seconds;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  addChannelMetrics(sc, r.record);
   r.metrics = computeMetrics(sc, r.record);
   checkRunInvariants(sc, r.record, r.metrics);
   r.summary = makeSummary(sc, r.record, r.metrics, wall);

@@ -1,0 +1,156 @@
+// The 3D multibody model (spec 12): its static equilibrium against the planar model's, symmetry, the planar model
+// reproduced by a symmetric run, and the yaw that asymmetric braking makes. Short simulated times: the whole
+// suite runs in seconds.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "controller/brake_system.hpp"
+#include "models/landing_model.hpp"
+#include "models/multibody/landing_system.hpp"
+#include "models/multibody3d/landing_system_3d.hpp"
+#include "scenarios/io/aircraft_file.hpp"
+#include "scenarios/run/metrics.hpp"
+#include "tests/support/setups.hpp"
+
+namespace lgsim {
+namespace {
+
+using mb3d::Wheel;
+
+/// A two-channel port of two independent one-channel brake systems (the same controller on each wheel): enough
+/// to brake the 3D model in these tests whatever the channelled brake system of the controller layer does.
+class TwoChannelPort final : public BrakePort {
+ public:
+  explicit TwoChannelPort(const BrakeSystemSpec& left, const BrakeSystemSpec& right)
+      : left_(assembleBrakeSystem(left)), right_(assembleBrakeSystem(right)) {}
+  explicit TwoChannelPort(const BrakeSystemSpec& both) : TwoChannelPort(both, both) {}
+  [[nodiscard]] double samplePeriod() const override { return left_.samplePeriod(); }
+  void reset(const PlantTruth& t, double p, bool rolling) override { left_.reset(t, p, rolling); }
+  [[nodiscard]] double sample(const PlantTruth& t, double p) override { return left_.sample(t, p); }
+  [[nodiscard]] bool isBraking(double v) const override { return left_.isBraking(v); }
+  [[nodiscard]] bool isArmed() const override { return left_.isArmed(); }
+  [[nodiscard]] int channelCount() const override { return 2; }
+  void resetChannels(const std::vector<PlantTruth>& t, double p, bool rolling) override {
+    left_.reset(t.at(0), p, rolling);
+    right_.reset(t.at(1), p, rolling);
+  }
+  [[nodiscard]] std::vector<double> sampleChannels(const std::vector<PlantTruth>& t, double p) override {
+    return {left_.sample(t.at(0), p), right_.sample(t.at(1), p)};
+  }
+
+ private:
+  AntiSkidBrakeSystem left_, right_;
+};
+
+/// The standard landing (oracle) on `runway` with the 3D model.
+Scenario landing3d(Runway runway) { return test::landing(std::move(runway), "multibody3d", "test3d"); }
+
+/// The column `name` of the record's rows (its extra columns).
+std::vector<double> column(const RunRecord& rec, const std::string& name) {
+  const auto it = std::find(rec.extra_columns.begin(), rec.extra_columns.end(), name);
+  EXPECT_NE(it, rec.extra_columns.end()) << name;
+  const std::size_t k = std::size_t(it - rec.extra_columns.begin());
+  std::vector<double> v;
+  for (const OutputRow& r : rec.rows) v.push_back(r.extra.at(k));
+  return v;
+}
+
+double maxAbs(const std::vector<double>& v) {
+  double m = 0.0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m;
+}
+
+TEST(Multibody3d, StaticAndTrimmedLoadsAreThePlanarModelsWithEachMainWheelHalfTheLumpedLeg) {
+  const AircraftParams ac = referenceAircraft();
+  const Runway runway = test::uniformRunway("dry");
+  const ChuteSettings chute;
+  for (double speed : {0.0, 72.0}) {
+    // At rest without the airframe loads (gravity and the gear alone), and the trim at the landing speed.
+    const bool loads = speed > 0.0;
+    mb::LandingSystem planar(ac, runway, chute, {loads, true});
+    mb3d::LandingSystem3dOptions o;
+    o.airframe_loads = loads;
+    mb3d::LandingSystem3d sys(ac, runway, chute, o);
+    SimTK::State sp = planar.makeTrimmedState(speed), s3 = sys.makeTrimmedState(speed);
+    planar.system().realize(sp, SimTK::Stage::Acceleration);
+    sys.system().realize(s3, SimTK::Stage::Acceleration);
+    const mb::LegReadout pm = planar.readLeg(sp, mb::Leg::Main), pn = planar.readLeg(sp, mb::Leg::Nose);
+    const double half = pm.tire.radial.load_N / ac.braked_wheels;
+    for (Wheel w : mb3d::kMainWheels) {
+      const mb3d::LegReadout3d r = sys.readLeg(s3, w);
+      EXPECT_NEAR(r.tire.radial.load_N, half, 1e-6 * half) << "speed " << speed;
+      EXPECT_NEAR(r.stroke_m, pm.stroke_m, 1e-8);
+    }
+    const mb3d::LegReadout3d nose = sys.readLeg(s3, Wheel::Nose);
+    EXPECT_NEAR(nose.tire.radial.load_N, pn.tire.radial.load_N, 1e-6 * pn.tire.radial.load_N);
+    EXPECT_NEAR(nose.stroke_m, pn.stroke_m, 1e-8);
+    EXPECT_NEAR(sys.getPitch(s3), planar.getPitch(sp), 1e-9);
+    EXPECT_NEAR(sys.getRoll(s3), 0.0, 1e-12);
+    // The whole state at rest in the trimmed coordinates (the CG decelerates only under the airframe loads).
+    const SimTK::Vector& udot = s3.getUDot();
+    for (int i : {0, 1, 2, 5}) EXPECT_NEAR(udot[i], 0.0, 1e-6) << "fuselage mobility " << i;
+    for (Wheel w : mb3d::kWheels) EXPECT_NEAR(sys.strut(w).getOneUDot(s3, 0), 0.0, 1e-6);
+  }
+}
+
+TEST(Multibody3d, RefusesAPortWithoutTwoChannels) {
+  Scenario sc = landing3d(test::uniformRunway("dry"));
+  sc.setup.end.time_max_s = 0.01;
+  AntiSkidBrakeSystem one = assembleBrakeSystem(sc.brakes);
+  EXPECT_THROW((void)makeLandingModel("multibody3d")->run(sc.setup, one), InputError);
+}
+
+TEST(Multibody3d, ASymmetricRunStaysSymmetric) {
+  Scenario sc = landing3d(test::uniformRunway("dry"));
+  sc.setup.end.time_max_s = 1.0;
+  TwoChannelPort port(sc.brakes);
+  const RunRecord rec = makeLandingModel("multibody3d")->run(sc.setup, port);
+  ASSERT_GT(rec.rows.size(), 90u);
+  // The braking is real (the oracle holds the peak) and the two sides see the same to round-off.
+  EXPECT_GT(maxAbs(column(rec, "Fx_left_N")), 3e4);
+  EXPECT_LT(maxAbs(column(rec, "lateral_m")), 1e-9);
+  EXPECT_LT(maxAbs(column(rec, "heading_deg")), 1e-8);
+  EXPECT_LT(maxAbs(column(rec, "roll_deg")), 1e-8);
+  const std::vector<double> l = column(rec, "Fz_left_N"), r = column(rec, "Fz_right_N");
+  for (std::size_t i = 0; i < l.size(); ++i) EXPECT_NEAR(l[i], r[i], 1e-6 * l[i]);
+  EXPECT_LT(maxAbs(column(rec, "Fy_left_N")), 1e-3);
+}
+
+TEST(Multibody3d, ASymmetricRunReproducesThePlanarModel) {
+  // A short roll, 35 m/s to 7 m/s on dry under the oracle: stop distance within 0.5 %, mean loads within 1 % (spec 12).
+  Scenario sc = test::landing(test::uniformRunway("dry"), "multibody", "planar");
+  sc.setup.initial.speed_mps = 35.0;
+  sc.setup.multibody.coupling = "monolithic";
+  AntiSkidBrakeSystem one = assembleBrakeSystem(sc.brakes);
+  const RunRecord planar = makeLandingModel("multibody")->run(sc.setup, one);
+  Scenario sc3 = sc;
+  sc3.model = "multibody3d";
+  TwoChannelPort two(sc3.brakes);
+  const RunRecord rec3 = makeLandingModel("multibody3d")->run(sc3.setup, two);
+  ASSERT_EQ(planar.end_reason, EndReason::EndSpeed);
+  ASSERT_EQ(rec3.end_reason, EndReason::EndSpeed);
+  const RunMetrics mp = computeMetrics(sc, planar), m3 = computeMetrics(sc3, rec3);
+  EXPECT_NEAR(m3.stop_distance_m, mp.stop_distance_m, 0.005 * mp.stop_distance_m);
+  EXPECT_NEAR(m3.main_load_mean_N, mp.main_load_mean_N, 0.01 * mp.main_load_mean_N);
+  EXPECT_NEAR(m3.nose_load_mean_N, mp.nose_load_mean_N, 0.01 * mp.nose_load_mean_N);
+}
+
+TEST(Multibody3d, UnequalPressuresOnAUniformRunwayYawTowardTheSideBrakedHarder) {
+  for (bool left_harder : {true, false}) {
+    Scenario sc = landing3d(test::uniformRunway("dry"));
+    sc.setup.end.time_max_s = 1.5;
+    BrakeSystemSpec hard = test::with(sc, test::constantPressure(6.0)).brakes;
+    BrakeSystemSpec soft = test::with(sc, test::constantPressure(3.0)).brakes;
+    TwoChannelPort port(left_harder ? hard : soft, left_harder ? soft : hard);
+    const RunRecord rec = makeLandingModel("multibody3d")->run(sc.setup, port);
+    const double heading_end = column(rec, "heading_deg").back();
+    // Heading > 0 is nose left: the harder-braked left wheel drags the left side back.
+    if (left_harder) EXPECT_GT(heading_end, 0.05);
+    else EXPECT_LT(heading_end, -0.05);
+  }
+}
+
+}  // namespace
+}  // namespace lgsim
