@@ -61,9 +61,9 @@ TireContact3d Tire3dElement::calcContact(const State& s) const {
   c.omega_radps = ~w_GW * axle;
   c.slip = kinematicSlip(c.heading_speed_mps, c.omega_radps, c.loaded_radius_m);
   c.slip_angle_rad = heading_ == WheelHeading::Caster ? 0.0 : slipAngle(c.lateral_speed_mps, c.heading_speed_mps);
-  c.segment = &segmentOn(*lookup_.runway, c.runway_x_m, s.getTime(), lookup_.side);
+  c.segment = &lookup_.runway->segmentAt(c.runway_x_m, s.getTime(), lookup_.side);
   if (lookup_.centreline) {
-    const RunwaySegment& right = segmentOn(*lookup_.runway, c.runway_x_m, s.getTime(), RunwaySide::Right);
+    const RunwaySegment& right = lookup_.runway->segmentAt(c.runway_x_m, s.getTime(), RunwaySide::Right);
     if (right.tire.D < c.segment->tire.D) c.segment = &right;
   }
   const PacejkaCoefficients& tire = c.segment->tire;

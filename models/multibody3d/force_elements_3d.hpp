@@ -40,10 +40,6 @@
 
 namespace lgsim::mb3d {
 
-// TEMPORARY until the runway sides (models/runway.hpp) are merged.
-enum class RunwaySide { Left, Right };
-inline const RunwaySegment& segmentOn(const Runway& r, double x_m, double t_s, RunwaySide) { return r.segmentAt(x_m, t_s); }
-
 /// How a wheel's heading is found (the header comment).
 enum class WheelHeading { Rolling, Caster, Steered };
 

@@ -5,6 +5,7 @@
 #include <memory>
 #include <sstream>
 
+#include "gear_dynamics/pilot_steering.hpp"
 #include "gear_dynamics/wheel_brake.hpp"
 #include "models/multibody3d/landing_system_3d.hpp"
 #include "models/progress_budget.hpp"
@@ -82,6 +83,10 @@ struct RunContext {
   double pitch_peak_rad = 0.0, roll_peak_rad = 0.0, heading_peak_rad = 0.0, lateral_max_m = 0.0;
   double nose_angle_peak_rad = 0.0;
   double stroke_peak_m[3] = {0.0, 0.0, 0.0};
+  double steer_angle_rad = 0.0;  // the pilot's steering angle, held between samples
+  bool left_runway = false;
+
+  [[nodiscard]] bool steered() const { return sc.nose_steering.mode == NoseSteeringMode::Pilot; }
 
   [[nodiscard]] double tolerance() const { return 1e-9 * brakes.samplePeriod(); }
   [[nodiscard]] double cgX(const State& s) const { return sys.cgLocation(s)[0] - x0_m; }
@@ -154,6 +159,15 @@ struct RunContext {
       valve[i].issue(t, commands[i]);
       sys.brake(kMainWheels[i]).setValveCommand(s, valve[i].delayedAt(t + tolerance()));
     }
+    if (steered()) {
+      // The pilot's law at the controller's rate, its angle held until the next sample (the rate limit allows
+      // 0.02 deg a millisecond: the hold is far finer than the law's own dynamics, and it keeps the continuous
+      // equations free of the law's limits).
+      const PilotSteeringMeasurement m{sys.cgLocation(s)[1], sys.getHeading(s), sys.getYawRate(s)};
+      steer_angle_rad = pilotSteeringAngle(sc.nose_steering.pilot, steer_angle_rad, m,
+                                           last_tick_t < 0.0 ? 0.0 : t - last_tick_t);
+      sys.tire(Wheel::Nose).setSteerAngle(s, steer_angle_rad);
+    }
     noteExtremes(s, nose);
     prev_t = t;
     prev_x = x;
@@ -168,6 +182,8 @@ struct RunContext {
     if (std::abs(heading) > std::abs(heading_peak_rad)) heading_peak_rad = heading;
     const double lateral = sys.cgLocation(s)[1];
     if (std::abs(lateral) > std::abs(lateral_max_m)) lateral_max_m = lateral;
+    // The rule of `left_runway` (README): the CG's deviation plus half the track beyond the runway's half width.
+    if (std::abs(lateral) + 0.5 * sys.track() > sc.runway.halfWidth_m()) left_runway = true;
     const double nose_angle = headingAngleFromFuselage(nose.heading, heading);
     if (std::abs(nose_angle) > std::abs(nose_angle_peak_rad)) nose_angle_peak_rad = nose_angle;
     for (Wheel w : kWheels) stroke_peak_m[int(w)] = std::max(stroke_peak_m[int(w)], sys.oleo(w).getStroke(s));
@@ -264,6 +280,7 @@ RunRecord Multibody3dModel::run(const LandingSetup& sc, BrakePort& brakes, Outpu
   const MultibodyOptions& opt = sc.multibody;
   mb3d::LandingSystem3dOptions options;
   options.tire_relaxation = opt.tire_relaxation;
+  options.nose_steered = sc.nose_steering.mode == NoseSteeringMode::Pilot;
   LandingSystem3d sys(sc.aircraft, sc.runway, sc.chute, options);
   RunRecord rec;
   rec.extra_columns = extraColumns();
@@ -334,6 +351,7 @@ RunRecord Multibody3dModel::run(const LandingSetup& sc, BrakePort& brakes, Outpu
   rec.extra_summary["heading_peak_deg"] = ctx.heading_peak_rad * kRadToDeg;
   rec.extra_summary["heading_end_deg"] = heading_end * kRadToDeg;
   rec.extra_summary["lateral_deviation_max_m"] = ctx.lateral_max_m;
+  rec.extra_summary["left_runway"] = ctx.left_runway;
   rec.extra_summary["nose_wheel_angle_peak_deg"] = ctx.nose_angle_peak_rad * kRadToDeg;
   rec.extra_summary["strut_stroke_peak_m"] = {
       {"left", ctx.stroke_peak_m[0]}, {"right", ctx.stroke_peak_m[1]}, {"nose", ctx.stroke_peak_m[2]}};

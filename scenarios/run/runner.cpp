@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <memory>
+#include <string>
 
 #include "models/landing_model.hpp"
 #include "scenarios/run/invariants.hpp"
@@ -11,8 +13,6 @@
 namespace lgsim {
 
 namespace {
-// TEMPORARY until models/brake_port.hpp's channelName is merged.
-std::string channelName(int channel) { return channel == 0 ? "left" : channel == 1 ? "right" : "channel" + std::to_string(channel); }
 /// A record with several brake channels (the 3D model): each main wheel's own skid and lock figures, from its own
 /// control samples (the common metrics are channel 0's, the left wheel's: README, "The 3D model").
 void addChannelMetrics(const Scenario& sc, RunRecord& rec) {
@@ -48,13 +48,18 @@ RunResult runScenario(const Scenario& sc) {
 
 RunResult runScenario(const Scenario& sc, OutputSink& rows) {
   const auto model = makeLandingModel(sc.model);
-  AntiSkidBrakeSystem brakes = assembleBrakeSystem(sc.brakes);
+  // The 3D model brakes its left and right main wheels apart: one anti-skid channel each (spec 12).
+  std::unique_ptr<BrakePort> brakes;
+  if (sc.model == "multibody3d")
+    brakes = std::make_unique<ChannelledBrakeSystem>(assembleChannelledBrakeSystem(sc.brakes, 2));
+  else
+    brakes = std::make_unique<AntiSkidBrakeSystem>(assembleBrakeSystem(sc.brakes));
   const auto start = std::chrono::steady_clock::now();
   RunResult r;
   CheckedRows checked(rows);
-  r.record = model->run(sc.setup, brakes, checked);
+  r.record = model->run(sc.setup, *brakes, checked);
   // The brake system's own event counts (protection_activations), read through the port after the run.
-  const BrakePort& port = brakes;
+  const BrakePort& port = *brakes;
   for (const BrakePortCounter& c : port.counters()) r.record.extra_summary[c.name] = c.count;
   for (const BrakePortDuration& d : port.durations()) r.record.extra_summary[d.name] = d.seconds;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
