@@ -70,14 +70,23 @@ TireContact3d Tire3dElement::calcContact(const State& s) const {
   c.force_slip = c.slip;
   c.force_slip_angle_rad = c.slip_angle_rad;
   if (relaxation_) {
+    // The tire's travel over the runway is at the hub's whole speed |v_H| on the plane: it sets the low-speed hand-over
+    // to the kinematic slip (tire_slip.hpp, relaxedSlipWeight) and the lateral relaxation's rate, so that a wheel
+    // sliding sideways (a ground loop, v_h -> 0 at a high speed) keeps its relaxed states instead of the kinematic
+    // slip, whose rate R^2 Fz mu' / (J max(|v_h|, 1)) reaches 5e4 1/s there. On a straight roll |v_H| = |v_h|: the
+    // planar model's law exactly.
+    const double travel_speed = std::hypot(c.heading_speed_mps, c.lateral_speed_mps);
+    RelaxedSlipLaw law = radial_.relaxedSlipLaw();
+    const double blend_speed = law.blend_speed_mps;
+    law.blend_speed_mps = 0.0;  // the hand-over below, at the travel speed
     const double kappa = getRelaxedSlip(s);
-    const RelaxedSlip relaxed = relaxedTireSlip(radial_.relaxedSlipLaw(), kappa, tire.mu(kappa), tire.B * tire.C * tire.D,
+    const RelaxedSlip relaxed = relaxedTireSlip(law, kappa, tire.mu(kappa), tire.B * tire.C * tire.D,
                                                 c.heading_speed_mps, c.omega_radps, c.loaded_radius_m);
-    c.force_slip = relaxed.force_slip;
+    c.force_slip = relaxedForceSlip(relaxed.force_slip, c.slip, travel_speed, blend_speed);
     c.kappa_rate = relaxed.kappa_rate;
     if (heading_ != WheelHeading::Caster && lateral_.relaxation_length_m > 0.0) {
       c.force_slip_angle_rad = getRelaxedSlipAngle(s);
-      c.alpha_rate = relaxedSlipAngleRate(c.force_slip_angle_rad, c.slip_angle_rad, c.heading_speed_mps,
+      c.alpha_rate = relaxedSlipAngleRate(c.force_slip_angle_rad, c.slip_angle_rad, travel_speed,
                                           lateral_.relaxation_length_m);
     }
   }

@@ -40,7 +40,10 @@ void checkRunInvariants(const Scenario& sc, const RunRecord& rec, const RunMetri
       w << "nose-gear load " << c.Fz_nose_N << " N < 0 (the aircraft would tip onto its tail)";
       broken(c.t_s, w.str());
     }
-    if (c.slip > kSlipCeiling || c.slip < kSlipFloor) {
+    // A wheel whose hub moves backwards along its heading (the 3D model's aircraft turned past 90 deg in a ground
+    // loop) has slip (v - omega R) / |v| <= -1 while it still turns forwards: the floor is for wheels rolling forwards.
+    const bool rolling_backwards = c.hub_speed_mps < 0.0;
+    if (c.slip > kSlipCeiling || (c.slip < kSlipFloor && !rolling_backwards)) {
       std::ostringstream w;
       w << "braked-wheel slip " << c.slip << " outside [" << kSlipFloor << ", " << kSlipCeiling << "]";
       broken(c.t_s, w.str());
