@@ -152,5 +152,38 @@ TEST(Multibody3d, UnequalPressuresOnAUniformRunwayYawTowardTheSideBrakedHarder) 
   }
 }
 
+/// Dry on the left of the centreline, ice on the right (scenarios/split_mu.yaml's runway).
+Runway splitMu() {
+  RunwaySegment left = test::segment(0.0, "dry"), right = test::segment(0.0, "ice");
+  left.side = RunwaySide::Left;
+  right.side = RunwaySide::Right;
+  return Runway({left, right}, false);
+}
+
+TEST(Multibody3d, EqualPressuresOnASplitMuRunwayYawTowardTheHighFrictionSide) {
+  Scenario sc = test::with(landing3d(splitMu()), test::constantPressure(5.0));
+  sc.setup.end.time_max_s = 1.5;
+  ChannelledBrakeSystem port = assembleChannelledBrakeSystem(sc.brakes, 2);
+  const RunRecord rec = makeLandingModel("multibody3d")->run(sc.setup, port);
+  // The same pressure on both: the dry (left) wheel makes more drag than the icy one, the nose turns left (> 0).
+  const std::vector<double> pl = column(rec, "brake_pressure_left_Pa"), pr = column(rec, "brake_pressure_right_Pa");
+  for (std::size_t i = 0; i < pl.size(); ++i) EXPECT_DOUBLE_EQ(pl[i], pr[i]);
+  EXPECT_LT(column(rec, "Fx_left_N").back(), 1.5 * column(rec, "Fx_right_N").back());  // both < 0: left drags more
+  EXPECT_GT(column(rec, "heading_deg").back(), 0.1);
+  EXPECT_GT(column(rec, "yaw_rate_degps").back(), 0.0);
+}
+
+TEST(Multibody3d, LowSelectOnSplitMuStaysWithinTwoMetresOfTheCentrelineWithTheCasteringNose) {
+  // The whole roll, 72 to 7 m/s (about 24 s simulated, 2 s of wall time): both wheels get the icy wheel's command.
+  Scenario sc = landing3d(splitMu());
+  sc.brakes.channels.mode = ChannelMode::LowSelect;
+  sc.setup.output_sample_time_s = 0.05;
+  ChannelledBrakeSystem port = assembleChannelledBrakeSystem(sc.brakes, 2);
+  const RunRecord rec = makeLandingModel("multibody3d")->run(sc.setup, port);
+  ASSERT_EQ(rec.end_reason, EndReason::EndSpeed);
+  EXPECT_LT(maxAbs(column(rec, "lateral_m")), 2.0);
+  EXPECT_GT(rec.x_end_m, 900.0);  // braked at the ice's friction on both sides: far longer than on dry (437 m)
+}
+
 }  // namespace
 }  // namespace lgsim
