@@ -30,6 +30,17 @@ TEST(Documentation, EverySummaryKeyOfBothModelsAndBothStartsIsInTheReadme) {
   Scenario touchdown = test::touchdown(test::uniformRunway("dry"));
   touchdown.setup.end.time_max_s = 0.5;
   expectDocumented(runScenario(touchdown).summary, text, "multibody touchdown");
+  Scenario three_d = test::landing(test::uniformRunway("dry"), "multibody3d");
+  three_d.setup.end.time_max_s = 0.5;
+  expectDocumented(runScenario(three_d).summary, text, "multibody3d");
+}
+
+TEST(Documentation, EveryTimeseriesColumnOfThe3dModelIsInTheReadme) {
+  const std::string text = readme();
+  Scenario sc = test::landing(test::uniformRunway("dry"), "multibody3d");
+  sc.setup.end.time_max_s = 0.05;
+  for (const std::string& col : runScenario(sc).record.extra_columns)
+    EXPECT_NE(text.find("`" + col + "`"), std::string::npos) << "timeseries.csv column '" << col << "' is not in the README";
 }
 
 TEST(Documentation, EveryCompareCsvColumnIsInTheReadme) {

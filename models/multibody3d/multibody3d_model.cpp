@@ -46,11 +46,12 @@ const char* wheelName(Wheel w) { return w == Wheel::Left ? "left" : (w == Wheel:
 std::vector<std::string> extraColumns() {
   std::vector<std::string> c;
   for (Wheel w : kWheels) c.push_back(std::string("strut_stroke_") + wheelName(w) + "_m");
+  // Per wheel; the nose wheel's Fz is the common column Fz_nose_N.
   for (Wheel w : kWheels) {
     const std::string n = wheelName(w);
-    for (const std::string& col : {"slip_" + n, "slip_angle_" + n + "_deg", "Fx_" + n + "_N", "Fy_" + n + "_N",
-                                   "Fz_" + n + "_N"})
+    for (const std::string& col : {"slip_" + n, "slip_angle_" + n + "_deg", "Fx_" + n + "_N", "Fy_" + n + "_N"})
       c.push_back(col);
+    if (w != Wheel::Nose) c.push_back("Fz_" + n + "_N");
   }
   for (Wheel w : kMainWheels) c.push_back(std::string("brake_pressure_") + wheelName(w) + "_Pa");
   for (Wheel w : kMainWheels) c.push_back(std::string("command_pressure_") + wheelName(w) + "_Pa");
@@ -215,7 +216,8 @@ struct RunContext {
     for (Wheel w : kWheels) row.extra.push_back(legs[int(w)].stroke_m);
     for (Wheel w : kWheels) {
       const mb3d::TireContact3d& c = legs[int(w)].tire;
-      for (double value : {c.slip, c.slip_angle_rad * kRadToDeg, c.Fx_N, c.Fy_N, c.radial.load_N}) row.extra.push_back(value);
+      for (double value : {c.slip, c.slip_angle_rad * kRadToDeg, c.Fx_N, c.Fy_N}) row.extra.push_back(value);
+      if (w != Wheel::Nose) row.extra.push_back(c.radial.load_N);
     }
     for (Wheel w : kMainWheels) row.extra.push_back(legs[int(w)].pressure_Pa);
     for (double p : held_command_Pa) row.extra.push_back(p);
