@@ -46,7 +46,9 @@ struct ControlSample {
   double command_Pa = 0.0;         ///< the command the port returned, held until the next sample [Pa]
 };
 
-enum class EndReason { EndSpeed, TimeLimit };
+/// How a run ended: at the end speed, at the time limit, or (the 3D model) when the aircraft rolled over its outer main
+/// wheel (the model has no wing or fuselage contact with the runway, so it cannot go on past the tipping point).
+enum class EndReason { EndSpeed, TimeLimit, RolledOver };
 
 struct RunRecord {
   std::vector<std::string> extra_columns;

@@ -89,6 +89,7 @@ class RunRecorder {
   /// The run ended at the end speed (time and distance of the crossing).
   void endAtSpeed(const EndCrossing& at, double v_end_mps) { end(EndReason::EndSpeed, at.t_s, at.x_m, v_end_mps); }
   void endAtTimeLimit(double t_s, double x_m, double v_mps) { end(EndReason::TimeLimit, t_s, x_m, v_mps); }
+  void endAtRollOver(double t_s, double x_m, double v_mps) { end(EndReason::RolledOver, t_s, x_m, v_mps); }
 
  private:
   static ControlSample controlSample(const BrakePort& port, const PlantTruth& truth, double x_m, double v_mps,

@@ -78,8 +78,8 @@ struct RunContext {
   double x0_m = 0.0;
   double last_tick_t = -1.0, last_row_t = -1.0;
   double prev_t = 0.0, prev_x = 0.0, prev_v = 0.0;
-  bool ended = false;
-  double end_t = 0.0, end_x = 0.0;
+  bool ended = false, rolled_over = false;
+  double end_t = 0.0, end_x = 0.0, end_v = 0.0;
   // For the summary.
   double pitch_peak_rad = 0.0, roll_peak_rad = 0.0, heading_peak_rad = 0.0, lateral_max_m = 0.0;
   double nose_angle_peak_rad = 0.0;
@@ -148,6 +148,17 @@ struct RunContext {
       ended = true;
       terminate = true;
       recordRow(s, end_t, end_x, v_end);
+      return;
+    }
+    // Past the tipping point (the CG above the outer main contact: |roll| > atan((t / 2) / hc)) the aircraft rolls
+    // over; the model has no wing or fuselage contact with the runway, so the run ends there (end_reason rolled_over).
+    if (std::abs(sys.getRoll(s)) > std::atan(0.5 * sys.track() / sc.aircraft.geometry.cg_height_m)) {
+      ended = rolled_over = true;
+      end_t = t;
+      end_x = x;
+      end_v = v;
+      terminate = true;
+      recordRow(s, t, x, v);
       return;
     }
     const mb3d::LegReadout3d left = sys.readLeg(s, Wheel::Left), right = sys.readLeg(s, Wheel::Right);
@@ -338,7 +349,9 @@ RunRecord Multibody3dModel::run(const LandingSetup& sc, BrakePort& brakes, Outpu
   rec.extra_summary["eom_evaluations"] = sys.system().getNumRealizationsOfThisStage(SimTK::Stage::Acceleration);
   const State& sf = integ->getState();
   double heading_end = 0.0;
-  if (ctx.ended) {
+  if (ctx.rolled_over) {
+    ctx.recorder.endAtRollOver(ctx.end_t, ctx.end_x, ctx.end_v);
+  } else if (ctx.ended) {
     ctx.recorder.endAtSpeed({ctx.end_t, ctx.end_x}, sc.end.speed_mps);
   } else {
     ctx.checkFinite(sf);

@@ -17,7 +17,7 @@ nlohmann::json makeSummary(const Scenario& sc, const RunRecord& rec, const RunMe
   j["model"] = sc.model;
   j["controller"] = sc.brakes.controller.type();
   j["stopped"] = m.stopped;
-  j["end_reason"] = m.stopped ? "end_speed" : "time_limit";
+  j["end_reason"] = m.stopped ? "end_speed" : (rec.end_reason == EndReason::RolledOver ? "rolled_over" : "time_limit");
   j["stop_time_s"] = m.stop_time_s;
   j["stop_distance_m"] = m.stop_distance_m;
   j["speed_at_end_mps"] = m.speed_at_end_mps;
@@ -105,7 +105,9 @@ std::string summaryTable(const nlohmann::json& j) {
   };
   s << j.at("scenario").get<std::string>() << "  (model " << j.at("model").get<std::string>() << ", controller "
     << j.at("controller").get<std::string>() << ")\n";
-  row("stopped", j.at("stopped").get<bool>() ? "yes (end speed reached)" : "NO (time limit reached first)");
+  row("stopped", j.at("stopped").get<bool>()                 ? "yes (end speed reached)"
+                 : j.at("end_reason").get<std::string>() == "rolled_over" ? "NO (the aircraft rolled over)"
+                                                                          : "NO (time limit reached first)");
   row("stop distance [m]", num("stop_distance_m", 1) + "   (physical limit " + num("ideal_stop_distance_m", 1) + ")");
   row("stop time [s]", num("stop_time_s", 2));
   row("braking efficiency", num("braking_efficiency", 3));
