@@ -13,6 +13,7 @@
 #include "scenarios/run/output_folder.hpp"
 #include "scenarios/run/run_output.hpp"
 #include "scenarios/run/validation.hpp"
+#include "scenarios/run/validation_3d.hpp"
 
 namespace lgsim::cli {
 namespace {
@@ -25,7 +26,10 @@ physical reason. Beside each comparison: the reduced model re-run with the multi
 and braking attitude, and whether that closes the gap. constant_pressure runs at 1.5 MPa unless --set
 controller.pressure_MPa says otherwise (below the ice friction torque: no lock on any runway).
 Default scenarios: the shipped dry, wet, ice, paper_mixed_runway and ice_to_dry.
-Outputs: DIR/validation.csv, DIR/validation.md (README "Validating the multibody model").
+The 3D model (spec 12): each symmetric ground-start scenario (default: those five and paper_mixed_runway_time) also
+runs on the planar multibody model and on multibody3d with the same controller: stop distance within 0.5 %, mean
+main load (each wheel) and nose load within 1 % (the spec's tolerances: on a symmetric runway the equations agree).
+Outputs: DIR/validation.csv, DIR/validation.md (README "Validating the multibody model"), DIR/validation_3d.csv.
 Exit codes: 0 every comparison passes; 3 a comparison fails (validation.md marks it FAIL); 1 a run failed;
 2 bad input (one line naming the file, the line and the key).)";
 
@@ -38,6 +42,15 @@ std::vector<std::string> splitList(const std::string& text) {
     if (!item.empty()) items.push_back(item);
   }
   return items;
+}
+
+/// The 3D check's default set: every shipped symmetric ground-start scenario (the touchdown ones are not: the 3D
+/// model starts on the ground; split_mu and split_mu_wet are not symmetric).
+std::vector<std::string> default3dScenarios() {
+  std::vector<std::string> files;
+  for (const char* s : {"dry", "wet", "ice", "paper_mixed_runway", "paper_mixed_runway_time", "ice_to_dry"})
+    files.push_back(std::string(LGSIM_SOURCE_DIR) + "/scenarios/" + s + ".yaml");
+  return files;
 }
 
 std::vector<std::string> defaultScenarios() {
@@ -60,6 +73,7 @@ CLI::App* addValidateCommand(CLI::App& app, ValidateOptions& o) {
       ->take_all()
       ->allow_extra_args(false);
   c->add_option("--out", o.out_dir, "output folder for validation.csv and validation.md")->capture_default_str();
+  c->add_flag("--skip-3d", o.skip_3d, "leave out the check of the 3D model against the planar multibody model");
   return c;
 }
 
@@ -94,6 +108,25 @@ int runValidateCommand(const ValidateOptions& o) {
       jobs.push_back({c, loadScenarioFile(file, red), loadScenarioFile(file, mb)});
     }
   }
+  // The 3D model against the planar multibody model (spec 12) on the symmetric ground starts among the files.
+  struct Job3d {
+    std::string controller;
+    Scenario planar, three_d;
+  };
+  std::vector<Job3d> jobs3d;
+  for (const auto& file : o.skip_3d ? std::vector<std::string>{} : o.scenarios.empty() ? default3dScenarios() : o.scenarios) {
+    for (const auto& c : controllers) {
+      std::vector<std::string> base = {"controller.type=" + c};
+      if (c == "constant_pressure" && !pressure_set) base.push_back("controller.pressure_MPa=1.5");
+      base.insert(base.end(), o.overrides.begin(), o.overrides.end());
+      std::vector<std::string> planar = base, three_d = base;
+      planar.push_back("model=multibody");
+      three_d.push_back("model=multibody3d");
+      Scenario p = loadScenarioFile(file, planar);
+      if (!isSymmetricGroundStart(p)) continue;
+      jobs3d.push_back({c, std::move(p), loadScenarioFile(file, three_d)});
+    }
+  }
   OutputFolder folder(o.out_dir);
   std::vector<ValidationCase> cases;
   int run_failures = 0, failing = 0;
@@ -111,14 +144,31 @@ int runValidateCommand(const ValidateOptions& o) {
     std::cout << std::left << std::setw(22) << c.scenario << std::setw(19) << c.controller
               << (c.error.empty() ? (fails.empty() ? "pass" : "FAIL: " + fails) : "run failed") << "\n";
   }
+  std::vector<Validation3dCase> cases3d;
+  for (const Job3d& j : jobs3d) {
+    cases3d.push_back(validate3dCase(j.controller, j.planar, j.three_d));
+    const Validation3dCase& c = cases3d.back();
+    if (!c.error.empty()) {
+      std::cerr << "lgsim: run failed: " << c.scenario << " with " << c.controller << " (3D): " << c.error << "\n";
+      ++run_failures;
+    }
+    std::string fails;
+    for (const Validation3dRow& r : c.rows)
+      if (!r.pass) fails += (fails.empty() ? "" : ", ") + r.comparison;
+    if (!c.passed()) ++failing;
+    std::cout << "3D " << std::left << std::setw(19) << c.scenario << std::setw(19) << c.controller
+              << (c.error.empty() ? (fails.empty() ? "pass" : "FAIL: " + fails) : "run failed") << "\n";
+  }
+  writeFileAtomically(folder.staging() / "validation_3d.csv", validation3dCsv(cases3d));
   writeFileAtomically(folder.staging() / "validation.csv", validationCsv(cases));
   writeFileAtomically(folder.staging() / "validation.md", validationMarkdown(cases));
   folder.commit();
   std::cout << "results: " << (folder.target() / "validation.csv").string() << ", "
-            << (folder.target() / "validation.md").string() << "\n";
+            << (folder.target() / "validation.md").string() << ", " << (folder.target() / "validation_3d.csv").string()
+            << "\n";
   if (run_failures > 0) return 1;
   if (failing > 0) {
-    std::cerr << "lgsim validate: " << failing << " of " << cases.size()
+    std::cerr << "lgsim validate: " << failing << " of " << cases.size() + cases3d.size()
               << " cases have a failing comparison (see validation.md); exit code 3\n";
     return kExitValidationFailed;
   }

@@ -17,6 +17,7 @@ struct ValidateOptions {
   std::string tolerances;              ///< empty: the shipped scenarios/validation/tolerances.yaml
   std::vector<std::string> overrides;  ///< --set, applied to every run after validate's own
   std::string out_dir = "results/validate";
+  bool skip_3d = false;                ///< --skip-3d: no 3D check (the planar model against multibody3d)
 };
 
 /// Exit code of a validation with a failing comparison.

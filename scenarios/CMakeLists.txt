@@ -24,6 +24,7 @@ add_library(lgsim_scenarios STATIC
   run/tunable_controller.cpp
   run/tuning_objective.cpp
   run/validation.cpp
+  run/validation_3d.cpp
   run/loads.cpp
 )
 lgsim_layer(lgsim_scenarios)

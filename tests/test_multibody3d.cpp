@@ -10,7 +10,9 @@
 #include "models/multibody/landing_system.hpp"
 #include "models/multibody3d/landing_system_3d.hpp"
 #include "scenarios/io/aircraft_file.hpp"
+#include "scenarios/io/scenario_file.hpp"
 #include "scenarios/run/metrics.hpp"
+#include "scenarios/run/validation_3d.hpp"
 #include "tests/support/setups.hpp"
 
 namespace lgsim {
@@ -118,25 +120,6 @@ TEST(Multibody3d, ASymmetricRunStaysSymmetric) {
   EXPECT_LT(maxAbs(column(rec, "Fy_left_N")), 1e-3);
 }
 
-TEST(Multibody3d, ASymmetricRunReproducesThePlanarModel) {
-  // A short roll, 35 m/s to 7 m/s on dry under the oracle: stop distance within 0.5 %, mean loads within 1 % (spec 12).
-  Scenario sc = test::landing(test::uniformRunway("dry"), "multibody", "planar");
-  sc.setup.initial.speed_mps = 35.0;
-  sc.setup.multibody.coupling = "monolithic";
-  AntiSkidBrakeSystem one = assembleBrakeSystem(sc.brakes);
-  const RunRecord planar = makeLandingModel("multibody")->run(sc.setup, one);
-  Scenario sc3 = sc;
-  sc3.model = "multibody3d";
-  TwoChannelPort two(sc3.brakes);
-  const RunRecord rec3 = makeLandingModel("multibody3d")->run(sc3.setup, two);
-  ASSERT_EQ(planar.end_reason, EndReason::EndSpeed);
-  ASSERT_EQ(rec3.end_reason, EndReason::EndSpeed);
-  const RunMetrics mp = computeMetrics(sc, planar), m3 = computeMetrics(sc3, rec3);
-  EXPECT_NEAR(m3.stop_distance_m, mp.stop_distance_m, 0.005 * mp.stop_distance_m);
-  EXPECT_NEAR(m3.main_load_mean_N, mp.main_load_mean_N, 0.01 * mp.main_load_mean_N);
-  EXPECT_NEAR(m3.nose_load_mean_N, mp.nose_load_mean_N, 0.01 * mp.nose_load_mean_N);
-}
-
 TEST(Multibody3d, UnequalPressuresOnAUniformRunwayYawTowardTheSideBrakedHarder) {
   for (bool left_harder : {true, false}) {
     Scenario sc = landing3d(test::uniformRunway("dry"));
@@ -183,6 +166,22 @@ TEST(Multibody3d, LowSelectOnSplitMuStaysWithinTwoMetresOfTheCentrelineWithTheCa
   ASSERT_EQ(rec.end_reason, EndReason::EndSpeed);
   EXPECT_LT(maxAbs(column(rec, "lateral_m")), 2.0);
   EXPECT_GT(rec.x_end_m, 900.0);  // braked at the ice's friction on both sides: far longer than on dry (437 m)
+}
+
+TEST(Multibody3d, EveryShippedSymmetricScenarioReproducesThePlanarModel) {
+  // lgsim validate's 3D check with each file's own controller (the oracle or the ADRC; validate adds constant
+  // pressure): stop distance within 0.5 %, mean loads within 1 % (spec 12). About 10 s of one core.
+  for (const char* name : {"dry", "wet", "ice", "paper_mixed_runway", "paper_mixed_runway_time", "ice_to_dry"}) {
+    const std::string file = std::string(LGSIM_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
+    const Scenario planar = loadScenarioFile(file, {"model=multibody"});
+    ASSERT_TRUE(isSymmetricGroundStart(planar)) << name;
+    const Validation3dCase c = validate3dCase(planar.brakes.controller.type(), planar,
+                                              loadScenarioFile(file, {"model=multibody3d"}));
+    EXPECT_TRUE(c.error.empty()) << name << ": " << c.error;
+    ASSERT_EQ(c.rows.size(), 4u) << name;
+    for (const Validation3dRow& r : c.rows)
+      EXPECT_TRUE(r.pass) << name << " " << r.comparison << ": " << r.planar << " vs " << r.three_d;
+  }
 }
 
 }  // namespace

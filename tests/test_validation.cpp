@@ -27,7 +27,8 @@ std::string shipped(const std::string& s) { return kSource + "/scenarios/" + s +
 // core) passes with the shipped tolerances, and the files hold a row per case and comparison.
 TEST(ValidateCommand, DefaultSetPassesWithTheShippedTolerances) {
   test::TempDir dir;
-  const test::CliOutcome o = test::runLgsim("validate --out " + (dir / "v").string());
+  // (The 3D check, the same command without --skip-3d, is held by tests/test_multibody3d.cpp at lower cost.)
+  const test::CliOutcome o = test::runLgsim("validate --skip-3d --out " + (dir / "v").string());
   EXPECT_EQ(o.exit_code, 0) << o.output;
   const std::string csv = test::readText(dir / "v" / "validation.csv");
   const std::size_t lines = std::count(csv.begin(), csv.end(), '\n');
