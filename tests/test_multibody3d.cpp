@@ -97,6 +97,35 @@ TEST(Multibody3d, StaticAndTrimmedLoadsAreThePlanarModelsWithEachMainWheelHalfTh
   }
 }
 
+TEST(Multibody3d, EnergyPlusDissipationMinusAirframeWorkIsConservedUnderUnequalBraking) {
+  // Braked at 6 MPa left and 3 MPa right from the trim at 40 m/s, 1 s: the aircraft yaws and rolls, the tires slide
+  // longitudinally and sideways. Mechanical energy plus every element's integrated dissipation (struts, tires:
+  // radial damping and the friction's sliding power, brakes and bearings) minus the airframe loads' work stays at
+  // its initial value: the elements' powers account for every force they apply.
+  const AircraftParams ac = referenceAircraft();
+  const Runway runway = test::uniformRunway("dry");
+  mb3d::LandingSystem3d sys(ac, runway, ChuteSettings{});
+  SimTK::State s = sys.makeTrimmedState(40.0);
+  sys.setRunwayOrigin(s);
+  sys.brake(Wheel::Left).setValveCommand(s, 6e6);
+  sys.brake(Wheel::Right).setValveCommand(s, 3e6);
+  sys.system().realize(s, SimTK::Stage::Acceleration);
+  const double e0 = sys.calcMechanicalEnergy(s);
+  SimTK::RungeKuttaMersonIntegrator integ(sys.system());
+  integ.setAccuracy(1e-6);
+  SimTK::TimeStepper ts(sys.system(), integ);
+  ts.initialize(s);
+  ts.stepTo(1.0);
+  const SimTK::State& sf = integ.getState();
+  sys.system().realize(sf, SimTK::Stage::Acceleration);
+  const double dissipated = sys.getDissipatedWork(sf), external = sys.getExternalWork(sf);
+  const double balance = sys.calcMechanicalEnergy(sf) + dissipated - external - e0;
+  EXPECT_GT(std::abs(sys.getHeading(sf)), 0.01);  // it did yaw
+  EXPECT_GT(dissipated, 1e6);
+  // Measured: 4e-3 J of 1.7 MJ (integrator accuracy 1e-6).
+  EXPECT_LT(std::abs(balance), 1e-6 * dissipated) << "balance " << balance << " J of " << dissipated << " J dissipated";
+}
+
 TEST(Multibody3d, RefusesAPortWithoutTwoChannels) {
   Scenario sc = landing3d(test::uniformRunway("dry"));
   sc.setup.end.time_max_s = 0.01;

@@ -59,6 +59,12 @@ TireContact3d Tire3dElement::calcContact(const State& s) const {
   c.heading_speed_mps = ~v_GH * c.heading;
   c.lateral_speed_mps = ~v_GH * c.lateral;
   c.omega_radps = ~w_GW * axle;
+  if (heading_ == WheelHeading::Rolling) {
+    // A main wheel: the contact kinematics exactly (header comment). The wheel's material point at C moves at
+    // v_C = v_H + w_W x (-R Z): along h at v_h - R (w_W . l), along l at v_l + R (w_W . h).
+    c.omega_radps = ~w_GW * c.lateral;
+    c.lateral_speed_mps += std::min(p_GH[2], radial_.free_radius_m) * (~w_GW * c.heading);
+  }
   c.slip = kinematicSlip(c.heading_speed_mps, c.omega_radps, c.loaded_radius_m);
   c.slip_angle_rad = heading_ == WheelHeading::Caster ? 0.0 : slipAngle(c.lateral_speed_mps, c.heading_speed_mps);
   c.segment = &lookup_.runway->segmentAt(c.runway_x_m, s.getTime(), lookup_.side);
@@ -108,7 +114,9 @@ void Tire3dElement::calcForce(const State& s, SimTK::Vector_<SimTK::SpatialVec>&
   const Vec3 p_GC(c.hub[0], c.hub[1], 0.0);  // the contact point on the runway plane, below the hub
   const Vec3 F = c.Fx_N * c.heading + c.Fy_N * c.lateral + c.radial.load_N * kUp;
   wheel_.applyForceToBodyPoint(s, wheel_.findStationAtGroundPoint(s, p_GC), F, body_forces);
-  // The spin gets -Fx R about the axle exactly (header comment); the pin carries the difference to the strut.
+  if (heading_ == WheelHeading::Rolling) return;
+  // The swivelled nose wheel: its spin gets -Fx R about the axle exactly (header comment); the pin carries the
+  // difference to the strut.
   const Vec3 axle = wheel_.getBodyRotation(s).y();
   const double axle_moment = ~SimTK::cross(p_GC - c.hub, F) * axle;
   wheel_.applyOneMobilityForce(s, 0, c.drive_torque_Nm - axle_moment, mobility_forces);

@@ -13,17 +13,22 @@
 //       velocity, spec 12); it then carries no side force;
 //     nose, steered: the fuselage's heading (its X axis projected on the runway plane) turned by the steering angle
 //       delta about Z (delta > 0 turns the wheel to the left).
-//   spin rate omega = w_W . a (a the axle, w_W the wheel's angular velocity in ground): for a main wheel a is the
-//     horizontal l itself at zero roll; for a swivelled nose wheel the body's fixed axle stands for the swivelled
-//     one (the model has no swivel joint; trail and shimmy are neglected, spec 12).
-//   slip lambda = (v_h - omega R) / max(|v_h|, 1) with v_h = v_H . h (spec 10), R = min(hub height, R0);
-//   slip angle alpha = atan2(v_H . l, max(|v_h|, 1)) (gear_dynamics/tire_lateral.hpp): alpha > 0 when the
-//     hub slides to the wheel's left.
+//   spin rate omega: a main wheel's w_W . l (w_W its angular velocity in ground; l is its axle at zero roll), so
+//     that v_h - omega R is exactly the velocity of the wheel's material point at C along h; a swivelled nose
+//     wheel's w_W . a (a its axle: the body's fixed axle stands for the swivelled one; the model has no swivel
+//     joint; trail and shimmy are neglected, spec 12).
+//   slip lambda = (v_h - omega R) / max(|v_h|, 1) with v_h = v_H . h the hub's speed along h (spec 10),
+//     R = min(hub height, R0);
+//   slip angle alpha = atan2(v_l, max(|v_h|, 1)) (gear_dynamics/tire_lateral.hpp) with v_l the lateral velocity at
+//     the contact: a main wheel's material point at C, v_H . l + R (w_W . h) (the roll rate moves it), the nose
+//     wheel's hub, v_H . l; alpha > 0 when the contact slides to the wheel's left.
 //   forces (gear_dynamics/tire_lateral.hpp, combinedSlipForce): Fx along h (braking: Fx < 0), Fy along l (alpha > 0:
-//     Fy < 0), Fz along Z; applied at the contact point C on the runway plane below the hub, so the whole aircraft
-//     gets the moment of each about its CG. The wheel's spin gets the torque -Fx R about its axle exactly (a pin
-//     mobility force corrects the axle component of (p_HC x F), zero for a main wheel at zero roll; the strut
-//     carries its reaction, so the moment on the whole aircraft is unchanged).
+//     Fy < 0), Fz along Z; applied at the wheel's material point at the contact point C on the runway plane below
+//     the hub, so the whole aircraft gets the moment of each about its CG, and the friction's power is exactly
+//     -(Fx (v_h - omega R) + Fy v_l) for a main wheel (the energy balance of tests/test_multibody3d.cpp). The
+//     swivelled nose wheel's spin gets the torque -Fx R about its axle exactly (a pin mobility force corrects the
+//     axle component of (p_HC x F); the strut carries its reaction, so the moment on the whole aircraft is
+//     unchanged).
 //   relaxation: kappa (spec 2, the planar model's law, tire_slip.hpp) on the longitudinal slip, alpha_r on the slip
 //     angle (spec 12: 0.5 m main, 0.4 m nose); the forces are taken at (kappa, tan alpha_r).
 #pragma once
