@@ -304,6 +304,10 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   setup.multibody.fixed_step_s = mb.number("fixed_step_s", setup.multibody.fixed_step_s, 0.0, 0.1);
   setup.multibody.tire_relaxation = mb.boolean("tire_relaxation", setup.multibody.tire_relaxation);
   setup.multibody.coupling = mb.choice("coupling", setup.multibody.coupling, {"multirate", "monolithic"});
+  // The 3D model runs monolithic only (models/multibody3d/multibody3d_model.hpp): a file that asks it for the
+  // multirate coupling is told so instead of being ignored.
+  if (sc.model == "multibody3d" && mb.has("coupling") && setup.multibody.coupling == "multirate")
+    throw mb.error("coupling", "model multibody3d runs monolithic only (Simbody restarted at every controller sample)");
   setup.multibody.macro_step_ticks = mb.integer("macro_step_ticks", setup.multibody.macro_step_ticks, 1, 100);
   setup.multibody.wheel_substeps = mb.integer("wheel_substeps", setup.multibody.wheel_substeps, 1, 100);
   setup.multibody.macro_load_change = mb.number("macro_load_change", setup.multibody.macro_load_change, 1e-6, 1e3);
