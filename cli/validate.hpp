@@ -18,6 +18,7 @@ struct ValidateOptions {
   std::vector<std::string> overrides;  ///< --set, applied to every run after validate's own
   std::string out_dir = "results/validate";
   bool progress = false;               ///< --progress: the progress line also when stderr is not a terminal
+  bool skip_3d = false;                ///< --skip-3d: no 3D check (the planar model against multibody3d)
 };
 
 /// Exit code of a validation with a failing comparison.

@@ -4,8 +4,11 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <utility>
 #include <vector>
+
+#include "gear_dynamics/errors.hpp"
 
 #include "models/brake_port.hpp"
 #include "models/control_sink.hpp"
@@ -63,24 +66,35 @@ class RunRecorder {
   double samplePort(BrakePort& port, const PlantTruth& truth, const LandingSetup& setup, double x_m, double v_mps,
                     double Fz_nose_N) {
     const double command = port.sample(truth, pilotPressure(setup, truth.t_s));
-    ControlSample c{truth.t_s, x_m, v_mps, truth.slip, truth.main_load_per_wheel_N, Fz_nose_N, port.isBraking(v_mps),
-                    truth.wheel_x_m,
-                    truth.speed_mps,
-                    truth.wheel_omega_radps,
-                    truth.rolling_radius_m,
-                    truth.force_slip,
-                    truth.friction_coefficient,
-                    truth.brake_pressure_Pa,
-                    command};
-    const bool applied = !was_armed_ && port.isArmed();
-    if (applied) {
-      rec_.t_brake_s = truth.t_s;
-      rec_.x_brake_m = x_m;
-    }
-    was_armed_ = port.isArmed();
+    ControlSample c = controlSample(port, truth, x_m, v_mps, Fz_nose_N, command);
+    const bool applied = noteArmed(port, truth.t_s, x_m);
     held_.push_back({c, applied});
     if (!hold_) flushSamples();
     return command;
+  }
+  /// resetPort for a port with several channels: truths[i] is channel i's wheel (BrakePort::resetChannels).
+  void resetPortChannels(BrakePort& port, const std::vector<PlantTruth>& truths, const LandingSetup& setup,
+                         bool wheels_rolling) {
+    port.resetChannels(truths, pilotPressure(setup, truths.at(0).t_s), wheels_rolling);
+    rec_.extra_channel_control.assign(truths.size() - 1, {});
+  }
+  /// samplePort for every channel (BrakePort::sampleChannels): one command per channel, each channel's control
+  /// sample recorded (channel 0 handed to the ControlSink as samplePort does, the others kept in extra_channel_control).
+  std::vector<double> samplePortChannels(BrakePort& port, const std::vector<PlantTruth>& truths,
+                                         const LandingSetup& setup, double x_m, double v_mps, double Fz_nose_N) {
+    const double t = truths.at(0).t_s;
+    std::vector<double> commands = port.sampleChannels(truths, pilotPressure(setup, t));
+    if (commands.size() != truths.size())
+      throw SimulationError("the brake port returned " + std::to_string(commands.size()) + " commands for " +
+                            std::to_string(truths.size()) + " channels");
+    const bool applied = noteArmed(port, t, x_m);
+    for (std::size_t i = 0; i < truths.size(); ++i) {
+      ControlSample c = controlSample(port, truths[i], x_m, v_mps, Fz_nose_N, commands[i]);
+      if (i == 0) held_.push_back({c, applied});  // channel 0 goes to the run's ControlSink like a planar run's
+      else rec_.extra_channel_control.at(i - 1).push_back(c);
+    }
+    if (!hold_) flushSamples();
+    return commands;
   }
   /// One time-series row; the first one is preceded by the record's extra_columns (set before it).
   void addRow(const OutputRow& row) {
@@ -94,8 +108,31 @@ class RunRecorder {
   /// The run ended at the end speed (time and distance of the crossing).
   void endAtSpeed(const EndCrossing& at, double v_end_mps) { end(EndReason::EndSpeed, at.t_s, at.x_m, v_end_mps); }
   void endAtTimeLimit(double t_s, double x_m, double v_mps) { end(EndReason::TimeLimit, t_s, x_m, v_mps); }
+  void endAtRollOver(double t_s, double x_m, double v_mps) { end(EndReason::RolledOver, t_s, x_m, v_mps); }
 
  private:
+  static ControlSample controlSample(const BrakePort& port, const PlantTruth& truth, double x_m, double v_mps,
+                                     double Fz_nose_N, double command) {
+    return ControlSample{truth.t_s, x_m, v_mps, truth.slip, truth.main_load_per_wheel_N, Fz_nose_N, port.isBraking(v_mps),
+                         truth.wheel_x_m,
+                         truth.speed_mps,
+                         truth.wheel_omega_radps,
+                         truth.rolling_radius_m,
+                         truth.force_slip,
+                         truth.friction_coefficient,
+                         truth.brake_pressure_Pa,
+                         command};
+  }
+  /// Notes the brake application; true at the sample where it happens.
+  bool noteArmed(const BrakePort& port, double t_s, double x_m) {
+    const bool applied = !was_armed_ && port.isArmed();
+    if (applied) {
+      rec_.t_brake_s = t_s;
+      rec_.x_brake_m = x_m;
+    }
+    was_armed_ = port.isArmed();
+    return applied;
+  }
   void end(EndReason why, double t, double x, double v) {
     flushSamples();
     rec_.end_reason = why;

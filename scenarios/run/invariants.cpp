@@ -39,7 +39,10 @@ void checkSampleInvariants(const Scenario& sc, const ControlSample& c) {
     w << "nose-gear load " << c.Fz_nose_N << " N < 0 (the aircraft would tip onto its tail)";
     broken(c.t_s, w.str());
   }
-  if (c.slip > kSlipCeiling || c.slip < kSlipFloor) {
+  // A wheel whose hub moves backwards along its heading (the 3D model's aircraft turned past 90 deg in a ground
+  // loop) has slip (v - omega R) / |v| <= -1 while it still turns forwards: the floor is for wheels rolling forwards.
+  const bool rolling_backwards = c.hub_speed_mps < 0.0;
+  if (c.slip > kSlipCeiling || (c.slip < kSlipFloor && !rolling_backwards)) {
     std::ostringstream w;
     w << "braked-wheel slip " << c.slip << " outside [" << kSlipFloor << ", " << kSlipCeiling << "]";
     broken(c.t_s, w.str());
@@ -49,6 +52,8 @@ void checkSampleInvariants(const Scenario& sc, const ControlSample& c) {
 void checkRunInvariants(const Scenario& sc, const RunRecord& rec, const RunMetrics& m) {
   const bool reduced = sc.model == "reduced";
   for (const ControlSample& c : rec.control) checkSampleInvariants(sc, c);
+  for (const std::vector<ControlSample>& channel : rec.extra_channel_control)
+    for (const ControlSample& c : channel) checkSampleInvariants(sc, c);
   for (const OutputRow& r : rec.rows) checkRowInvariants(r);
   if (reduced && m.braking_efficiency && *m.braking_efficiency > 1.0 + kEfficiencyTolerance) {
     std::ostringstream w;

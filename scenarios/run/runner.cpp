@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <memory>
+#include <string>
 
 #include "models/landing_model.hpp"
 #include "scenarios/run/invariants.hpp"
@@ -9,6 +11,32 @@
 #include "scenarios/run/timeseries_csv.hpp"
 
 namespace lgsim {
+
+namespace {
+/// A record with several brake channels (the 3D model): each main wheel's own skid and lock figures, from its own
+/// control samples (the common metrics are channel 0's, the left wheel's: README, "The 3D model").
+void addChannelMetrics(const Scenario& sc, RunRecord& rec, const std::vector<ControlSample>& channel0) {
+  if (rec.extra_channel_control.empty()) return;
+  RunRecord one;  // the record without its rows, with one channel's samples in place of channel 0's
+  one.end_reason = rec.end_reason;
+  one.t_end_s = rec.t_end_s;
+  one.x_end_m = rec.x_end_m;
+  one.v_end_mps = rec.v_end_mps;
+  one.t_brake_s = rec.t_brake_s;
+  one.x_brake_m = rec.x_brake_m;
+  for (int channel = 0; channel <= int(rec.extra_channel_control.size()); ++channel) {
+    one.control = channel == 0 ? channel0 : rec.extra_channel_control[std::size_t(channel) - 1];
+    const RunMetrics m = computeMetrics(sc, one);
+    const std::string w = channelName(channel);
+    rec.extra_summary["deep_skid_count_" + w] = m.deep_skid_count;
+    rec.extra_summary["deep_skid_longest_" + w + "_s"] = m.deep_skid_longest_s;
+    rec.extra_summary["wheel_locked_" + w] = m.wheel_locked;
+    rec.extra_summary["wheel_lock_longest_" + w + "_s"] = m.wheel_lock_longest_s;
+    rec.extra_summary["peak_slip_" + w] = m.peak_slip;
+    rec.extra_summary["slip_in_band_fraction_" + w] = m.slip_in_band_fraction;
+  }
+}
+}  // namespace
 
 RunResult runScenario(const Scenario& sc) {
   std::vector<OutputRow> rows;
@@ -45,21 +73,32 @@ RunResult runScenario(const Scenario& sc, OutputSink& rows) {
 
 RunResult runScenario(const Scenario& sc, OutputSink& rows, ControlSink& samples) {
   const auto model = makeLandingModel(sc.model);
-  AntiSkidBrakeSystem brakes = assembleBrakeSystem(sc.brakes);
+  // The 3D model brakes its left and right main wheels apart: one anti-skid channel each (spec 12).
+  std::unique_ptr<BrakePort> brakes;
+  if (sc.model == "multibody3d")
+    brakes = std::make_unique<ChannelledBrakeSystem>(assembleChannelledBrakeSystem(sc.brakes, 2));
+  else
+    brakes = std::make_unique<AntiSkidBrakeSystem>(assembleBrakeSystem(sc.brakes));
   const auto start = std::chrono::steady_clock::now();
   RunResult r;
   CheckedRows checked(rows);
-  // Each sample is checked, then counted by the metrics, then handed to `samples`.
+  // Each sample is checked, then counted by the metrics, then handed to `samples`. The 3D model's per-wheel figures
+  // (addChannelMetrics) also need channel 0's samples whole: only its runs keep them.
   RunMetricsAccumulator metrics(sc);
-  ControlSinkPair counted(metrics, samples);
+  std::vector<ControlSample> channel0;
+  ControlSamplesInMemory kept_channel0(channel0);
+  ControlSinkPair kept_and_samples(kept_channel0, samples);
+  ControlSink& after_metrics = sc.model == "multibody3d" ? static_cast<ControlSink&>(kept_and_samples) : samples;
+  ControlSinkPair counted(metrics, after_metrics);
   CheckedSamples checked_samples(sc, counted);
-  r.record = model->run(sc.setup, brakes, checked, checked_samples);
+  r.record = model->run(sc.setup, *brakes, checked, checked_samples);
   // The brake system's own event counts (protection_activations), read through the port after the run.
-  const BrakePort& port = brakes;
+  const BrakePort& port = *brakes;
   for (const BrakePortCounter& c : port.counters()) r.record.extra_summary[c.name] = c.count;
   for (const BrakePortDuration& d : port.durations()) r.record.extra_summary[d.name] = d.seconds;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.metrics = metrics.finish(r.record);
+  addChannelMetrics(sc, r.record, channel0);
   checkRunInvariants(sc, r.record, r.metrics);
   r.summary = makeSummary(sc, r.record, r.metrics, wall);
   r.drawing = makeDrawing(sc);
