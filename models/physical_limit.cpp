@@ -15,8 +15,13 @@ PhysicalLimit physicalLimit(const LandingSetup& sc, double stop_speed_mps, doubl
   namespace odeint = boost::numeric::odeint;
   using State = std::array<double, 2>;  // x, v
   const AircraftParams& ac = sc.aircraft;
+  const bool split = sc.runway.isSplit();
   auto rhs = [&](const State& y, State& dy, double t) {
-    const double D = sc.runway.segmentAt(y[0], t).tire.peakMu();
+    // On a split runway (the 3D model, spec 12) each main wheel brakes at its own side's peak on the same
+    // quasi-static load, so the ideal braking force is Fz (D_left + D_right): the mean peak, yaw left aside.
+    const double D = split ? 0.5 * (sc.runway.segmentAt(y[0], t, RunwaySide::Left).tire.peakMu() +
+                                    sc.runway.segmentAt(y[0], t, RunwaySide::Right).tire.peakMu())
+                           : sc.runway.segmentAt(y[0], t).tire.peakMu();
     const AirframeForces f = airframeForces(ac, y[1], sc.chute.outAt(t));
     const GearLoads loads = quasiStaticGearLoads(ac, f, D);
     dy[0] = y[1];

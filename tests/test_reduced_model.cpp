@@ -31,6 +31,28 @@ TEST_P(PhysicalLimitTest, MatchesSpec8WithinHalfAPercent) {
   EXPECT_NEAR(lim.stop_time_s, GetParam().time_s, 0.005 * GetParam().time_s);
 }
 
+TEST(PhysicalLimit, OnASplitRunwayEachMainWheelBrakesAtItsOwnSidesPeak) {
+  // Both main wheels carry the same quasi-static load, so dry left and ice right brake like one runway whose peak
+  // is the mean of the two (S_ideal uses only D): the limit equals that uniform runway's.
+  PacejkaCoefficients dry, ice;
+  ASSERT_TRUE(findNamedCondition("dry", dry));
+  ASSERT_TRUE(findNamedCondition("ice", ice));
+  Scenario sc = landingOn("dry");
+  sc.setup.runway = Runway({RunwaySegment{0.0, "dry", dry, RunwaySide::Left}, RunwaySegment{0.0, "ice", ice, RunwaySide::Right}},
+                           false);
+  ASSERT_TRUE(sc.setup.runway.isSplit());
+  const PhysicalLimit split = physicalLimit(sc.setup, sc.stopSpeed(), 72.0);
+  PacejkaCoefficients mean = dry;
+  mean.D = 0.5 * (dry.D + ice.D);
+  sc.setup.runway = Runway({RunwaySegment{0.0, "custom", mean, std::nullopt}}, false);
+  const PhysicalLimit uniform = physicalLimit(sc.setup, sc.stopSpeed(), 72.0);
+  EXPECT_NEAR(split.stop_distance_m, uniform.stop_distance_m, 1e-6 * uniform.stop_distance_m);
+  EXPECT_NEAR(split.stop_time_s, uniform.stop_time_s, 1e-6 * uniform.stop_time_s);
+  // And it lies between the two sides' own limits.
+  sc.setup.runway = Runway({RunwaySegment{0.0, "dry", dry, std::nullopt}}, false);
+  EXPECT_LT(physicalLimit(sc.setup, sc.stopSpeed(), 72.0).stop_distance_m, split.stop_distance_m);
+}
+
 TEST_P(PhysicalLimitTest, OracleThroughWheelAndValveDynamicsIsWithinThreePercent) {
   // With instantaneous slip (the paper's) and with the relaxation-length tire (spec 2).
   for (const bool relaxation : {false, true}) {

@@ -26,7 +26,7 @@ bool isOwnOutput(const fs::directory_entry& entry, int depth = 0) {
                                               "compare.md",     "best_gains.yaml", "convergence.csv",
                                               "algorithm_comparison.csv", "report.html", "drawing.json",
                                               "samples.csv", "statistics.json", "validation.csv",
-                                              "validation.md", "loads.csv", "loads_summary.json",
+                                              "validation.md", "validation_3d.csv", "loads.csv", "loads_summary.json",
                                               "loads_vary.csv", "loads_vary.md"};
   const std::string name = entry.path().filename().string();
   std::error_code ec;

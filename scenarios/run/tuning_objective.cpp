@@ -77,9 +77,10 @@ TuningCaseResult TuningObjective::evaluateCase(const std::vector<double>& gains,
   spec.controller.params = withTunableValues(sc.brakes.controller.params, g);
   AntiSkidBrakeSystem brakes = assembleBrakeSystem(spec);
   const auto model = makeLandingModel(sc.model);
-  DiscardRows rows;  // the fitness needs the control samples only
-  const RunRecord rec = model->run(sc.setup, brakes, rows);
-  const RunMetrics m = computeMetrics(sc, rec);
+  DiscardRows rows;  // the fitness needs the metrics only: counted as the samples arrive, none kept
+  RunMetricsAccumulator metrics(sc);
+  const RunRecord rec = model->run(sc.setup, brakes, rows, metrics);
+  const RunMetrics m = metrics.finish(rec);
   TuningCaseResult r;
   r.itae = m.itae;
   r.stopped = m.stopped;
