@@ -8,9 +8,11 @@ if(LGSIM_FUZZ)
   add_library(lgsim_inputs STATIC
     ${src}/gear_dynamics/param_check.cpp ${src}/gear_dynamics/pacejka.cpp ${src}/gear_dynamics/brake_actuator.cpp
     ${src}/gear_dynamics/oleo_strut.cpp ${src}/gear_dynamics/tire_radial.cpp ${src}/gear_dynamics/wheel_brake.cpp
+    ${src}/gear_dynamics/tire_lateral.cpp ${src}/gear_dynamics/pilot_steering.cpp
     ${src}/models/aircraft.cpp ${src}/models/ground_loads.cpp ${src}/models/runway.cpp ${src}/models/model_names.cpp
     ${src}/controller/adrc.cpp ${src}/controller/adrc_laws.cpp ${src}/controller/anti_skid.cpp
     ${src}/controller/basic_controllers.cpp ${src}/controller/brake_system.cpp ${src}/controller/linear_adrc.cpp
+    ${src}/controller/channel_combiner.cpp ${src}/controller/channelled_brake_system.cpp
     ${src}/controller/pbm.cpp ${src}/controller/pid.cpp ${src}/controller/sensors.cpp ${src}/controller/valve_model.cpp
     ${src}/scenarios/io/strict_yaml.cpp ${src}/scenarios/io/aircraft_file.cpp ${src}/scenarios/io/adrc_gains_file.cpp
     ${src}/scenarios/io/controller_section.cpp ${src}/scenarios/io/scenario_file.cpp)
