@@ -191,7 +191,7 @@ TEST(AdrcLinearisation, TheTuningStabilityTermIsTheStepAndSlopeOfTheGridRadius) 
   // Off: no term, whatever the gains.
   s.stability_penalty = 0.0;
   EXPECT_EQ(TuningObjective({sc}, s).stabilityPenalty(position(unstable_gains)), 0.0);
-  // The stable set's margin is small (about 0.005): a 0.05 margin makes it pay, 0 does not.
+  // The stable set's margin is small (0.0104: |z|max 0.98963): a 0.05 margin makes it pay, 0 does not.
   s.stability_penalty = 10.0;
   s.stability_margin = 0.0;
   EXPECT_EQ(TuningObjective({sc}, s).stabilityPenalty(position(stable_gains)), 0.0);
