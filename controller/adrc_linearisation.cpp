@@ -26,10 +26,14 @@ WheelSlipPlant wheelSlipPlant(const SlipLoopPoint& p) {
   m.A(iw, iw) = -p.bearing_damping_Nms / J;
   m.A(iw, ip) = -Kb / J;
   if (relax) {
-    m.A(iw, ik) = dmu * p.load_N * r / J;
-    // sigma kappa_dot = v - omega r - v kappa (spec 2; v > 1 m/s, so the speed floor is not active).
-    m.A(ik, iw) = -r / p.relaxation_length_m;
-    m.A(ik, ik) = -v / p.relaxation_length_m;
+    // (sigma + tau_c v) kappa_dot = v - omega r - v kappa (M3c; spec 2's M3 at tau_c = 0; v > 1 m/s, so the speed
+    // floor is not active), and the force is taken at kappa + tau_c kappa_dot (docs/model.md 3.4).
+    const double lag_length = p.relaxation_length_m + p.carcass_damping_time_s * v;
+    m.A(ik, iw) = -r / lag_length;
+    m.A(ik, ik) = -v / lag_length;
+    const double force_gain = dmu * p.load_N * r / J;
+    m.A(iw, ik) = force_gain * (1.0 + p.carcass_damping_time_s * m.A(ik, ik));
+    m.A(iw, iw) += force_gain * p.carcass_damping_time_s * m.A(ik, iw);
   } else {
     m.A(iw, iw) += dmu * p.load_N * r * (-r / v) / J;  // d(lambda) = -r d(omega) / v
   }

@@ -20,6 +20,7 @@
 #include "controller/adrc.hpp"
 #include "controller/controller.hpp"
 #include "gear_dynamics/pacejka.hpp"
+#include "gear_dynamics/tire_slip.hpp"
 
 namespace lgsim {
 
@@ -31,6 +32,7 @@ struct SlipLoopPoint {
   PacejkaCoefficients tire;         ///< the runway
   bool relaxation = true;           ///< relaxed slip state; false: instantaneous slip
   double relaxation_length_m = 0.25;  ///< sigma [m]
+  double carcass_damping_time_s = kDefaultCarcassDampingTime_s;  ///< tau_c of (M3c) [s], >= 0; 0: (M3)
   double radius_m = 0.35;           ///< r [m]
   double inertia_kgm2 = 3.6;        ///< Jw [kg m^2]
   double bearing_damping_Nms = 1.0; ///< Bw [N m s]

@@ -22,8 +22,8 @@ struct TireParams {
   /// in [0.01, 1]; 1 (the default, spec 2) keeps sigma constant at every slip; 0.1 turns M3a on
   double sliding_relaxation_share_min = 1.0;
   /// tau_c: carcass damping over carcass stiffness, damping the wheel-tire spin oscillation (tire_slip.hpp,
-  /// relaxedTireSlip) [s], in [0, 0.05]; 0 (the default, spec 2): no carcass damping; 0.005 turns M3c on
-  double carcass_damping_time_s = 0.0;
+  /// relaxedTireSlip, M3c) [s], in [0, 0.05]; default 5 ms (kDefaultCarcassDampingTime_s says why); 0: spec 2's (M3)
+  double carcass_damping_time_s = kDefaultCarcassDampingTime_s;
   /// The relaxation tire's slip law with this tire's parameters.
   [[nodiscard]] RelaxedSlipLaw relaxedSlipLaw() const {
     return {relaxation_length_m, relaxation_blend_speed_mps, sliding_relaxation_share_min, carcass_damping_time_s};

@@ -74,12 +74,22 @@ inline constexpr double kSlipSpeedFloor_mps = 1.0;
   return w * relaxed_slip + (1.0 - w) * kinematic_slip;
 }
 
+/// The carcass damper's time tau_c = d_x / c_x by default [s] (M3c, docs/model.md 3.4). Linearised about rolling,
+/// the wheel-tire spin mode of (M3) has omega_n0 = sqrt(R^2 Fz mu'(0) / (J sigma)) (387 rad/s for the reference main
+/// wheel at its static load on dry, 240 wet, 162 on ice) and, with the damper, the damping ratio
+///     zeta = (b + omega_n0^2 tau_c) / (2 omega_n0 sqrt(1 + b tau_c)),   b = max(|v|, 1 m/s) / sigma
+/// (zeta = b / (2 omega_n0) without it: 0.06 at 12 m/s on dry, where controllers drove the mode into a limit cycle).
+/// 5 ms is the value that keeps zeta >= 0.5 on the three named runways from v_b = 12 m/s to 72 m/s: 0.86-0.92 on
+/// dry, 0.63-0.77 wet, 0.50-0.83 on ice.
+inline constexpr double kDefaultCarcassDampingTime_s = 0.005;
+
 /// The relaxation-length tire's parameters as its slip law needs them (TireParams holds them per tire).
 struct RelaxedSlipLaw {
   double relaxation_length_m = 0.25;     ///< sigma [m], > 0
   double blend_speed_mps = 12.0;         ///< v_b (relaxedSlipWeight) [m/s], >= 0
   double sliding_share_min = 1.0;        ///< s_min (slidingRelaxationShare) [-], in (0, 1]; 1: off
-  double carcass_damping_time_s = 0.0;   ///< tau_c = d_x / c_x, carcass damper over carcass spring [s], >= 0; 0: off
+  /// tau_c = d_x / c_x, carcass damper over carcass spring [s], >= 0; 0: (M3) alone
+  double carcass_damping_time_s = kDefaultCarcassDampingTime_s;
 };
 
 /// The relaxed slip's rate and the slip the friction law is evaluated at.
@@ -88,11 +98,22 @@ struct RelaxedSlip {
   double force_slip = 0.0;  ///< the slip mu is taken at [-]
 };
 
-/// One evaluation of the relaxation-length tire (docs/model.md, M3 with M3a-M3c):
-/// kappa_dot from (M3) with the sliding tread's relaxation length (M3a); the carcass damper adds
-/// tau_c kappa_dot to the slip the force sees (M3c: the deflection u = sigma kappa with a damper d_x = tau_c c_x
-/// beside the spring gives Fx = c_x (u + tau_c u_dot)), the step limited so that it never passes the kinematic
-/// slip; below v_b the result is handed to the kinematic slip (M3b).
+/// Share of a step in the kinematic slip that the force slip of (M3c) takes at once [-], in [0, 1):
+/// tau_c V / (sigma_eff + tau_c V), V = max(|v|, 1 m/s) (relaxedTireSlip).
+[[nodiscard]] inline double carcassDamperShare(double carcass_damping_time_s, double sigma_eff_m, double hub_speed_mps) {
+  const double damper_length = carcass_damping_time_s * std::max(std::abs(hub_speed_mps), kSlipSpeedFloor_mps);
+  return damper_length / (sigma_eff_m + damper_length);
+}
+
+/// One evaluation of the relaxation-length tire (docs/model.md, M3 with M3a-M3c): the single-contact-point tire,
+/// a carcass spring c_x = Fz mu'(0) / sigma and, beside it, a damper d_x = tau_c c_x between the rim and the contact
+/// patch (Rill, "First order tire dynamics", ECCM 2006; Pacejka, Tire and Vehicle Dynamics, 3rd ed. 2012, ch. 7).
+/// The carcass deflection u = sigma kappa uncoiling at u_dot leaves the patch sliding at the slip
+/// lambda_c = lambda - u_dot / V, and the patch's force is the carcass's: C lambda_c = c_x (u + tau_c u_dot), so
+///     (sigma_eff + tau_c V) kappa_dot = V (lambda - kappa),   force slip lambda_c = kappa + tau_c kappa_dot    (M3c)
+/// with V = max(|v|, 1 m/s) (the floor of M1) and sigma_eff the sliding tread's length (M3a). tau_c = 0 is (M3);
+/// lambda_c lies between kappa and lambda, so the force never runs past the kinematic slip. Below v_b the result is
+/// handed to the kinematic slip (M3b).
 /// @param mu_at_kappa    mu(kappa) on the runway under the tire [-]
 /// @param slope_at_zero  mu'(0) there [-] (0: sigma constant)
 [[nodiscard]] inline RelaxedSlip relaxedTireSlip(const RelaxedSlipLaw& law, double kappa, double mu_at_kappa,
@@ -101,11 +122,11 @@ struct RelaxedSlip {
   const double kinematic = kinematicSlip(hub_speed_mps, wheel_omega_radps, radius_m);
   const double sigma_eff =
       law.relaxation_length_m * slidingRelaxationShare(mu_at_kappa, kappa, slope_at_zero, law.sliding_share_min);
+  const double damper_length = law.carcass_damping_time_s * std::max(std::abs(hub_speed_mps), kSlipSpeedFloor_mps);
   RelaxedSlip r;
-  r.kappa_rate = relaxedSlipRate(kappa, hub_speed_mps, wheel_omega_radps, radius_m, sigma_eff);
-  // kappa_dot = max(|v|, 1) (lambda - kappa) / sigma_eff: a look-ahead of sigma_eff / max(|v|, 1) reaches lambda.
-  const double look_ahead = std::min(law.carcass_damping_time_s, sigma_eff / std::max(std::abs(hub_speed_mps), kSlipSpeedFloor_mps));
-  r.force_slip = relaxedForceSlip(kappa + look_ahead * r.kappa_rate, kinematic, hub_speed_mps, law.blend_speed_mps);
+  r.kappa_rate = relaxedSlipRate(kappa, hub_speed_mps, wheel_omega_radps, radius_m, sigma_eff + damper_length);
+  r.force_slip = relaxedForceSlip(kappa + law.carcass_damping_time_s * r.kappa_rate, kinematic, hub_speed_mps,
+                                  law.blend_speed_mps);
   return r;
 }
 

@@ -11,8 +11,8 @@
 //   q(tau)   = q0 + q_dot tau               pitch rate of the strut (= fuselage) in ground [rad/s]
 //   omega                                   spin of the wheel relative to its strut (the pin rate) [rad/s]
 //   omega_g  = omega - q                    spin in ground (the tire's slip uses it)
-//   kappa_dot = relaxedSlipRate(kappa, v, omega_g, R, sigma)         (without relaxation: kappa = kinematic slip)
-//   T_drive  = mu(kappa) Fz R
+//   kappa_dot, s_f = relaxedTireSlip(...)   (M3 with M3a-M3c, tire_slip.hpp; without relaxation s_f = kinematic slip)
+//   T_drive  = mu(s_f) Fz R
 //   Tb       = brakeTorqueOnWheel(omega, T_drive, Bw, Kb max(P - P0, 0))
 //   J omega_g_dot = T_drive - Bw omega - Tb, so omega_dot = (T_drive - Bw omega - Tb) / J + q_dot,
 //                   except that a held wheel (omega <= 0, free torque within the capacity) keeps omega_dot = 0
@@ -109,7 +109,7 @@ WheelSubmodelRates wheelSubmodelRates(const WheelSubmodelParams& p, const WheelS
 /// lambda = R^2 Fz S / (J max(|v|, 1 m/s)) (docs/model.md, M4), S the friction law's largest slope (B C D for the
 /// magic formula): about 7 500 1/s for the nose wheel at 7 m/s. With the relaxation tire only the kinematic
 /// slip's share of the force slip counts: (1 - w) below the blend speed (M3b) and w times the carcass damper's
-/// look-ahead tau_c max(|v|, 1) / sigma_eff (M3c). At least `minimum`.
+/// share tau_c V / (sigma_eff + tau_c V) (M3c, carcassDamperShare). At least `minimum`.
 [[nodiscard]] inline int stableWheelSubsteps(const WheelSubmodelParams& p, const WheelSubmodelInputs& in,
                                              const WheelSubmodelState& x, double mu_at_kappa, double tau0,
                                              double interval_s, int minimum) {
@@ -123,7 +123,7 @@ WheelSubmodelRates wheelSubmodelRates(const WheelSubmodelParams& p, const WheelS
     const double w = relaxedSlipWeight(v, law.blend_speed_mps);
     const double sigma_eff = law.relaxation_length_m *
                              slidingRelaxationShare(mu_at_kappa, x.kappa, in.friction_slope, law.sliding_share_min);
-    kinematic_share = (1.0 - w) + w * std::min(1.0, law.carcass_damping_time_s * v / sigma_eff);
+    kinematic_share = (1.0 - w) + w * carcassDamperShare(law.carcass_damping_time_s, sigma_eff, v);
   }
   const double rate = kinematic_share * in.radius_m * in.radius_m * Fz * in.friction_slope / (p.spin_inertia_kgm2 * v);
   const double needed = std::ceil(rate * interval_s);

@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <stdexcept>
 #include <cmath>
+#include <numbers>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -70,11 +72,10 @@ double lowestSlipAfterRelease(double v_mps, const RelaxedSlipLaw& law) {
   return lowest;
 }
 
-/// The shipped tire law with the optional refinements on: the sliding tread (M3a, s_min = 0.1) and the carcass
-/// damper (M3c, tau_c = 5 ms, a damping ratio of about 0.9 of the wheel-tire spin mode at the static load on dry).
+/// The shipped tire law (the blend M3b and the carcass damper M3c, tau_c = 5 ms) with the optional sliding tread
+/// (M3a, s_min = 0.1) on as well.
 RelaxedSlipLaw withSlidingTreadAndCarcassDamping(RelaxedSlipLaw law) {
   law.sliding_share_min = 0.1;
-  law.carcass_damping_time_s = 0.005;
   return law;
 }
 
@@ -90,21 +91,104 @@ double carcassOverSpinBound_mps() {
   return ac.mainWheel().rolling_radius_m * std::sqrt(2.0 * E / ac.mainWheel().spin_inertia_kgm2);
 }
 
+/// The wheel-tire spin mode of a free main wheel rolling on dry at its static load at a held hub speed v: the
+/// damped frequency and damping ratio of lambda(t) after a small slip disturbance (1e-4, where mu is linear),
+/// from the successive extrema of the free response A exp(-zeta omega_n t) cos(omega_d t + phi).
+struct SpinMode {
+  double omega_n_radps = 0.0, zeta = 0.0;
+};
+SpinMode measuredSpinMode(double v_mps, double carcass_damping_time_s) {
+  const AircraftParams ac = referenceAircraft();
+  WheelSubmodelParams p;
+  p.spin_inertia_kgm2 = ac.mainWheel().spin_inertia_kgm2;
+  p.bearing_damping_Nms = 0.0;
+  p.braked = false;
+  p.tire_law = ac.mainTire().relaxedSlipLaw();
+  p.tire_law.carcass_damping_time_s = carcass_damping_time_s;
+  PacejkaCoefficients dry;
+  if (!findNamedCondition("dry", dry)) throw std::runtime_error("no dry runway");
+  const double R = ac.mainWheel().rolling_radius_m;
+  const double Fz = (1.0 - ac.staticNoseShare()) * ac.weight_N() / ac.braked_wheels;
+  WheelSubmodelInputs in{v_mps, 0.0, Fz, 0.0, 0.0, 0.0, R, 0.0};
+  in.friction_slope = dry.B * dry.C * dry.D;
+  WheelSubmodelState x{v_mps / R * (1.0 - 1e-4), 0.0, 0.0};
+  WheelSubmodelIntegrals acc;
+  auto mu = [&dry](double slip, double) { return dry.mu(slip); };
+  const double dt = 1e-6;
+  std::vector<std::pair<double, double>> extrema;  // (t, |lambda|) at each sign change of lambda_dot
+  double previous = kinematicSlip(v_mps, x.omega_radps, R), previous_rate = 0.0;
+  for (int k = 1; k <= 100000 && extrema.size() < 5; ++k) {
+    advanceWheelSubmodel(p, in, mu, x, acc, 0.0, dt, 1);
+    const double lambda = kinematicSlip(v_mps, x.omega_radps, R);
+    const double rate = lambda - previous;
+    if (k > 1 && rate * previous_rate < 0.0) extrema.emplace_back(k * dt, std::abs(previous));
+    previous = lambda;
+    previous_rate = rate;
+  }
+  if (extrema.size() < 3) throw std::runtime_error("the mode does not oscillate");
+  // Extrema are half a damped period apart; each halves the amplitude by exp(-zeta omega_n T_d / 2).
+  const double half_period = (extrema[2].first - extrema[0].first) / 2.0;
+  const double decrement = std::log(extrema[0].second / extrema[2].second) / 2.0;  // per half period
+  const double omega_d = std::numbers::pi / half_period;
+  const double zeta = decrement / std::hypot(std::numbers::pi, decrement);
+  return {omega_d / std::sqrt(1.0 - zeta * zeta), zeta};
+}
+
+// The closed form docs/model.md 3.4 derives for the damping of (M3c), and from which the default tau_c is chosen:
+// omega_n = omega_n0 / sqrt(1 + b tau_c), zeta = (b + omega_n0^2 tau_c) / (2 omega_n0 sqrt(1 + b tau_c)), b = v / sigma,
+// omega_n0^2 = R^2 Fz mu'(0) / (J sigma), against the simulated wheel. tau_c = 0 is spec 2's (M3): zeta about
+// v / 200 m/s; the default (5 ms) is checked by the formula at v_b and 72 m/s (it is too well damped to oscillate
+// measurably), the formula itself at 0, 1 and 2 ms, where the mode still rings.
+TEST(LowSpeedTire, CarcassDamperDampsTheWheelTireModeAsDerived) {
+  const AircraftParams ac = referenceAircraft();
+  PacejkaCoefficients dry;
+  ASSERT_TRUE(findNamedCondition("dry", dry));
+  const double R = ac.mainWheel().rolling_radius_m, J = ac.mainWheel().spin_inertia_kgm2;
+  const double sigma = ac.mainTire().relaxation_length_m;
+  const double Fz = (1.0 - ac.staticNoseShare()) * ac.weight_N() / ac.braked_wheels;
+  const double omega_n0 = std::sqrt(R * R * Fz * dry.B * dry.C * dry.D / (J * sigma));
+  auto predicted = [&](double v, double tau) {
+    const double b = v / sigma;
+    return SpinMode{omega_n0 / std::sqrt(1.0 + b * tau), (b + omega_n0 * omega_n0 * tau) / (2.0 * omega_n0 * std::sqrt(1.0 + b * tau))};
+  };
+  for (double v : {20.0, 40.0}) {
+    for (double tau : {0.0, 0.001, 0.002}) {
+      SCOPED_TRACE("v = " + std::to_string(v) + " m/s, tau_c = " + std::to_string(tau) + " s");
+      const SpinMode m = measuredSpinMode(v, tau), f = predicted(v, tau);
+      std::printf("v %4.1f m/s tau_c %.3f s: omega_n %.1f (closed form %.1f) rad/s, zeta %.4f (%.4f)\n", v, tau,
+                  m.omega_n_radps, f.omega_n_radps, m.zeta, f.zeta);
+      EXPECT_NEAR(m.omega_n_radps, f.omega_n_radps, 0.01 * f.omega_n_radps);
+      EXPECT_NEAR(m.zeta, f.zeta, 0.02 * f.zeta);
+    }
+  }
+  // The shipped tau_c: the lightly damped mode of (M3) (0.06 at v_b on dry) is damped at zeta near 0.9.
+  const double tau = ac.mainTire().carcass_damping_time_s;
+  EXPECT_LT(predicted(ac.mainTire().relaxation_blend_speed_mps, 0.0).zeta, 0.07);
+  EXPECT_GT(predicted(ac.mainTire().relaxation_blend_speed_mps, tau).zeta, 0.9);
+  EXPECT_GT(predicted(72.0, tau).zeta, 0.85);
+}
+
 // With the blend, a released wheel never runs ahead of rolling by more than 2 % of the speed at any speed
 // from 4 m/s (the lowest anti-skid off speed shipped) to 40 m/s. Without it (v_b = 0), the stored deflection
 // of the relaxation model drives it far past rolling at low speed (the defect the blend fixes).
 TEST(LowSpeedTire, ReleasedWheelDoesNotOverSpinOverSpeedGrid) {
-  const RelaxedSlipLaw shipped = referenceAircraft().mainTire().relaxedSlipLaw();  // the blend (M3b) alone
+  const RelaxedSlipLaw shipped = referenceAircraft().mainTire().relaxedSlipLaw();  // the blend (M3b) and damper (M3c)
   ASSERT_GT(shipped.blend_speed_mps, 0.0);
+  ASSERT_GT(shipped.carcass_damping_time_s, 0.0);
   RelaxedSlipLaw plain = shipped;  // (M3) as spec 2 writes it
   plain.blend_speed_mps = 0.0;
+  plain.carcass_damping_time_s = 0.0;
+  RelaxedSlipLaw blend_only = shipped;  // the default before the damper
+  blend_only.carcass_damping_time_s = 0.0;
   const RelaxedSlipLaw refined = withSlidingTreadAndCarcassDamping(shipped);
   for (double v : {4.0, 5.0, 6.0, 7.0, 8.0, 10.0, 12.0, 14.0, 17.0, 20.0, 25.0, 30.0, 40.0, 60.0}) {
     SCOPED_TRACE("v = " + std::to_string(v) + " m/s");
     const double lowest_shipped = lowestSlipAfterRelease(v, shipped);
     const double lowest_refined = lowestSlipAfterRelease(v, refined);
-    std::printf("v %5.1f m/s: lowest slip (M3) %.4f | with M3b (default) %.4f | with M3a-c %.4f | carcass bound %.4f\n",
-                v, lowestSlipAfterRelease(v, plain), lowest_shipped, lowest_refined, -carcassOverSpinBound_mps() / v);
+    std::printf("v %5.1f m/s: lowest slip (M3) %.4f | M3b %.4f | M3b+M3c (default) %.4f | with M3a-c %.4f | "
+                "carcass bound %.4f\n",
+                v, lowestSlipAfterRelease(v, plain), lowestSlipAfterRelease(v, blend_only), lowest_shipped,
+                lowest_refined, -carcassOverSpinBound_mps() / v);
     // Below v_b / 2 the friction follows the kinematic slip: no over-spin at all, with or without M3a and M3c.
     if (v <= 0.5 * shipped.blend_speed_mps) EXPECT_GE(lowest_shipped, -1e-3);
     // With the sliding tread and the carcass damper the rim runs ahead of rolling only on what the carcass stored.

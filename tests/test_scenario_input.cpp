@@ -266,4 +266,63 @@ TEST_F(BadInput, OverridesChangeTheRun) {
   EXPECT_GT(std::stod(text.substr(at + 19)), 600.0);  // wet physical limit 675.8 m; dry would be ~430 m
 }
 
+TEST_F(BadInput, AListElementIsAddressedWithADottedIndexToo) {
+  // segments.0 is segments[0]: the wet first segment brakes less, as in OverridesChangeTheRun.
+  const std::string f = writeScenario(base());
+  ASSERT_EQ(runLgsim("run " + run(f, "--set runway.segments.0.condition=wet")).exit_code, 0);
+  std::ifstream s(dir_ / "out" / "summary.json");
+  std::string text((std::istreambuf_iterator<char>(s)), std::istreambuf_iterator<char>());
+  const std::size_t at = text.find("\"stop_distance_m\": ");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_GT(std::stod(text.substr(at + 19)), 600.0);
+}
+
+TEST_F(BadInput, AKeyBelowAListSaysHowToAddressAnElement) {
+  const std::string f = writeScenario(base());
+  expectBadInput(runLgsim("run " + run(f, "--set runway.segments.from_m=5")),
+                 "'runway.segments' is a list: address its elements as runway.segments[0].from_m");
+  expectBadInput(runLgsim("run " + run(f, "--set initial.speed_mps.x=1")),
+                 "'initial.speed_mps' holds a value (72), not a mapping of keys, so it has no key 'x'");
+  expectBadInput(runLgsim("run " + run(f, "--set initial[0]=1")), "'initial' is not a list");
+}
+
+// --set aircraft.<path>=value overrides a key of the aircraft file, checked like the file's own keys.
+TEST_F(BadInput, AnAircraftKeyIsSetThroughAircraftAndCheckedLikeTheFile) {
+  const std::string f = writeScenario(base());
+  expectBadInput(runLgsim("run " + run(f, "--set aircraft.gear.main.tire.damping_Nspm=-1")),
+                 "fighter_chute.yaml (--set aircraft.gear.main.tire.damping_Nspm): key 'gear.main.tire.damping_Nspm'");
+  expectBadInput(runLgsim("run " + run(f, "--set aircraft.gear.main.tire.bogus=1")),
+                 "(--set aircraft.gear.main.tire.bogus): key 'gear.main.tire.bogus': unknown key");
+  expectBadInput(runLgsim("run " + run(f, "--set aircraft.mass_kg=heavy")), "(--set aircraft.mass_kg): key 'mass_kg'");
+  expectBadInput(runLgsim("run " + run(f, "--set aircraft.gear.main.tire.stiffness_Npm.x=1")),
+                 "'aircraft.gear.main.tire.stiffness_Npm' holds a value");
+  // Written without the prefix, the key is not the scenario's: the message says where it belongs.
+  expectBadInput(runLgsim("run " + run(f, "--set gear.main.tire.damping_Nspm=1")),
+                 "key 'gear': unknown key of a scenario: it is a key of the aircraft file (set it there, or with "
+                 "--set aircraft.gear.<key>=value)");
+}
+
+TEST_F(BadInput, AnAircraftOverrideRunsAsTheEditedFileDoes) {
+  std::ifstream in(std::string(LGSIM_SOURCE_DIR) + "/models/aircraft/fighter_chute.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t at = text.find("mass_kg: 15000");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 14, "mass_kg: 12500");
+  std::ofstream(dir_ / "aircraft.yaml") << text;
+  auto stopDistance = [this](const std::string& scenario, const std::string& extra) {
+    const Outcome o = runLgsim("run " + run(scenario, extra));
+    EXPECT_EQ(o.exit_code, 0) << o.output;
+    std::ifstream s(dir_ / "out" / "summary.json");
+    std::string summary((std::istreambuf_iterator<char>(s)), std::istreambuf_iterator<char>());
+    const std::size_t key = summary.find("\"stop_distance_m\": ");
+    return key == std::string::npos ? std::string() : summary.substr(key, summary.find(',', key) - key);
+  };
+  const std::string overridden = stopDistance(writeScenario(base()), "--set aircraft.mass_kg=12500");
+  const std::string nominal = stopDistance(writeScenario(base()), "");
+  const std::string edited = stopDistance(writeScenario(withLine(2, "aircraft: aircraft.yaml")), "");
+  ASSERT_FALSE(overridden.empty());
+  EXPECT_EQ(overridden, edited);
+  EXPECT_NE(overridden, nominal);
+}
+
 }  // namespace

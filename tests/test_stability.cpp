@@ -55,25 +55,32 @@ TEST(AdrcLinearisation, TheOpenLoopWheelSlipPoleIsTheClosedForm) {
 }
 
 TEST(AdrcLinearisation, TheRelaxedWheelHasTheTraceAndDeterminantOfItsTwoByTwoBlock) {
-  // (omega, kappa) block [[-Bw/J, mu' Fz r/J], [-r/sigma, -v/sigma]]; the valve pole -1/tau apart.
-  const SlipLoopPoint p = point(20.0, 0.08, true);
-  const double J = p.inertia_kgm2, s = p.relaxation_length_m, r = p.radius_m, v = p.speed_mps;
-  const double dmu = p.tire.dMuDSlip(p.slip);
-  const double trace = -p.bearing_damping_Nms / J - v / s;
-  const double det = p.bearing_damping_Nms * v / (J * s) + dmu * p.load_N * r * r / (J * s);
-  std::complex<double> sum = 0.0, prod = 1.0;
-  int found_valve = 0;
-  for (auto z : eigenvalues(wheelSlipPlant(p).A)) {
-    if (std::abs(z - std::complex<double>(-1.0 / p.valve.lag_s, 0.0)) < 1e-9 && found_valve == 0) {
-      ++found_valve;
-      continue;
+  // With L = sigma + tau_c v and g = mu' Fz r / J, (M3c) gives the (omega, kappa) block
+  // [[-Bw/J - g tau_c r / L, g (1 - tau_c v / L)], [-r/L, -v/L]]: trace -Bw/J - g tau_c r / L - v / L and determinant
+  // (Bw v / J + mu' Fz r^2 / J) / L; tau_c = 0 is (M3). The valve pole -1/tau apart.
+  for (double tau_c : {0.0, kDefaultCarcassDampingTime_s}) {
+    SlipLoopPoint p = point(20.0, 0.08, true);
+    p.carcass_damping_time_s = tau_c;
+    const double J = p.inertia_kgm2, r = p.radius_m, v = p.speed_mps;
+    const double L = p.relaxation_length_m + tau_c * v;
+    const double dmu = p.tire.dMuDSlip(p.slip);
+    const double g = dmu * p.load_N * r / J;
+    const double trace = -p.bearing_damping_Nms / J - g * tau_c * r / L - v / L;
+    const double det = (p.bearing_damping_Nms * v / J + dmu * p.load_N * r * r / J) / L;
+    std::complex<double> sum = 0.0, prod = 1.0;
+    int found_valve = 0;
+    for (auto z : eigenvalues(wheelSlipPlant(p).A)) {
+      if (std::abs(z - std::complex<double>(-1.0 / p.valve.lag_s, 0.0)) < 1e-9 && found_valve == 0) {
+        ++found_valve;
+        continue;
+      }
+      sum += z;
+      prod *= z;
     }
-    sum += z;
-    prod *= z;
+    EXPECT_EQ(found_valve, 1);
+    EXPECT_NEAR(sum.real(), trace, 1e-9 * std::abs(trace));
+    EXPECT_NEAR(prod.real(), det, 1e-9 * std::abs(det));
   }
-  EXPECT_EQ(found_valve, 1);
-  EXPECT_NEAR(sum.real(), trace, 1e-9 * std::abs(trace));
-  EXPECT_NEAR(prod.real(), det, 1e-9 * std::abs(det));
 }
 
 TEST(AdrcLinearisation, TheTrackingDifferentiatorIsDeadbeatAtH0EqualToH) {

@@ -71,10 +71,16 @@ GearLegParams readLeg(YamlMap m, double static_load_N) {
 
 }  // namespace
 
-AircraftParams loadAircraftFile(const std::string& file) {
+AircraftParams loadAircraftFile(const std::string& file) { return loadAircraftFile(file, {}, ""); }
+
+AircraftParams loadAircraftFile(const std::string& file, const std::vector<std::string>& overrides,
+                                const std::string& shown_prefix) {
+  YAML::Node root = loadYamlFile(file);
   auto source = std::make_shared<YamlSource>();
   source->file = file;
-  YamlMap top(loadYamlFile(file), source, "");
+  source->set_prefix = shown_prefix;
+  for (const auto& o : overrides) source->overridden_paths.insert(applyOverride(root, o, shown_prefix));
+  YamlMap top(root, source, "");
   AircraftParams p;
   p.name = top.string("name");
   p.mass_kg = top.quantity("mass_kg", 1.0);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "models/aircraft.hpp"
 
@@ -10,6 +11,12 @@ namespace lgsim {
 
 /// Loads an aircraft file. Throws InputError naming file, line and key.
 [[nodiscard]] AircraftParams loadAircraftFile(const std::string& file);
+
+/// Loads an aircraft file with overrides (key.path=value, the aircraft file's own paths: `gear.main.tire.damping_Nspm=9000`)
+/// applied before it is checked, so that an overridden value is validated like one written in the file; an error at
+/// an overridden key names the file and `--set <shown_prefix><path>` ("aircraft." when the scenario passes them on).
+[[nodiscard]] AircraftParams loadAircraftFile(const std::string& file, const std::vector<std::string>& overrides,
+                                              const std::string& shown_prefix);
 
 /// The repository's reference aircraft, models/aircraft/fighter_chute.yaml (spec section 1).
 [[nodiscard]] AircraftParams referenceAircraft();

@@ -164,7 +164,16 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   YAML::Node root = loadYamlFile(file);
   auto source = std::make_shared<YamlSource>();
   source->file = file;
-  for (const auto& o : overrides) source->overridden_paths.insert(applyOverride(root, o));
+  // `--set aircraft.<path>=value` overrides a key of the aircraft file the scenario names; `--set aircraft=FILE`
+  // still names another file.
+  const std::string aircraft_prefix = "aircraft.";
+  std::vector<std::string> aircraft_overrides;
+  for (const auto& o : overrides) {
+    if (o.rfind(aircraft_prefix, 0) == 0 && o.find('=') > aircraft_prefix.size())
+      aircraft_overrides.push_back(o.substr(aircraft_prefix.size()));
+    else
+      source->overridden_paths.insert(applyOverride(root, o));
+  }
 
   YamlMap top(root, source, "");
   Scenario sc;
@@ -184,7 +193,7 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
     throw top.error("aircraft", "file '" + sc.aircraft_file + "' does not exist or is not a file");
   LandingSetup& setup = sc.setup;
   BrakeSystemSpec& brake_system = sc.brakes;
-  setup.aircraft = loadAircraftFile(sc.aircraft_file);
+  setup.aircraft = loadAircraftFile(sc.aircraft_file, aircraft_overrides, aircraft_prefix);
   AircraftParams& aircraft = setup.aircraft;
 
   // The plant's aircraft where it differs from the file's (a robustness sample: fuel load, CG height). The
@@ -362,6 +371,12 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   law.max_rate_radps = ns.quantity("max_rate_degps", law.max_rate_radps, kDeg);
   ns.validate(law);
   ns.finish();
+  // An aircraft-file key written at the scenario's top level (`--set gear.main...`): say where it belongs.
+  for (const char* k : {"mass_kg", "gravity_mps2", "air_density_kgpm3", "braked_wheels", "pitch_inertia_kgm2",
+                        "roll_inertia_kgm2", "yaw_inertia_kgm2", "aero", "thrust", "geometry", "brake", "gear"})
+    if (top.has(k))
+      throw top.error(k, std::string("unknown key of a scenario: it is a key of the aircraft file (set it there, or with --set aircraft.") +
+                             k + (std::string(k).find('_') == std::string::npos ? ".<key>" : "") + "=value)");
   top.finish();
   checkQuasiStaticLoads(sc, top);
   return sc;

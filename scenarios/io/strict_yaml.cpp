@@ -52,7 +52,7 @@ bool YamlMap::has(const std::string& key) const {
 std::string YamlMap::location(const std::string& key) const {
   const std::string kp = keyPath(key);
   for (const auto& p : source_->overridden_paths) {
-    if (kp == p || kp.rfind(p + ".", 0) == 0 || kp.rfind(p + "[", 0) == 0) return source_->file + " (--set " + p + ")";
+    if (kp == p || kp.rfind(p + ".", 0) == 0 || kp.rfind(p + "[", 0) == 0) return source_->file + " (--set " + source_->set_prefix + p + ")";
   }
   int line = -1;
   if (node_ && node_.IsMap() && !key.empty()) {
@@ -64,7 +64,7 @@ std::string YamlMap::location(const std::string& key) const {
   if (line < 0) {
     // A node that an override created (no line in the file): name the override below it.
     for (const auto& p : source_->overridden_paths) {
-      if (p.rfind(kp + ".", 0) == 0 || p.rfind(kp + "[", 0) == 0) return source_->file + " (--set " + p + ")";
+      if (p.rfind(kp + ".", 0) == 0 || p.rfind(kp + "[", 0) == 0) return source_->file + " (--set " + source_->set_prefix + p + ")";
     }
   }
   std::ostringstream s;
@@ -278,7 +278,7 @@ struct PathPart {
 std::vector<PathPart> parsePath(const std::string& path, const std::string& assignment) {
   std::vector<PathPart> parts;
   std::size_t i = 0;
-  auto bad = [&]() { return InputError("--set " + assignment + ": malformed key path (use a.b[0].c=value)"); };
+  auto bad = [&]() { return InputError("--set " + assignment + ": malformed key path (use a.b[0].c=value or a.b.0.c=value)"); };
   while (i < path.size()) {
     PathPart part;
     while (i < path.size() && path[i] != '.' && path[i] != '[') part.key += path[i++];
@@ -303,41 +303,65 @@ std::vector<PathPart> parsePath(const std::string& path, const std::string& assi
 }
 }  // namespace
 
-std::string applyOverride(YAML::Node& root, const std::string& assignment) {
+std::string applyOverride(YAML::Node& root, const std::string& assignment, const std::string& shown_prefix) {
+  const std::string shown = shown_prefix + assignment;  // as the user wrote it
   const std::size_t eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0) throw InputError("--set " + assignment + ": expected key.path=value");
+  if (eq == std::string::npos || eq == 0) throw InputError("--set " + shown + ": expected key.path=value");
   const std::string path = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
   YAML::Node value;
   try {
     value = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError("--set " + assignment + ": malformed value: " + e.msg);
+    throw InputError("--set " + shown + ": malformed value: " + e.msg);
   }
-  const auto parts = parsePath(path, assignment);
+  auto parts = parsePath(path, shown);
   // Walk with node copies: yaml-cpp nodes are handles, so assigning through them edits the tree.
   YAML::Node cur = root;
+  // The key path walked so far, as the user wrote it, for the messages.
+  std::string above = shown_prefix.empty() ? std::string() : shown_prefix.substr(0, shown_prefix.size() - 1);
   for (std::size_t k = 0; k < parts.size(); ++k) {
+    PathPart& p = parts[k];
+    // `segments.0.from_m` addresses a list element as `segments[0].from_m` does.
+    if (p.index < 0 && cur.IsSequence()) {
+      if (p.key.empty() || p.key.find_first_not_of("0123456789") != std::string::npos)
+        throw InputError("--set " + shown + ": '" + above + "' is a list: address its elements as " + above +
+                         "[0]." + p.key + " (or " + above + ".0." + p.key + ")");
+      if (p.key.size() > 6) throw InputError("--set " + shown + ": index [" + p.key + "] is past the end of the list");
+      p.index = std::stoi(p.key);
+      p.key.clear();
+    }
     const bool last = (k + 1 == parts.size());
-    const PathPart& p = parts[k];
     if (p.index >= 0) {
-      if (!cur.IsSequence() || p.index > static_cast<int>(cur.size()))
-        throw InputError("--set " + assignment + ": index [" + std::to_string(p.index) + "] is past the end of the list");
+      if (!cur.IsSequence()) {
+        throw InputError("--set " + shown + ": '" + above + "' is not a list, so it has no element [" +
+                         std::to_string(p.index) + "]");
+      }
+      if (p.index > static_cast<int>(cur.size()))
+        throw InputError("--set " + shown + ": index [" + std::to_string(p.index) + "] is past the end of the list '" +
+                         above + "' (" + std::to_string(cur.size()) + " elements; [" + std::to_string(cur.size()) +
+                         "] appends one)");
       if (p.index == static_cast<int>(cur.size())) cur.push_back(YAML::Node(YAML::NodeType::Map));
+      above += "[" + std::to_string(p.index) + "]";
       if (last) {
         cur[p.index] = value;
       } else {
         cur.reset(cur[p.index]);
       }
     } else {
-      if (cur.IsDefined() && !cur.IsNull() && !cur.IsMap())
-        throw InputError("--set " + assignment + ": '" + p.key + "' is below a value that is not a mapping");
+      if (cur.IsDefined() && !cur.IsNull() && !cur.IsMap()) {
+        const std::string was = cur.IsScalar() ? " (" + cur.Scalar() + ")" : "";
+        throw InputError("--set " + shown + ": '" + above + "' holds a value" + was +
+                         ", not a mapping of keys, so it has no key '" + p.key + "'");
+      }
+      above += (above.empty() ? "" : ".") + p.key;
       if (last) {
         cur[p.key] = value;
       } else {
         YAML::Node next = cur[p.key];
         if (!next.IsDefined() || next.IsNull()) {
-          const bool list_next = parts[k + 1].index >= 0;
+          const PathPart& below = parts[k + 1];
+          const bool list_next = below.index >= 0 || below.key.find_first_not_of("0123456789") == std::string::npos;
           cur[p.key] = YAML::Node(list_next ? YAML::NodeType::Sequence : YAML::NodeType::Map);
           next = cur[p.key];
         }

@@ -22,6 +22,7 @@ namespace lgsim {
 struct YamlSource {
   std::string file;
   std::set<std::string> overridden_paths;
+  std::string set_prefix;  ///< what the user wrote before an overridden path ("aircraft." for the aircraft file)
 };
 
 /// A strict view of one YAML mapping. Reading a key marks it as known; finish() rejects the rest.
@@ -95,7 +96,9 @@ class YamlMap {
 
 /// Applies one `--set key.path=value` override, e.g. `runway.segments[0].condition=wet` or
 /// `controller.pressure_MPa=4`. The value is parsed as YAML (so `{from_m: 0, condition: ice}` works).
-/// Returns the normalised key path. Throws InputError for a malformed assignment or a bad index.
-std::string applyOverride(YAML::Node& root, const std::string& assignment);
+/// A list element is `key[0]` or `key.0`. Returns the normalised key path. Throws InputError for a malformed
+/// assignment or a bad index. `shown_prefix` is what the user wrote before `assignment` ("aircraft." for an
+/// aircraft-file key set through the scenario), for the messages.
+std::string applyOverride(YAML::Node& root, const std::string& assignment, const std::string& shown_prefix = "");
 
 }  // namespace lgsim

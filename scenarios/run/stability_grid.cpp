@@ -33,6 +33,7 @@ StabilityReport stabilityGrid(const Scenario& sc, const AdrcParams& gains, const
       p.inertia_kgm2 = ac.mainWheel().spin_inertia_kgm2;
       p.bearing_damping_Nms = ac.mainWheel().bearing_damping_Nms;
       p.relaxation_length_m = ac.mainTire().relaxation_length_m;
+      p.carcass_damping_time_s = ac.mainTire().carcass_damping_time_s;
       p.valve = ac.brake;
       p.transducer_lag_s = sc.brakes.sensors.pressure_lag_s;
       StabilityPoint out{name, v, p.load_N, p.slip, 0.0, 0.0, 0.0};
