@@ -17,6 +17,7 @@
 #include "gear_dynamics/pacejka.hpp"
 #include "gear_dynamics/tire_slip.hpp"
 #include "gear_dynamics/wheel_spin_submodel.hpp"
+#include "gear_dynamics/errors.hpp"
 #include "scenarios/run/runner.hpp"
 #include "support/setups.hpp"
 
@@ -199,11 +200,9 @@ TEST(LowSpeedTire, ReleasedWheelDoesNotOverSpinOverSpeedGrid) {
 }
 
 // The closed loop at low speed: the reduced model with the relaxation tire (where the over-spin was found: slip
-// down to -1.72 at 3.6 m/s) and the refinements M3a-M3c, from 20 m/s down to 4 m/s under every feedback controller
-// on each runway. Every run completes (its invariants hold, scenarios/run/invariants.hpp) and its lowest slip
-// (`slip_min`) stays within what the carcass can store. (With M3b alone, the default, PID and bang-bang on dry
-// still over-spin enough between 6 and 12 m/s for Eqs. 2-3 to give a negative nose load: the run then ends with
-// that error, README "Known limits".)
+// down to -1.72 at 3.6 m/s), its defaults (M3b, M3c) and the sliding tread (M3a), from 20 m/s down to 4 m/s under
+// every feedback controller on each runway. Every run completes (its invariants hold, scenarios/run/invariants.hpp)
+// and its lowest slip (`slip_min`) stays within what the carcass can store.
 TEST(LowSpeedTire, ClosedLoopRunsWithTheRefinedRelaxationTireStayNearRollingDownToTheOffSpeed) {
   const std::vector<std::pair<std::string, ControllerConfig>> controllers = {
       {"pid", test::controller(PidParams{})},         {"bang_bang", test::controller(BangBangParams{})},
@@ -231,6 +230,47 @@ TEST(LowSpeedTire, ClosedLoopRunsWithTheRefinedRelaxationTireStayNearRollingDown
         ADD_FAILURE() << e.what();
       }
     }
+  }
+}
+
+// The residual class of the random scenarios (README "Reliability"): on the reduced model with the relaxation tire,
+// a controller drove (M3)'s lightly damped wheel-tire mode (zeta 0.06 at 12 m/s on dry) into a limit cycle in which
+// the relaxed slip dipped below 0, the friction drove the wheel, and with the main gear 0.4 m behind a CG 2 m high
+// Eqs. 2-3 put the nose load below 0 (bang-bang on dry from 25 m/s: at 0.06 s). With the carcass damper of the
+// default (M3c) the same run brakes to 12 m/s with both gear loads >= 0 at every controller sample and the rim never
+// leading rolling by more than the carcass can pay for (carcassOverSpinBound_mps, 4.5 m/s; measured 2.6 m/s).
+TEST(LowSpeedTire, TheCarcassDamperEndsTheLimitCycleThatDroveTheNoseLoadNegative) {
+  auto reproducer = [](double carcass_damping_time_s) {
+    Scenario sc = test::with(test::landingOn("dry"), test::controller(BangBangParams{}));
+    sc.setup.reduced.tire_relaxation = true;
+    sc.setup.aircraft.geometry.main_gear_aft_m = 0.4;
+    sc.setup.aircraft.geometry.cg_height_m = 2.0;
+    sc.setup.aircraft.gear.main.tire.carcass_damping_time_s = carcass_damping_time_s;
+    sc.setup.initial.speed_mps = 25.0;
+    sc.setup.end.speed_mps = 12.0;
+    return sc;
+  };
+  const double shipped = referenceAircraft().mainTire().carcass_damping_time_s;
+  ASSERT_GT(shipped, 0.0);
+  const RunResult r = runScenarioKeepingSamples(reproducer(shipped));
+  ASSERT_TRUE(r.metrics.stopped);
+  ASSERT_FALSE(r.record.control.empty());
+  double lead_max_mps = 0.0;
+  for (const ControlSample& c : r.record.control) {
+    ASSERT_GE(c.Fz_nose_N, 0.0) << "t = " << c.t_s;
+    ASSERT_GE(c.Fz_main_N, 0.0) << "t = " << c.t_s;
+    lead_max_mps = std::max(lead_max_mps, -c.slip * std::max(c.v_mps, kSlipSpeedFloor_mps));
+  }
+  std::printf("tau_c %.3f s: slip_min %.4f, largest lead of the rim over rolling %.3f m/s (carcass bound %.3f m/s)\n",
+              shipped, r.metrics.slip_min, lead_max_mps, carcassOverSpinBound_mps());
+  EXPECT_LE(lead_max_mps, carcassOverSpinBound_mps());
+  EXPECT_GE(r.metrics.slip_min, -carcassOverSpinBound_mps() / 12.0);
+  // Spec 2's (M3) alone: the run's own check ends it on the negative nose load.
+  try {
+    (void)runScenario(reproducer(0.0));
+    ADD_FAILURE() << "(M3) without the damper was expected to drive the nose load negative";
+  } catch (const SimulationError& e) {
+    EXPECT_NE(std::string(e.what()).find("nose-gear load"), std::string::npos) << e.what();
   }
 }
 
