@@ -96,6 +96,18 @@ TEST_F(InputReliability, AScenarioNameThatLeavesTheResultsFolderIsRefused) {
   }
 }
 
+TEST_F(InputReliability, AnAircraftThatCannotSlowDownIsBadInputAtLoadTime) {
+  // Residual thrust that grows with speed (720 kN at 72 m/s) or a huge one at rest: the aircraft speeds up past v0,
+  // where the load-time checks never looked (the run used to end with exit 1 on a negative main-gear load at 1.3 s),
+  // or cannot reach the stop speed (found by the physical limit, without file or key).
+  for (const std::string set : {"aircraft.thrust.slope_N_per_mps=1e4", "aircraft.thrust.at_rest_N=2e5"}) {
+    const Outcome o = runLgsim("run " + scenario() + " --out " + (dir_ / "out").string() + " --set " + set);
+    expectBadInput(o, "short.yaml", "key 'aircraft'");
+    EXPECT_NE(o.output.find("cannot slow down"), std::string::npos) << o.output;
+    EXPECT_FALSE(fs::exists(dir_ / "out"));
+  }
+}
+
 TEST_F(InputReliability, AnExplicitEmptyValueIsAnErrorNotTheDefault) {
   expectBadInput(runLgsim("run " + scenario("chute: {deploy_time_s: }\n") + " --out " + (dir_ / "o").string()),
                  "short.yaml:8", "chute.deploy_time_s");

@@ -36,6 +36,18 @@ void checkQuasiStaticLoads(const Scenario& sc, const YamlMap& top) {
             << " N < 0: the aircraft would leave the ground or tip over; check geometry, mass, lift and thrust";
           throw top.error("aircraft", w.str());
         }
+        // A run is checked up front only over [v_end, v0]: an aircraft whose residual thrust beats the drag, the
+        // chute and the runway's best braking at some speed in it would speed up past v0 (where nothing was checked)
+        // or never reach the stop speed.
+        const AirframeForces f = airframeForces(s.aircraft, v, chute);
+        const double braking_N = mu * loads.main_per_wheel_N * s.aircraft.braked_wheels;
+        if (mu == mu_max && chute == s.chute.enabled && !(braking_N + f.drag_N + f.chute_N > f.thrust_N)) {
+          std::ostringstream w;
+          w << "aircraft '" << s.aircraft.name << "': at " << v << " m/s the residual thrust (" << f.thrust_N
+            << " N) is not below the drag, the chute and the runway's best braking (mu = " << mu << ": "
+            << braking_N + f.drag_N + f.chute_N << " N): the aircraft cannot slow down; check thrust, mass and the runway";
+          throw top.error("aircraft", w.str());
+        }
       }
     }
   }
