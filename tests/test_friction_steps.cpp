@@ -3,7 +3,11 @@
 // classification of a run's deep skids and locks (scenarios/run/friction_steps.hpp).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <utility>
+#include <vector>
 
 #include "gear_dynamics/release_bound.hpp"
 #include "models/ground_loads.hpp"
@@ -32,7 +36,10 @@ BrakeActuatorParams valve(double delay_s, double lag_s, double rate_MPa_per_s) {
 
 /// Spec 11's set-up: the main wheel held at slip 0.10 on dry at speed v with load Fz (0: the quasi-static load
 /// braking at mu(0.10), chute out), the valve settled on the pressure that holds it, then the step to wet.
-ReleaseBoundInput heldOnDry(double v, double Fz, const BrakeActuatorParams& plant_valve, bool relaxation) {
+/// Spec 11's figures are for spec 2's tire, (M3) without the carcass damper (tau_c = 0); `carcass_damping_time_s`
+/// < 0 keeps that, otherwise the tire has the given tau_c (the default's figures: CarcassDamperMovesTheBoundLittle).
+ReleaseBoundInput heldOnDry(double v, double Fz, const BrakeActuatorParams& plant_valve, bool relaxation,
+                            double carcass_damping_time_s = -1.0) {
   const AircraftParams ac = referenceAircraft();
   const PacejkaCoefficients dry = named("dry");
   const double slip = 0.10, mu = dry.mu(slip), r = ac.mainWheel().rolling_radius_m;
@@ -43,6 +50,7 @@ ReleaseBoundInput heldOnDry(double v, double Fz, const BrakeActuatorParams& plan
   in.wheel.spin_inertia_kgm2 = ac.mainWheel().spin_inertia_kgm2;
   in.wheel.bearing_damping_Nms = ac.mainWheel().bearing_damping_Nms;
   in.wheel.tire_law = ac.mainTire().relaxedSlipLaw();
+  in.wheel.tire_law.carcass_damping_time_s = std::max(carcass_damping_time_s, 0.0);
   in.wheel.relaxation = relaxation;
   in.wheel.brake = plant_valve;
   in.tire = named("wet");
@@ -105,6 +113,24 @@ TEST(ReleaseBound, At14MetresPerSecondTheSlipReachesLockAtTheHigherLoad) {
   EXPECT_GT(heavy.time_above_deep_s, light.time_above_deep_s);
   EXPECT_GE(heavy.peak_slip, kLockedSlip);
   EXPECT_GT(heavy.lock_s, 0.0);
+}
+
+// The shipped tire's carcass damper (M3c, 5 ms) passes a share tau_c v / (sigma + tau_c v) of a slip step to the
+// force at once (0.22 at 14 m/s, 0.43 at 38 m/s), so the wheel feels the drop sooner: the bound's peak slip is at
+// least (M3)'s at each of the spec's points (printed for docs/model.md 12.2; the most at 14 m/s and 50 kN, 0.80
+// against 0.71).
+TEST(ReleaseBound, TheCarcassDamperPassesTheDropSoonerSoTheBoundPeaksNoLower) {
+  const double tau_c = referenceAircraft().mainTire().carcass_damping_time_s;
+  ASSERT_GT(tau_c, 0.0);
+  for (const auto& [v, Fz] : std::vector<std::pair<double, double>>{{38.0, 50e3}, {25.0, 50e3}, {25.0, 60e3},
+                                                                  {14.0, 50e3}, {14.0, 60e3}}) {
+    const ReleaseBoundResult plain = bound(heldOnDry(v, Fz, kNominal, true));
+    const ReleaseBoundResult damped = bound(heldOnDry(v, Fz, kNominal, true, tau_c));
+    std::printf("v %4.1f m/s Fz %2.0f kN: (M3) peak %.3f, %2.0f ms above 0.3, lock %2.0f ms | tau_c %.3f s: peak %.3f, "
+                "%2.0f ms, lock %2.0f ms\n", v, Fz / 1e3, plain.peak_slip, plain.time_above_deep_s * 1e3,
+                plain.lock_s * 1e3, tau_c, damped.peak_slip, damped.time_above_deep_s * 1e3, damped.lock_s * 1e3);
+    EXPECT_GE(damped.peak_slip, plain.peak_slip - 1e-9);
+  }
 }
 
 TEST(ReleaseBound, InstantaneousSlipLocksLongerThanTheRelaxedTire) {
