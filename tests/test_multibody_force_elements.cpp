@@ -152,11 +152,13 @@ TEST(MultibodyForceElements, TireAppliesRadialLoadAndPacejkaForceAtTheContactPoi
       for (SimTK::MobilizedBodyIndex b(1); b < f.sys.matter().getNumBodies(); ++b)
         if (b != wheel) EXPECT_EQ(c.body[b].norm(), 0.0) << "body " << int(b);
       EXPECT_EQ(c.mobility.norm(), 0.0);
-      // Relaxation-length slip (spec 2): sigma kappa_dot = v - omega R - max(|v|, 1) kappa.
-      const double sigma =
-          leg == Leg::Main ? f.ac.gear.main.tire.relaxation_length_m : f.ac.gear.nose.tire.relaxation_length_m;
+      // Relaxation-length slip with the carcass damper (spec 2's M3 with M3c, docs/model.md 3.4):
+      // (sigma + tau_c V) kappa_dot = v - omega R - V kappa, V = max(|v|, 1).
+      const TireParams& tire = leg == Leg::Main ? f.ac.gear.main.tire : f.ac.gear.nose.tire;
+      const double V = std::max(std::abs(t.v), 1.0);
       const double kappa = f.sys.tire(leg).getRelaxedSlip(s);
-      const double kappa_dot = (t.v - t.omega * t.R - std::max(std::abs(t.v), 1.0) * kappa) / sigma;
+      const double kappa_dot = (t.v - t.omega * t.R - V * kappa) /
+                               (tire.relaxation_length_m + tire.carcass_damping_time_s * V);
       EXPECT_NEAR(f.sys.tire(leg).getRelaxedSlipRate(s), kappa_dot, 1e-9 * std::max(std::abs(kappa_dot), 1.0));
 
       const TireParams& p = f.sys.lumpedTire(leg);
