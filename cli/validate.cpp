@@ -28,8 +28,8 @@ physical reason. Beside each comparison: the reduced model re-run with the multi
 and braking attitude, and whether that closes the gap. constant_pressure runs at 1.5 MPa unless --set
 controller.pressure_MPa says otherwise (below the ice friction torque: no lock on any runway).
 Default scenarios: the shipped dry, wet, ice, paper_mixed_runway and ice_to_dry.
-The 3D model (spec 12): each symmetric ground-start scenario (default: those five and paper_mixed_runway_time) also
-runs on the planar multibody model and on multibody3d with the same controller: stop distance within 0.5 %, mean
+The 3D model (spec 12): each symmetric scenario (default: those five, paper_mixed_runway_time, touchdown_dry and
+touchdown_mixed) also runs on the planar multibody model and on multibody3d with the same controller: stop distance within 0.5 %, mean
 main load (each wheel) and nose load within 1 % (the spec's tolerances: on a symmetric runway the equations agree).
 Outputs: DIR/validation.csv, DIR/validation.md (README "Validating the multibody model"), DIR/validation_3d.csv.
 Exit codes: 0 every comparison passes; 3 a comparison fails (validation.md marks it FAIL); 1 a run failed;
@@ -46,11 +46,12 @@ std::vector<std::string> splitList(const std::string& text) {
   return items;
 }
 
-/// The 3D check's default set: every shipped symmetric ground-start scenario (the touchdown ones are not: the 3D
-/// model starts on the ground; split_mu and split_mu_wet are not symmetric).
+/// The 3D check's default set: every shipped symmetric scenario, ground and touchdown starts (split_mu and
+/// split_mu_wet are not symmetric).
 std::vector<std::string> default3dScenarios() {
   std::vector<std::string> files;
-  for (const char* s : {"dry", "wet", "ice", "paper_mixed_runway", "paper_mixed_runway_time", "ice_to_dry"})
+  for (const char* s : {"dry", "wet", "ice", "paper_mixed_runway", "paper_mixed_runway_time", "ice_to_dry",
+                        "touchdown_dry", "touchdown_mixed"})
     files.push_back(std::string(LGSIM_SOURCE_DIR) + "/scenarios/" + s + ".yaml");
   return files;
 }
@@ -111,7 +112,7 @@ int runValidateCommand(const ValidateOptions& o) {
       jobs.push_back({c, loadScenarioFile(file, red), loadScenarioFile(file, mb)});
     }
   }
-  // The 3D model against the planar multibody model (spec 12) on the symmetric ground starts among the files.
+  // The 3D model against the planar multibody model (spec 12) on the symmetric scenarios among the files.
   struct Job3d {
     std::string controller;
     Scenario planar, three_d;
@@ -126,7 +127,7 @@ int runValidateCommand(const ValidateOptions& o) {
       planar.push_back("model=multibody");
       three_d.push_back("model=multibody3d");
       Scenario p = loadScenarioFile(file, planar);
-      if (!isSymmetricGroundStart(p)) continue;
+      if (!isSymmetricScenario(p)) continue;
       jobs3d.push_back({c, std::move(p), loadScenarioFile(file, three_d)});
     }
   }

@@ -100,4 +100,6 @@ double oleoStaticStroke(const OleoStrutParams& p, double force_N) {
   return p.gas_volume_m3 / p.piston_area_m2 * (1.0 - std::pow(F0 / force_N, 1.0 / p.polytropic_exponent));
 }
 
+double oleoHangingStroke(const OleoStrutParams& p) { return -oleoGasForce(p, 0.0) / p.end_stop_stiffness_Npm; }
+
 }  // namespace lgsim

@@ -55,4 +55,9 @@ struct OleoStrutForce {
 /// s = (V0 / A) (1 - (p0 A / F)^(1/n)); 0 when F <= p0 A (the strut stays fully extended).
 [[nodiscard]] double oleoStaticStroke(const OleoStrutParams& p, double force_N);
 
+/// The stroke of a strut that carries no load (a leg hanging in the air before touchdown, spec 10): the
+/// extension stop's spring balances the gas preload, s = -p0 A / k_stop (< 0, beyond full extension). The
+/// unsprung weight is left out: in free fall it loads neither. The same for a lumped strut (both scale by n).
+[[nodiscard]] double oleoHangingStroke(const OleoStrutParams& p);
+
 }  // namespace lgsim

@@ -58,6 +58,14 @@ struct GearLoads {
 [[nodiscard]] double touchdownLiftSlope(const AircraftParams& ac, double speed_mps, double pitch_rad,
                                         double lift_fraction);
 
+/// The lift coefficient at nose-up pitch theta [-]: Cy(theta) = Cy + dCy/dtheta max(theta, 0), dCy/dtheta the
+/// touchdown lift slope (touchdownLiftSlope; 0 for ground starts: the ground-roll Cy of spec 3). Only nose-up
+/// pitch adds lift: the slope is the rotation from the ground-roll configuration, not a wing's lift curve
+/// (models/multibody/force_elements.hpp, AirframeLoadsElement). Both multibody models' airframe elements use it.
+[[nodiscard]] inline double liftCoefficientAtPitch(const AircraftParams& ac, double lift_slope_per_rad, double pitch_rad) {
+  return ac.aero.lift_coefficient + lift_slope_per_rad * (pitch_rad > 0.0 ? pitch_rad : 0.0);
+}
+
 /// Longitudinal acceleration m v_dot = T0 - Fxa - Fs - n mu Fzm (spec 3) [m/s^2].
 [[nodiscard]] inline double longitudinalAcceleration(const AircraftParams& ac, const AirframeForces& f, double mu_main,
                                 double main_load_per_wheel_N) {

@@ -12,6 +12,7 @@
 #include "scenarios/io/aircraft_file.hpp"
 #include "scenarios/io/scenario_file.hpp"
 #include "scenarios/run/metrics.hpp"
+#include "scenarios/run/runner.hpp"
 #include "scenarios/run/validation_3d.hpp"
 #include "tests/support/setups.hpp"
 
@@ -197,13 +198,46 @@ TEST(Multibody3d, LowSelectOnSplitMuStaysWithinTwoMetresOfTheCentrelineWithTheCa
   EXPECT_GT(rec.x_end_m, 900.0);  // braked at the ice's friction on both sides: far longer than on dry (437 m)
 }
 
+TEST(Multibody3d, ATouchdownReproducesThePlanarModelsAndStaysSymmetric) {
+  // touchdown_dry's first 0.6 s (both models' default couplings: the planar multirate, the 3D monolithic): the mains
+  // touch and spin up, the main struts reach their peak stroke, the brakes arm and the nose comes down. On a symmetric
+  // runway the 3D model's two main legs are the planar model's lumped one split in two: the spin-up drag (both wheels)
+  // and the peak strokes within the spec's 1 % for loads, and nothing to the side but round-off.
+  const std::string file = std::string(LGSIM_SOURCE_DIR) + "/scenarios/touchdown_dry.yaml";
+  const std::vector<std::string> shorter = {"end.time_max_s=0.6", "output.sample_time_s=0.005"};
+  std::vector<std::string> planar_set = shorter, three_d_set = shorter;
+  planar_set.push_back("model=multibody");
+  three_d_set.push_back("model=multibody3d");
+  const Scenario planar = loadScenarioFile(file, planar_set), three_d = loadScenarioFile(file, three_d_set);
+  EXPECT_TRUE(isSymmetricScenario(planar));  // validate's 3D check takes the touchdown scenarios
+  const RunResult p = runScenario(planar), t = runScenario(three_d);
+  const nlohmann::json& ps = p.record.extra_summary;
+  const nlohmann::json& ts = t.record.extra_summary;
+  const double drag_planar = ps.at("spin_up_drag_peak_N").get<double>(), drag_3d = ts.at("spin_up_drag_peak_N").get<double>();
+  EXPECT_GT(drag_planar, 1e5);  // a real spin-up (178 kN for both wheels, README)
+  EXPECT_NEAR(drag_3d, drag_planar, 0.01 * drag_planar);
+  const double main_planar = ps.at("strut_stroke_peak_m").at("main").get<double>();
+  EXPECT_GT(main_planar, 0.2);  // the main struts took the sink rate (0.234 m of 0.25)
+  for (const char* side : {"left", "right"})
+    EXPECT_NEAR(ts.at("strut_stroke_peak_m").at(side).get<double>(), main_planar, 0.01 * main_planar) << side;
+  // Each main wheel's channel armed at spin-up (touchdown protection per channel) and braked before the end.
+  EXPECT_GT(maxAbs(column(t.record, "brake_pressure_left_Pa")), 1e6);
+  EXPECT_GT(maxAbs(column(t.record, "brake_pressure_right_Pa")), 1e6);
+  // Symmetry to round-off, through the spin-up's impulse and the derotation.
+  EXPECT_NEAR(ts.at("strut_stroke_peak_m").at("left").get<double>(), ts.at("strut_stroke_peak_m").at("right").get<double>(),
+              1e-12);
+  EXPECT_LT(maxAbs(column(t.record, "lateral_m")), 1e-9);
+  EXPECT_LT(maxAbs(column(t.record, "heading_deg")), 1e-8);
+  EXPECT_LT(maxAbs(column(t.record, "roll_deg")), 1e-8);
+}
+
 TEST(Multibody3d, EveryShippedSymmetricScenarioReproducesThePlanarModel) {
   // lgsim validate's 3D check with each file's own controller (the oracle or the ADRC; validate adds constant
   // pressure): stop distance within 0.5 %, mean loads within 1 % (spec 12). About 10 s of one core.
   for (const char* name : {"dry", "wet", "ice", "paper_mixed_runway", "paper_mixed_runway_time", "ice_to_dry"}) {
     const std::string file = std::string(LGSIM_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
     const Scenario planar = loadScenarioFile(file, {"model=multibody"});
-    ASSERT_TRUE(isSymmetricGroundStart(planar)) << name;
+    ASSERT_TRUE(isSymmetricScenario(planar)) << name;
     const Validation3dCase c = validate3dCase(planar.brakes.controller.type(), planar,
                                               loadScenarioFile(file, {"model=multibody3d"}));
     EXPECT_TRUE(c.error.empty()) << name << ": " << c.error;

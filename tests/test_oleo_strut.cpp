@@ -70,5 +70,14 @@ TEST(OleoStrut, StaticStrokeInvertsTheGasLaw) {
   EXPECT_EQ(oleoStaticStroke(p, 1e3), 0.0);
 }
 
+TEST(OleoStrut, AHangingStrutRestsOnItsExtensionStopWithNoNetForce) {
+  const OleoStrutParams p = mainLeg();
+  const double s = oleoHangingStroke(p);
+  EXPECT_NEAR(s, -2.5e6 * 0.010 / 5e7, 1e-15);  // -p0 A / k_stop: half a millimetre beyond full extension
+  EXPECT_NEAR(calcOleoStrutForce(p, s, 0.0).total_N, 0.0, 1e-9);
+  // The same for the planar model's lumped strut (n legs in parallel).
+  EXPECT_NEAR(oleoHangingStroke(p.lumped(2)), s, 1e-15);
+}
+
 }  // namespace
 }  // namespace lgsim

@@ -17,6 +17,7 @@
 #include "gear_dynamics/oleo_strut.hpp"
 #include "gear_dynamics/tire_radial.hpp"
 #include "models/aircraft.hpp"
+#include "models/ground_loads.hpp"
 #include "models/landing_setup.hpp"
 #include "models/runway.hpp"
 
@@ -207,7 +208,7 @@ class AirframeLoadsElement final : public SimTK::Force::Custom::Implementation {
   [[nodiscard]] double getExternalWork(const SimTK::State& s) const { return matter_.getZ(s)[work_ix_]; }
   /// Cy(theta) as above [-].
   [[nodiscard]] double calcLiftCoefficient(double pitch_rad) const {
-    return ac_.aero.lift_coefficient + lift_slope_per_rad_ * std::max(pitch_rad, 0.0);
+    return liftCoefficientAtPitch(ac_, lift_slope_per_rad_, pitch_rad);
   }
   [[nodiscard]] double getLiftSlope() const { return lift_slope_per_rad_; }
 

@@ -191,11 +191,9 @@ State LandingSystem::makeTouchdownState(double speed_mps, double sink_rate_mps, 
                                         double clearance_m) const {
   State s = system_.getDefaultState();
   s.setTime(0.0);
-  // Struts hang on their extension stops: the gas preload balanced by the stop spring (in free fall
-  // the unsprung weight loads neither).
+  // Struts hang on their extension stops (oleoHangingStroke).
   for (const LegModel& L : legs_) {
-    const double s0 = -oleoGasForce(L.oleo_params, 0.0) / L.oleo_params.end_stop_stiffness_Npm;
-    L.strut.setOneQ(s, 0, s0);
+    L.strut.setOneQ(s, 0, oleoHangingStroke(L.oleo_params));
     L.wheel.setOneU(s, 0, 0.0);
   }
   fuselage_.setOneQ(s, 0, pitch_rad);

@@ -169,14 +169,19 @@ class WheelBrake3dElement final : public SimTK::Force::Custom::Implementation {
 /// drag opposite the CG reference point's velocity on the runway plane and lift along Z, through the CG; the chute
 /// opposite that velocity at the body point hs above the CG (it trails in the relative wind; no wind); thrust
 /// along the body X axis ht above the CG. The speed is the magnitude of that velocity. On a straight roll these
-/// are the planar element's loads exactly. Lift: the ground-roll Cy (3D runs start on the ground).
+/// are the planar element's loads exactly. Lift: Cy(theta) = Cy + dCy/dtheta max(theta, 0) (liftCoefficientAtPitch,
+/// models/ground_loads.hpp), theta the fuselage X axis's elevation above the runway plane (nose up positive; the
+/// planar element's pitch on a level, straight roll); dCy/dtheta is 0 for ground starts and the touchdown lift slope
+/// for touchdown starts (touchdownLiftSlope), as in the planar model.
 class Airframe3dElement final : public SimTK::Force::Custom::Implementation {
  public:
   Airframe3dElement(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::MobilizedBody& fuselage,
-                    const AircraftParams& ac, ChuteSettings chute, bool enabled)
-      : matter_(matter), fuselage_(fuselage), ac_(ac), chute_(chute), enabled_(enabled) {}
+                    const AircraftParams& ac, ChuteSettings chute, bool enabled, double lift_slope_per_rad = 0.0)
+      : matter_(matter), fuselage_(fuselage), ac_(ac), chute_(chute), enabled_(enabled),
+        lift_slope_per_rad_(lift_slope_per_rad) {}
 
   [[nodiscard]] double getExternalWork(const SimTK::State& s) const { return matter_.getZ(s)[work_ix_]; }
+  [[nodiscard]] double getLiftSlope() const { return lift_slope_per_rad_; }
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector_<SimTK::Vec3>& particle_forces, SimTK::Vector& mobility_forces) const override;
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
@@ -195,6 +200,7 @@ class Airframe3dElement final : public SimTK::Force::Custom::Implementation {
   const AircraftParams& ac_;
   ChuteSettings chute_;
   bool enabled_;
+  double lift_slope_per_rad_;  // dCy/dtheta for nose-up pitch [1/rad], >= 0
   mutable SimTK::ZIndex work_ix_;
 };
 

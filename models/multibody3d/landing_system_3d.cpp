@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "gear_dynamics/errors.hpp"
+#include "gear_dynamics/oleo_strut.hpp"
 
 namespace lgsim::mb3d {
 
@@ -90,7 +91,7 @@ LandingSystem3d::LandingSystem3d(const AircraftParams& ac, const Runway& runway,
     SimTK::Force::Custom(forces_, wb);
     L.brake = wb;
   }
-  auto* air = new Airframe3dElement(matter_, fuselage_, ac_, chute, options.airframe_loads);
+  auto* air = new Airframe3dElement(matter_, fuselage_, ac_, chute, options.airframe_loads, options.lift_slope_per_rad);
   SimTK::Force::Custom(forces_, air);
   airframe_ = air;
   fuselage_.setDefaultTranslation(Vec3(0.0, 0.0, hc));
@@ -210,6 +211,40 @@ State LandingSystem3d::makeTrimmedState(double speed_mps) const {
     m << "the 3D multibody trim at " << speed_mps << " m/s did not converge (residual " << r.norm() << ")";
     throw SimulationError(m.str());
   }
+  return s;
+}
+
+State LandingSystem3d::makeTouchdownState(double speed_mps, double sink_rate_mps, double pitch_rad,
+                                          double clearance_m) const {
+  State s = system_.getDefaultState();
+  s.setTime(0.0);
+  for (const LegModel& L : legs_) {
+    L.strut.setOneQ(s, 0, oleoHangingStroke(L.oleo_params));
+    L.wheel.setOneU(s, 0, 0.0);
+  }
+  // theta is nose-down positive (landing_system_3d.hpp): a nose-up pitch is theta = -pitch.
+  setAttitude(s, 0.0, -pitch_rad, 0.0);
+  system_.realize(s, SimTK::Stage::Position);
+  // Both main hubs are at one height (wings level): put them R0 + clearance above the runway.
+  const double main_hub_at_zero_height = legs_[int(Wheel::Left)].wheel.getBodyOriginLocation(s)[2];
+  setAttitude(s, legs_[int(Wheel::Left)].tire_params.free_radius_m + clearance_m - main_hub_at_zero_height, -pitch_rad,
+              0.0);
+  fuselage_.setUToFitLinearVelocity(s, Vec3(speed_mps, 0.0, -sink_rate_mps));
+  fuselage_.setUToFitAngularVelocity(s, Vec3(0));
+  system_.realize(s, SimTK::Stage::Velocity);
+  // A wheel that does not turn: the relaxed slip sits at the kinematic one (1 for a main wheel), the relaxed slip
+  // angle at the kinematic one (0: no lateral velocity).
+  double slip[3], slip_angle[3];
+  for (int i = 0; i < 3; ++i) {
+    const TireContact3d c = legs_[i].tire->calcContact(s);
+    slip[i] = c.slip;
+    slip_angle[i] = c.slip_angle_rad;
+  }
+  for (int i = 0; i < 3; ++i) {
+    legs_[i].tire->setRelaxedSlip(s, slip[i]);
+    legs_[i].tire->setRelaxedSlipAngle(s, slip_angle[i]);
+  }
+  system_.realize(s, SimTK::Stage::Velocity);
   return s;
 }
 

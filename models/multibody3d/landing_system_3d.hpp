@@ -46,6 +46,7 @@ struct LandingSystem3dOptions {
   bool airframe_loads = true;
   bool tire_relaxation = true;          ///< longitudinal and lateral relaxation states (spec 2, 12)
   bool nose_steered = false;            ///< false: castering nose (spec 12 default); true: steered by the model
+  double lift_slope_per_rad = 0.0;      ///< dCy/dtheta nose-up (Airframe3dElement); 0: ground-roll lift [1/rad]
   LateralPacejkaParams main_lateral{8.0, 1.3, 0.5};  ///< spec 12
   LateralPacejkaParams nose_lateral{8.0, 1.3, 0.4};
 };
@@ -98,6 +99,12 @@ class LandingSystem3d {
   /// found by Newton on the heave, pitch and roll accelerations and the three stroke accelerations (roll comes out
   /// zero on a symmetric aircraft). Throws SimulationError if Newton does not converge.
   [[nodiscard]] SimTK::State makeTrimmedState(double speed_mps) const;
+  /// Touchdown start (spec 10, the planar model's LandingSystem::makeTouchdownState in 3D): airborne at `speed` along
+  /// the centreline, sinking at `sink_rate`, nose up by `pitch`, wings level, no heading, no lateral or angular
+  /// velocity, both main tires `clearance` above the runway, struts hanging on their extension stops
+  /// (oleoHangingStroke), wheels not turning (the relaxed slips at the kinematic ones).
+  [[nodiscard]] SimTK::State makeTouchdownState(double speed_mps, double sink_rate_mps, double pitch_rad,
+                                                double clearance_m) const;
 
  private:
   struct LegModel {

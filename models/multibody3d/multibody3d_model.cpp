@@ -7,6 +7,7 @@
 
 #include "gear_dynamics/pilot_steering.hpp"
 #include "gear_dynamics/wheel_brake.hpp"
+#include "models/ground_loads.hpp"
 #include "models/multibody3d/landing_system_3d.hpp"
 #include "models/progress_budget.hpp"
 #include "models/run_scaffold.hpp"
@@ -85,6 +86,7 @@ struct RunContext {
   double nose_angle_peak_rad = 0.0;
   double stroke_peak_m[3] = {0.0, 0.0, 0.0};
   double steer_angle_rad = 0.0;  // the pilot's steering angle, held between samples
+  double spin_up_drag_peak_N = 0.0;  // touchdown: |Fx_left + Fx_right| before brake application (planar model's key)
   bool left_runway = false;
 
   [[nodiscard]] bool steered() const { return sc.nose_steering.mode == NoseSteeringMode::Pilot; }
@@ -164,8 +166,11 @@ struct RunContext {
     const mb3d::LegReadout3d left = sys.readLeg(s, Wheel::Left), right = sys.readLeg(s, Wheel::Right);
     const mb3d::TireContact3d nose = sys.tire(Wheel::Nose).calcContact(s);
     const std::vector<PlantTruth> truths = {truthAt(s, left, nose), truthAt(s, right, nose)};
-    if (last_tick_t < 0.0) recorder.resetPortChannels(brakes, truths, sc, /*wheels_rolling=*/true);
+    // Touchdown starts: the wheels are still, each channel's touchdown protection holds its brake until spin-up.
+    if (last_tick_t < 0.0) recorder.resetPortChannels(brakes, truths, sc, /*wheels_rolling=*/!sc.initial.touchdown);
     const std::vector<double> commands = recorder.samplePortChannels(brakes, truths, sc, x, v, nose.radial.load_N);
+    // The spin-up drag of both main wheels until the brakes arm: the planar model's lumped leg's |Fx|.
+    if (!brakes.isArmed()) spin_up_drag_peak_N = std::max(spin_up_drag_peak_N, std::abs(left.tire.Fx_N + right.tire.Fx_N));
     for (int i = 0; i < 2; ++i) {
       held_command_Pa[i] = commands[i];
       valve[i].issue(t, commands[i]);
@@ -289,11 +294,15 @@ RunRecord Multibody3dModel::run(const LandingSetup& sc, BrakePort& brakes, Outpu
     throw InputError("model multibody3d brakes its left and right main wheels apart: it needs a brake system with 2 "
                      "channels (this one has " + std::to_string(brakes.channelCount()) + ")");
   }
-  if (sc.initial.touchdown) throw InputError("model multibody3d starts on the ground (initial.start: ground)");
   const MultibodyOptions& opt = sc.multibody;
   mb3d::LandingSystem3dOptions options;
   options.tire_relaxation = opt.tire_relaxation;
   options.nose_steered = sc.nose_steering.mode == NoseSteeringMode::Pilot;
+  // Touchdown starts: the lift at the touchdown attitude is the scenario's fraction of the weight (spec 10, 14 CFR
+  // 25.473), as in the planar model; ground starts keep the ground-roll lift of spec 3.
+  const double pitch_rad = sc.initial.pitch_deg * SimTK::Pi / 180.0;
+  if (sc.initial.touchdown)
+    options.lift_slope_per_rad = touchdownLiftSlope(sc.aircraft, sc.initial.speed_mps, pitch_rad, sc.initial.lift_fraction);
   LandingSystem3d sys(sc.aircraft, sc.runway, sc.chute, options);
   RunRecord rec;
   rec.extra_columns = extraColumns();
@@ -307,7 +316,9 @@ RunRecord Multibody3dModel::run(const LandingSetup& sc, BrakePort& brakes, Outpu
   sys.system().addEventReporter(new OutputReporter(&ctx, sc.output_sample_time_s));
   sys.system().realizeTopology();
 
-  State s = sys.makeTrimmedState(sc.initial.speed_mps);
+  State s = sc.initial.touchdown
+                ? sys.makeTouchdownState(sc.initial.speed_mps, sc.initial.sink_rate_mps, pitch_rad, sc.initial.height_m)
+                : sys.makeTrimmedState(sc.initial.speed_mps);
   sys.setRunwayOrigin(s);
   sys.system().realize(s, SimTK::Stage::Velocity);
   ctx.x0_m = sys.cgLocation(s)[0];
@@ -370,6 +381,7 @@ RunRecord Multibody3dModel::run(const LandingSetup& sc, BrakePort& brakes, Outpu
   rec.extra_summary["nose_wheel_angle_peak_deg"] = ctx.nose_angle_peak_rad * kRadToDeg;
   rec.extra_summary["strut_stroke_peak_m"] = {
       {"left", ctx.stroke_peak_m[0]}, {"right", ctx.stroke_peak_m[1]}, {"nose", ctx.stroke_peak_m[2]}};
+  if (sc.initial.touchdown) rec.extra_summary["spin_up_drag_peak_N"] = ctx.spin_up_drag_peak_N;
   return rec;
 }
 

@@ -213,8 +213,9 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   setup.initial.speed_mps = init.number("speed_mps", 1.0, 200.0);
   const std::string start = init.choice("start", "ground", {"ground", "touchdown"});
   setup.initial.touchdown = (start == "touchdown");
-  if (setup.initial.touchdown && sc.model != "multibody")
-    throw init.error("start", "the " + sc.model + " model starts on the ground; touchdown starts need model: multibody");
+  if (setup.initial.touchdown && sc.model != "multibody" && sc.model != "multibody3d")
+    throw init.error("start", "the " + sc.model + " model starts on the ground; touchdown starts need model: multibody "
+                              "or multibody3d");
   setup.initial.sink_rate_mps = init.number("sink_rate_mps", setup.initial.sink_rate_mps, 0.0, 6.0);
   setup.initial.pitch_deg = init.number("pitch_deg", setup.initial.pitch_deg, -5.0, 20.0);
   setup.initial.height_m = init.number("height_m", setup.initial.height_m, 0.0, 5.0);

@@ -16,7 +16,7 @@ bool Validation3dCase::passed() const {
   return true;
 }
 
-bool isSymmetricGroundStart(const Scenario& sc) { return !sc.setup.initial.touchdown && !sc.setup.runway.isSplit(); }
+bool isSymmetricScenario(const Scenario& sc) { return !sc.setup.runway.isSplit(); }
 
 namespace {
 Validation3dRow compare(const std::string& name, double planar, double three_d, double tolerance) {
@@ -54,6 +54,11 @@ Validation3dCase validate3dCase(const std::string& controller, const Scenario& p
                              kValidation3dLoadTolerance));
     c.rows.push_back(compare("nose_load_mean_N", p.metrics.nose_load_mean_N, t.metrics.nose_load_mean_N,
                              kValidation3dLoadTolerance));
+    // A touchdown: the spin-up drag of both main wheels (a load, the spec's 1 %).
+    if (planar.setup.initial.touchdown)
+      c.rows.push_back(compare("spin_up_drag_peak_N", p.record.extra_summary.at("spin_up_drag_peak_N").get<double>(),
+                               t.record.extra_summary.at("spin_up_drag_peak_N").get<double>(),
+                               kValidation3dLoadTolerance));
   } catch (const SimulationError& e) {
     c.rows.clear();
     c.error = e.what();
