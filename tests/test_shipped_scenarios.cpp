@@ -253,6 +253,19 @@ TEST_P(ShippedScenario, RunsToAFiniteSummaryAndReproducesItsReadmeFigures) {
   }
 }
 
+TEST_P(ShippedScenario, RunsItsFirstHalfSecondOnTheThreeDModel) {
+  // Issue 14: multibody3d runs every shipped scenario (`--set model=multibody3d`). The whole rolls are the README's
+  // (the 3D study, validate's 3D check); here each file loads for the 3D model and its first 0.5 s (brake
+  // application, or the touchdown's spin-up) run to a finite summary on the 3D model itself.
+  const std::string file = GetParam();
+  const Scenario sc = loadScenarioFile(file, {"model=multibody3d", "end.time_max_s=0.5"});
+  const RunResult r = runScenario(sc);
+  EXPECT_EQ(r.summary.at("model").get<std::string>(), "multibody3d");
+  EXPECT_EQ(r.record.end_reason, EndReason::TimeLimit) << stemOf(file);
+  EXPECT_NEAR(r.record.t_end_s, 0.5, 1e-6) << stemOf(file);
+  expectFinite(r.summary, stemOf(file) + " (multibody3d)");
+}
+
 INSTANTIATE_TEST_SUITE_P(Files, ShippedScenario, ::testing::ValuesIn(shippedScenarioFiles()),
                          [](const auto& info) { return stemOf(info.param); });
 
