@@ -225,6 +225,13 @@ std::vector<Scenario> loadScenarios(const TuneOptions& o, const std::string& def
   }
   // The robustness term (issue 10): K fixed perturbed plants, last (TuningObjectiveSettings::robust_cases).
   for (auto& sc : robustTuningScenarios(o.scenario, overrides, o.robust_samples, o.robust_seed)) out.push_back(std::move(sc));
+  // The fitness is one channel's metrics (TuningObjective runs a one-channel brake system): the 3D model's two
+  // channels are not tuned. Refused here, before the swarm starts, rather than at the first evaluation.
+  for (const Scenario& sc : out)
+    if (sc.model == "multibody3d")
+      throw InputError("lgsim tune: " + sc.name + ": model multibody3d is not tunable (the fitness is one brake "
+                       "channel's; the 3D model brakes two): tune on the planar models (--model multibody or reduced; "
+                       "a split-mu runway needs multibody3d) and run the gains on multibody3d with lgsim run");
   return out;
 }
 

@@ -183,6 +183,11 @@ TEST_F(InputReliability, TuneOptionsThatDoNothingAreErrorsAndHelpShowsTheDefault
   const std::string common = "tune " + scenario() + " --particles 2 --iterations 1 --out " + (dir_ / "t").string();
   EXPECT_EQ(runLgsim(common + " --seeds 3").exit_code, 2);  // --seeds without --compare-algorithms
   EXPECT_EQ(runLgsim(common + " --set controller.type=pid").exit_code, 2);  // tune tunes the ADRC
+  // The 3D model's two channels are not tuned: refused with one line before the swarm starts, nothing written.
+  const Outcome three_d = runLgsim(common + " --set model=multibody3d");
+  EXPECT_EQ(three_d.exit_code, 2) << three_d.output;
+  EXPECT_NE(three_d.output.find("model multibody3d is not tunable"), std::string::npos) << three_d.output;
+  EXPECT_FALSE(fs::exists(dir_ / "t" / "best_gains.yaml"));
   const Outcome help = runLgsim("tune --help");
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.output.find("=30"), std::string::npos) << help.output;      // --particles default (preset default)
