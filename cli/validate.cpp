@@ -29,8 +29,9 @@ and braking attitude, and whether that closes the gap. constant_pressure runs at
 controller.pressure_MPa says otherwise (below the ice friction torque: no lock on any runway).
 Default scenarios: the shipped dry, wet, ice, paper_mixed_runway and ice_to_dry.
 The 3D model (spec 12): each symmetric scenario (default: those five, paper_mixed_runway_time, touchdown_dry and
-touchdown_mixed) also runs on the planar multibody model and on multibody3d with the same controller: stop distance within 0.5 %, mean
-main load (each wheel) and nose load within 1 % (the spec's tolerances: on a symmetric runway the equations agree).
+touchdown_mixed) also runs on the planar multibody model and on multibody3d with the same controller: stop distance
+within 0.5 %, mean main load (each wheel), nose load and a touchdown's spin-up drag within 1 % (the spec's
+tolerances: on a symmetric runway the equations agree).
 Outputs: DIR/validation.csv, DIR/validation.md (README "Validating the multibody model"), DIR/validation_3d.csv.
 Exit codes: 0 every comparison passes; 3 a comparison fails (validation.md marks it FAIL); 1 a run failed;
 2 bad input (one line naming the file, the line and the key).)";

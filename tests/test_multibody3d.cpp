@@ -213,7 +213,8 @@ TEST(Multibody3d, ATouchdownReproducesThePlanarModelsAndStaysSymmetric) {
   const RunResult p = runScenario(planar), t = runScenario(three_d);
   const nlohmann::json& ps = p.record.extra_summary;
   const nlohmann::json& ts = t.record.extra_summary;
-  const double drag_planar = ps.at("spin_up_drag_peak_N").get<double>(), drag_3d = ts.at("spin_up_drag_peak_N").get<double>();
+  const double drag_planar = ps.at("spin_up_drag_peak_N").get<double>();
+  const double drag_3d = ts.at("spin_up_drag_peak_N").get<double>();
   EXPECT_GT(drag_planar, 1e5);  // a real spin-up (178 kN for both wheels, README)
   EXPECT_NEAR(drag_3d, drag_planar, 0.01 * drag_planar);
   const double main_planar = ps.at("strut_stroke_peak_m").at("main").get<double>();
@@ -224,8 +225,8 @@ TEST(Multibody3d, ATouchdownReproducesThePlanarModelsAndStaysSymmetric) {
   EXPECT_GT(maxAbs(column(t.record, "brake_pressure_left_Pa")), 1e6);
   EXPECT_GT(maxAbs(column(t.record, "brake_pressure_right_Pa")), 1e6);
   // Symmetry to round-off, through the spin-up's impulse and the derotation.
-  EXPECT_NEAR(ts.at("strut_stroke_peak_m").at("left").get<double>(), ts.at("strut_stroke_peak_m").at("right").get<double>(),
-              1e-12);
+  const nlohmann::json& strokes = ts.at("strut_stroke_peak_m");
+  EXPECT_NEAR(strokes.at("left").get<double>(), strokes.at("right").get<double>(), 1e-12);
   EXPECT_LT(maxAbs(column(t.record, "lateral_m")), 1e-9);
   EXPECT_LT(maxAbs(column(t.record, "heading_deg")), 1e-8);
   EXPECT_LT(maxAbs(column(t.record, "roll_deg")), 1e-8);

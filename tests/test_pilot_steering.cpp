@@ -226,7 +226,8 @@ double corneringStiffnessPerN(const char* condition, double lambda, const Latera
 /// Izz r' = b F_n - a F_m, psi' = r, y' = v psi + v_y, sigma alpha' = v (alpha_kinematic - alpha) with
 /// alpha_nose = (v_y + b r) / v - delta, alpha_main = (v_y - a r) / v, F = -C alpha. Loads: Eqs. 2-3 (chute out) at
 /// the mains' mean friction.
-Eigen::Matrix<double, 6, 6> singleTrack(const PilotSteeringParams& p, const AircraftParams& ac, const OperatingPoint& op) {
+Eigen::Matrix<double, 6, 6> singleTrack(const PilotSteeringParams& p, const AircraftParams& ac,
+                                        const OperatingPoint& op) {
   const double a = ac.geometry.main_gear_aft_m, b = ac.geometry.nose_gear_ahead_m, v = op.v_mps;
   const LateralPacejkaParams nose_tire{8.0, 1.3, 0.4}, main_tire{8.0, 1.3, 0.5};  // spec 12
   const double lambda = op.braked ? 0.1 : 0.0;

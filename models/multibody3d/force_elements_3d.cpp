@@ -186,7 +186,8 @@ Airframe3dElement::Loads Airframe3dElement::calcLoads(const State& s) const {
   const Vec3 body_x = fuselage_.getBodyRotation(s).x();
   const double pitch = std::atan2(body_x[2], std::hypot(body_x[0], body_x[1]));
   const double q_S = 0.5 * ac_.air_density_kgpm3 * v * v * ac_.aero.reference_area_m2;
-  const double lift = f.lift_N + q_S * (liftCoefficientAtPitch(ac_, lift_slope_per_rad_, pitch) - ac_.aero.lift_coefficient);
+  const double lift_coefficient = liftCoefficientAtPitch(ac_, lift_slope_per_rad_, pitch);
+  const double lift = f.lift_N + q_S * (lift_coefficient - ac_.aero.lift_coefficient);
   l.drag_lift = -f.drag_N * along + lift * kUp;
   l.chute = -f.chute_N * along;
   l.thrust = f.thrust_N * fuselage_.getBodyRotation(s).x();

@@ -170,7 +170,8 @@ struct RunContext {
     if (last_tick_t < 0.0) recorder.resetPortChannels(brakes, truths, sc, /*wheels_rolling=*/!sc.initial.touchdown);
     const std::vector<double> commands = recorder.samplePortChannels(brakes, truths, sc, x, v, nose.radial.load_N);
     // The spin-up drag of both main wheels until the brakes arm: the planar model's lumped leg's |Fx|.
-    if (!brakes.isArmed()) spin_up_drag_peak_N = std::max(spin_up_drag_peak_N, std::abs(left.tire.Fx_N + right.tire.Fx_N));
+    if (!brakes.isArmed())
+      spin_up_drag_peak_N = std::max(spin_up_drag_peak_N, std::abs(left.tire.Fx_N + right.tire.Fx_N));
     for (int i = 0; i < 2; ++i) {
       held_command_Pa[i] = commands[i];
       valve[i].issue(t, commands[i]);
@@ -302,7 +303,8 @@ RunRecord Multibody3dModel::run(const LandingSetup& sc, BrakePort& brakes, Outpu
   // 25.473), as in the planar model; ground starts keep the ground-roll lift of spec 3.
   const double pitch_rad = sc.initial.pitch_deg * SimTK::Pi / 180.0;
   if (sc.initial.touchdown)
-    options.lift_slope_per_rad = touchdownLiftSlope(sc.aircraft, sc.initial.speed_mps, pitch_rad, sc.initial.lift_fraction);
+    options.lift_slope_per_rad =
+        touchdownLiftSlope(sc.aircraft, sc.initial.speed_mps, pitch_rad, sc.initial.lift_fraction);
   LandingSystem3d sys(sc.aircraft, sc.runway, sc.chute, options);
   RunRecord rec;
   rec.extra_columns = extraColumns();

@@ -1,6 +1,6 @@
 // `lgsim validate`'s check of the 3D model (spec 12, issue 14): a symmetric scenario (both runway sides alike; a
-// ground or a touchdown start) run on the planar multibody model and on multibody3d with the same controller must agree, stop
-// distance within 0.5 % and mean loads within 1 % (each main wheel of the 3D model against the planar model's per
+// ground or a touchdown start) run on the planar multibody model and on multibody3d with the same controller must
+// agree, stop distance within 0.5 % and mean loads (and a touchdown's spin-up drag) within 1 % (each main wheel of the 3D model against the planar model's per
 // wheel). The tolerances are the spec's own, not a tolerances-file entry: on a symmetric runway the two models are
 // the same equations (the 3D model's left and right legs are the planar model's lumped leg split in two), so any
 // gap is an error, not physics.
