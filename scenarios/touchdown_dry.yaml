@@ -3,7 +3,8 @@
 # main wheels spin up (spin-up drag, summary key spin_up_drag_peak_N), the struts stroke without
 # bottoming (strut_stroke_peak_m), the nose derotates onto its gear; the anti-skid's touchdown
 # protection keeps the brakes off until the wheels have spun up, then the oracle brakes.
-# Strategy: model multibody only (the reduced model has no touchdown: it starts on the ground).
+# Strategy: the multibody models only (the reduced model has no touchdown: it starts on the ground); --set
+# model=multibody3d runs it on the 3D model, which reproduces the planar one (lgsim validate's 3D check).
 # Alternatives: --set initial.sink_rate_mps=1.5 for a gentle landing; touchdown_mixed.yaml.
 name: touchdown_dry
 aircraft: ../models/aircraft/fighter_chute.yaml

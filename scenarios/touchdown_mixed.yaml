@@ -2,7 +2,8 @@
 # ice from 450 m; spec 9).
 # What it demonstrates: a touchdown transient (spin-up, strut stroke, derotation) followed by braking
 # across two high-to-low friction switches, with pitch and strut motion under the load transfer.
-# Strategy: model multibody only; the oracle brakes once touchdown protection has armed.
+# Strategy: the multibody models only (--set model=multibody3d for the 3D one); the oracle brakes once touchdown
+# protection has armed.
 # Alternatives: --set controller.type=adrc to see a real controller through the same roll; touchdown_dry.yaml.
 name: touchdown_mixed
 aircraft: ../models/aircraft/fighter_chute.yaml
