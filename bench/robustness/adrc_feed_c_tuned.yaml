@@ -1,0 +1,16 @@
+# tuned by: lgsim tune scenarios/paper_mixed_runway.yaml --preset default --scenarios scenarios/ice_to_dry.yaml scenarios/wet.yaml --algorithm improved --particles 12 --iterations 10 --seed 1 --fitness iae --combine sum --bounds wide --compensation canonical --skid-penalty 1 --lock-penalty 10 --recovery-penalty 10 --stability-penalty 0 --stability-margin 0.01 --set anti_skid.off_speed_mps=4 --set end.speed_mps=4 --set controller.eso_feed=measured_pressure --both-tire-laws --robust-samples 8 --robust-seed 1000 --robust-combine mean (best fitness 2.05163)
+# ADRC gains (lgsim, controller type adrc); k1, k2 are in the canonical compensation form.
+k1: 826.93015408014151
+k2: 30.464934618091242
+beta01: 452.00421990621442
+beta02: 53348.499031066021
+beta03: 6887.9962736696052
+r0: 100
+h0_s: 0.001
+delta: 0.01
+alpha1: 0.75
+alpha2: 1.5
+b0_mode: scheduled
+b0_speed_mps: 40
+compensation: canonical
+eso_feed: measured_pressure
