@@ -20,6 +20,8 @@ void AdrcParams::validate() const {
   requireInRange("k1", "", k1, 0.0, 1e12, true);
   requireInRange("k2", "", k2, 0.0, 1e12);
   requireInRange("b0_speed", "mps", b0_speed_mps, 0.0, 1000.0, true);
+  requireInRange("measurement_td_h0", "s", measurement_td_h0_s, 0.0, 1.0);
+  requireInRange("measurement_td_r0", "", measurement_td_r0, 0.0, 1e12, true);
 }
 
 AdrcParams AdrcParams::withGains(const std::array<double, 5>& g) const {
@@ -53,6 +55,8 @@ void AdrcController::reset(const ControllerInput& first) {
   td_.v1 = first.sensors.slip;
   eso_ = {};
   eso_.z1 = first.sensors.slip;
+  measurement_td_ = {};
+  measurement_td_.v1 = first.sensors.slip;
   output_.reset(first.t_s);
   output_.primeMeasuredPressure(first.sensors.brake_pressure_Pa);
   eso_input_rate_ = 0.0;
@@ -61,7 +65,13 @@ void AdrcController::reset(const ControllerInput& first) {
 
 double AdrcController::update(const ControllerInput& in) {
   const double h = ctx_.sample_time_s;
-  const double y = in.sensors.slip;
+  // The slip the ESO sees: as measured, or through the measurement TD (the pre-filter against the wheel-speed
+  // noise and quantisation, which the ESO would otherwise differentiate).
+  double y = in.sensors.slip;
+  if (p_.measurement_td_h0_s > 0.0) {
+    measurement_td_.step(y, p_.measurement_td_r0, p_.measurement_td_h0_s, h);
+    y = measurement_td_.v1;
+  }
   b0_ = inputGain(in.sensors.ground_speed_mps);
 
   // Feed (c): the torque rate over the last sample as the pressure transducer saw it (spec 11).

@@ -56,6 +56,11 @@ struct AdrcParams {
   double b0_speed_mps = 40.0;    ///< v_b0: speed at which a constant b0 = r/(Jw v_b0) is taken [m/s], > 0
   AdrcCompensation compensation = AdrcCompensation::Canonical;
   AdrcEsoFeed eso_feed = AdrcEsoFeed::ValveModel;
+  // Measurement pre-filter (Han 2009: the TD as a noise-tolerant tracker of a measured signal): the ESO is fed
+  // v1 of a second TD that tracks the measured slip, instead of the slip itself. Off by default.
+  double measurement_td_h0_s = 0.0;  ///< h0 of the measurement TD [s], >= 0: its filter time; 0: off; use >= h
+                                     ///< (below h the TD's linear zone is not stable)
+  double measurement_td_r0 = 1e6;    ///< its speed factor (slip acceleration limit) [1/s^2], > 0
 
   /// Throws FieldRangeError naming the field.
   void validate() const;
@@ -82,6 +87,7 @@ class AdrcController final : public Controller {
   [[nodiscard]] const AdrcParams& params() const { return p_; }
   [[nodiscard]] const adrc::ExtendedStateObserver& observer() const { return eso_; }
   [[nodiscard]] const adrc::TrackingDifferentiator& differentiator() const { return td_; }
+  [[nodiscard]] const adrc::TrackingDifferentiator& measurementFilter() const { return measurement_td_; }
   [[nodiscard]] double torqueCommand() const { return output_.torqueCommand(); }
 
  private:
@@ -91,6 +97,7 @@ class AdrcController final : public Controller {
   ControllerContext ctx_;
   adrc::TrackingDifferentiator td_;
   adrc::ExtendedStateObserver eso_;
+  adrc::TrackingDifferentiator measurement_td_;  // the measured slip's pre-filter (measurement_td_h0_s > 0)
   TorqueRateOutput output_;          // Tc: the integrated, saturated torque command
   double eso_input_rate_ = 0.0;      // torque rate over the last sample, as the ESO is fed it [N m/s]
   double b0_ = 0.0;                  // b0 at the last sample

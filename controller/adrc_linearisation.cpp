@@ -80,9 +80,12 @@ LinearisedLoop linearisedAdrcLoop(const AdrcParams& g, const ControllerContext& 
   const int nc = static_cast<int>(std::lround(ctx.brake.delay_s / h));     // the valve copy's delay states
   const bool copy = feed == EsoFeed::ValveModel;
   // Layout: plant | delay line (newest first) | v1 v2 | z1 z2 z3 | Tc | fed rate (a, b) or Pm before (c) |
-  //         copy pressure and its delay line (b).
+  //         copy pressure and its delay line (b) |
+  //         the measurement TD's w1 w2 (measurement_td_h0_s > 0).
+  const bool filter = g.measurement_td_h0_s > 0.0;
   const int o_d = np, o_td = o_d + nd, o_z = o_td + 2, o_tc = o_z + 3, o_r = o_tc + 1, o_c = o_r + 1;
-  const int n = o_c + (copy ? 1 + nc : 0);
+  const int o_w = o_c + (copy ? 1 + nc : 0);
+  const int n = o_w + (filter ? 2 : 0);
 
   const double r = ctx.wheel_radius_m, v = p.speed_mps;
   const double b0 = g.b0_mode == AdrcB0Mode::Scheduled ? r / (ctx.wheel_inertia_kgm2 * v)
@@ -96,7 +99,14 @@ LinearisedLoop linearisedAdrcLoop(const AdrcParams& g, const ControllerContext& 
   auto step = [&](const Eigen::VectorXd& x) {
     Eigen::VectorXd y = Eigen::VectorXd::Zero(n);
     // Measurement: the kinematic slip (ideal sensors).
-    const double slip = -p.radius_m / v * x(0);
+    double slip = -p.radius_m / v * x(0);
+    if (filter) {
+      // The measurement TD (Eq. 17 toward the measured slip) in fhan's linear zone; the ESO sees its new v1.
+      const double h0 = g.measurement_td_h0_s;
+      y(o_w) = x(o_w) + h * x(o_w + 1);
+      y(o_w + 1) = x(o_w + 1) + h * (-(x(o_w) - slip + 2.0 * h0 * x(o_w + 1)) / (h0 * h0));
+      slip = y(o_w);
+    }
     // What the ESO is fed over the last sample (spec 10 (a), (b); (c) the measured pressure's torque rate).
     const double fed = feed == EsoFeed::MeasuredPressure ? Kb_nominal * (x(im) - x(o_r)) / h : x(o_r);
     // ESO (Eq. 18), explicit Euler from the old values.

@@ -10,7 +10,8 @@
 // discretised exactly over h with the command held (zero-order hold, spec 10), the transport delay as
 // round(delay / h) discrete delay states. Controller: the ADRC's update (controller/adrc.cpp) with fhan and fal in
 // their linear zones (|e| <= delta: fal(e, alpha, delta) = e / delta^(1 - alpha); near the origin
-// fhan(x1, x2, r, h0) = -(x1 + 2 h0 x2) / h0^2), b0 = r / (Jw v), ideal sensors, the ESO fed as the parameters say.
+// fhan(x1, x2, r, h0) = -(x1 + 2 h0 x2) / h0^2), b0 = r / (Jw v), ideal sensors, the ESO fed as the parameters say
+// and, with measurement_td_h0_s > 0, the measured slip through the measurement TD (two more states).
 // The closed-loop matrix is built column by column by applying the loop's one-sample linear map to unit vectors,
 // the map written in the same order as the controller's code.
 #pragma once

@@ -28,6 +28,8 @@ TEST(AdrcGainsFile, WritesAndReadsBackEveryParameter) {
   p.eso_feed = AdrcEsoFeed::SaturatedRate;
   p.b0_mode = AdrcB0Mode::Constant;
   p.b0_speed_mps = 33.0;
+  p.measurement_td_h0_s = 0.004;
+  p.measurement_td_r0 = 2.5e5;
   const auto file = (tempDir() / "best_gains.yaml").string();
   writeAdrcGainsFile(file, p, "test");
   const AdrcParams q = loadAdrcGainsFile(file, AdrcParams{});
@@ -37,6 +39,8 @@ TEST(AdrcGainsFile, WritesAndReadsBackEveryParameter) {
   EXPECT_EQ(q.b0_mode, p.b0_mode);
   EXPECT_EQ(q.b0_speed_mps, p.b0_speed_mps);
   EXPECT_EQ(q.r0, p.r0);
+  EXPECT_EQ(q.measurement_td_h0_s, p.measurement_td_h0_s);
+  EXPECT_EQ(q.measurement_td_r0, p.measurement_td_r0);
 }
 
 TEST(AdrcGainsFile, UnknownKeyOrBadValueIsAnInputErrorNamingTheKey) {

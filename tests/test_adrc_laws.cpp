@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <vector>
 
 #include "controller/adrc_laws.hpp"
 
@@ -65,6 +67,55 @@ TEST(TrackingDifferentiator, FollowsAUnitStepWithoutOvershootNearTheTimeOptimalT
   EXPECT_GT(t_reached, 0.95 * t_optimal);
   EXPECT_LT(t_reached, 1.10 * t_optimal);
   EXPECT_NEAR(td.v1, 1.0, 1e-9);
+}
+
+TEST(TrackingDifferentiator, AsAMeasurementFilterCutsWhiteNoiseByItsLinearZonesNoiseGain) {
+  // The measurement pre-filter (AdrcParams::measurement_td_h0_s): the TD toward a noisy measurement y_k. In fhan's
+  // linear zone (r h0^2 far above the signal) it is the linear filter x_k+1 = T x_k + b y_k with
+  // T = [[1, h], [-h/h0^2, 1 - 2h/h0]], b = (0, h/h0^2), output v1 = x(0); white noise of variance s^2 leaves it
+  // with variance s^2 sum_k (c T^k b)^2, c = (1, 0), summed here to convergence. The simulated standard deviation
+  // over 40000 samples must agree within its sampling error (about 1 %; 4 % allowed for the filter's correlation).
+  const double h = 0.001, r = 1e6, sigma = 1e-3;
+  for (double h0 : {2e-3, 5e-3}) {
+    double gain2 = 0.0;
+    double x0 = 0.0, x1 = h / (h0 * h0);  // T^0 b
+    for (int k = 0; k < 100000; ++k) {
+      gain2 += x0 * x0;
+      const double n0 = x0 + h * x1, n1 = -h / (h0 * h0) * x0 + (1.0 - 2.0 * h / h0) * x1;
+      x0 = n0;
+      x1 = n1;
+    }
+    std::mt19937_64 rng(7);
+    std::normal_distribution<double> noise(0.0, sigma);
+    TrackingDifferentiator td;
+    double sum = 0.0, sum2 = 0.0;
+    const int skip = 1000, n = 40000;
+    for (int k = 0; k < skip + n; ++k) {
+      td.step(noise(rng), r, h0, h);
+      if (k < skip) continue;
+      sum += td.v1;
+      sum2 += td.v1 * td.v1;
+    }
+    const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+    EXPECT_NEAR(sd, sigma * std::sqrt(gain2), 0.04 * sigma * std::sqrt(gain2)) << "h0 " << h0;
+    EXPECT_LT(sd, 0.5 * sigma);  // it does filter: at h0 = 2h the noise is more than halved
+  }
+}
+
+TEST(TrackingDifferentiator, AsAMeasurementFilterWithH0EqualToHIsTheMeasurementTwoSamplesLate) {
+  // In fhan's linear zone with h0 = h: v1(k+1) = v1 + h v2 and v2(k+1) = -v1/h - v2 + y(k)/h give
+  // v1(k+2) = y(k) exactly (deadbeat), whatever the signal; a slip-like signal with noise shows it.
+  const double h = 0.001;
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> noise(0.0, 2e-3);
+  TrackingDifferentiator td;
+  td.v1 = 0.1;
+  std::vector<double> y;
+  for (int k = 0; k < 400; ++k) {
+    y.push_back(0.1 + 0.02 * std::sin(40.0 * k * h) + noise(rng));
+    td.step(y.back(), 1e6, h, h);
+    if (k >= 2) EXPECT_NEAR(td.v1, y[k - 1], 1e-12) << k;  // v1 after step k is y(k - 1)
+  }
 }
 
 TEST(ExtendedStateObserver, EstimatesAConstantUnknownDisturbance) {
