@@ -1,0 +1,18 @@
+# tuned by: lgsim tune scenarios/paper_mixed_runway.yaml --preset default --scenarios scenarios/ice_to_dry.yaml scenarios/wet.yaml --algorithm improved --particles 12 --iterations 10 --seed 1 --fitness iae --combine sum --bounds wide --compensation canonical --skid-penalty 1 --lock-penalty 10 --recovery-penalty 10 --stability-penalty 0 --stability-margin 0.01 --set anti_skid.off_speed_mps=4 --set end.speed_mps=4 --set controller.eso_feed=valve_model --set controller.measurement_td_h0_s=0.004 --both-tire-laws --robust-samples 8 --robust-seed 1000 --robust-combine mean (best fitness 6.37668)
+# ADRC gains (lgsim, controller type adrc); k1, k2 are in the canonical compensation form.
+k1: 514.52403168789965
+k2: 14.688000338407454
+beta01: 656.80368735521142
+beta02: 82520.436252375002
+beta03: 12535.400093134656
+r0: 100
+h0_s: 0.001
+delta: 0.01
+alpha1: 0.75
+alpha2: 1.5
+b0_mode: scheduled
+b0_speed_mps: 40
+compensation: canonical
+eso_feed: valve_model
+measurement_td_h0_s: 0.0040000000000000001
+measurement_td_r0: 1000000
