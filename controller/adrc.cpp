@@ -22,6 +22,13 @@ void AdrcParams::validate() const {
   requireInRange("b0_speed", "mps", b0_speed_mps, 0.0, 1000.0, true);
   requireInRange("measurement_td_h0", "s", measurement_td_h0_s, 0.0, 1.0);
   requireInRange("measurement_td_r0", "", measurement_td_r0, 0.0, 1e12, true);
+  requireInRange("measurement_td_speed", "mps", measurement_td_speed_mps, 0.0, 1000.0);
+}
+
+double AdrcParams::measurementFilterTime(double speed_mps, double h_s) const {
+  if (!(measurement_td_h0_s > 0.0)) return 0.0;
+  if (!(measurement_td_speed_mps > 0.0)) return measurement_td_h0_s;
+  return std::max(h_s, measurement_td_h0_s * measurement_td_speed_mps / std::max(speed_mps, kSlipSpeedFloor_mps));
 }
 
 AdrcParams AdrcParams::withGains(const std::array<double, 5>& g) const {
@@ -68,8 +75,8 @@ double AdrcController::update(const ControllerInput& in) {
   // The slip the ESO sees: as measured, or through the measurement TD (the pre-filter against the wheel-speed
   // noise and quantisation, which the ESO would otherwise differentiate).
   double y = in.sensors.slip;
-  if (p_.measurement_td_h0_s > 0.0) {
-    measurement_td_.step(y, p_.measurement_td_r0, p_.measurement_td_h0_s, h);
+  if (const double h0 = p_.measurementFilterTime(in.sensors.ground_speed_mps, h); h0 > 0.0) {
+    measurement_td_.step(y, p_.measurement_td_r0, h0, h);
     y = measurement_td_.v1;
   }
   b0_ = inputGain(in.sensors.ground_speed_mps);

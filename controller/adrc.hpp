@@ -61,6 +61,11 @@ struct AdrcParams {
   double measurement_td_h0_s = 0.0;  ///< h0 of the measurement TD [s], >= 0: its filter time; 0: off; use >= h
                                      ///< (below h the TD's linear zone is not stable)
   double measurement_td_r0 = 1e6;    ///< its speed factor (slip acceleration limit) [1/s^2], > 0
+  /// v_f: the speed at which h0 is measurement_td_h0_s [m/s], >= 0; 0: h0 constant. Otherwise the filter time
+  /// follows the slip noise, which grows as sigma_omega r / v: h0(v) = max(h, measurement_td_h0_s v_f / v).
+  double measurement_td_speed_mps = 0.0;
+  /// h0 of the measurement TD at the measured speed v [s] (0: the filter is off).
+  [[nodiscard]] double measurementFilterTime(double speed_mps, double h_s) const;
 
   /// Throws FieldRangeError naming the field.
   void validate() const;

@@ -102,7 +102,7 @@ LinearisedLoop linearisedAdrcLoop(const AdrcParams& g, const ControllerContext& 
     double slip = -p.radius_m / v * x(0);
     if (filter) {
       // The measurement TD (Eq. 17 toward the measured slip) in fhan's linear zone; the ESO sees its new v1.
-      const double h0 = g.measurement_td_h0_s;
+      const double h0 = g.measurementFilterTime(v, h);
       y(o_w) = x(o_w) + h * x(o_w + 1);
       y(o_w + 1) = x(o_w + 1) + h * (-(x(o_w) - slip + 2.0 * h0 * x(o_w + 1)) / (h0 * h0));
       slip = y(o_w);

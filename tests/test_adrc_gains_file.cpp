@@ -30,6 +30,7 @@ TEST(AdrcGainsFile, WritesAndReadsBackEveryParameter) {
   p.b0_speed_mps = 33.0;
   p.measurement_td_h0_s = 0.004;
   p.measurement_td_r0 = 2.5e5;
+  p.measurement_td_speed_mps = 20.0;
   const auto file = (tempDir() / "best_gains.yaml").string();
   writeAdrcGainsFile(file, p, "test");
   const AdrcParams q = loadAdrcGainsFile(file, AdrcParams{});
@@ -41,6 +42,7 @@ TEST(AdrcGainsFile, WritesAndReadsBackEveryParameter) {
   EXPECT_EQ(q.r0, p.r0);
   EXPECT_EQ(q.measurement_td_h0_s, p.measurement_td_h0_s);
   EXPECT_EQ(q.measurement_td_r0, p.measurement_td_r0);
+  EXPECT_EQ(q.measurement_td_speed_mps, p.measurement_td_speed_mps);
 }
 
 TEST(AdrcGainsFile, UnknownKeyOrBadValueIsAnInputErrorNamingTheKey) {

@@ -98,6 +98,30 @@ TEST(AdrcLinearisation, TheTrackingDifferentiatorIsDeadbeatAtH0EqualToH) {
   EXPECT_EQ(loop.delay_samples, 5);
 }
 
+TEST(AdrcLinearisation, TheNoiseFollowingMeasurementFilterIsTheConstantOneAtItsSpeedsFilterTime) {
+  // measurement_td_speed_mps v_f: h0(v) = max(h, h0 v_f / v). At each speed the loop must be the constant filter's
+  // with that h0 (the same matrix); the filter adds its two states to the loop.
+  AdrcParams follows;
+  follows.measurement_td_h0_s = 0.003;
+  follows.measurement_td_speed_mps = 20.0;
+  ControllerContext ctx;
+  ctx.brake = referenceAircraft().brake;
+  const double h = ctx.sample_time_s;
+  const LinearisedLoop none = linearisedAdrcLoop(AdrcParams{}, ctx, point(10.0, 0.117, true));
+  for (const double v : {10.0, 40.0, 70.0}) {
+    AdrcParams constant;
+    constant.measurement_td_h0_s = std::max(h, 0.003 * 20.0 / v);
+    const LinearisedLoop a = linearisedAdrcLoop(follows, ctx, point(v, 0.117, true));
+    const LinearisedLoop b = linearisedAdrcLoop(constant, ctx, point(v, 0.117, true));
+    ASSERT_EQ(a.A.rows(), b.A.rows());
+    EXPECT_EQ((a.A - b.A).cwiseAbs().maxCoeff(), 0.0) << v;
+    EXPECT_EQ(a.A.rows(), none.A.rows() + 2);
+  }
+  EXPECT_DOUBLE_EQ(follows.measurementFilterTime(10.0, h), 0.006);
+  EXPECT_DOUBLE_EQ(follows.measurementFilterTime(70.0, h), h);  // 0.86 ms would be below the sample time
+  EXPECT_EQ(AdrcParams{}.measurementFilterTime(10.0, h), 0.0);
+}
+
 TEST(AdrcLinearisation, AnObserverFasterThanTheSampleRateIsUnstable) {
   // beta01 h = 50: the explicit-Euler ESO's own pole 1 - h beta01 lies far outside the unit circle.
   AdrcParams bad;

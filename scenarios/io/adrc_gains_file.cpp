@@ -24,6 +24,7 @@ AdrcParams readAdrcParams(YamlMap& m, AdrcParams p) {
   p.b0_speed_mps = m.number("b0_speed_mps", p.b0_speed_mps, -kAny, kAny);
   p.measurement_td_h0_s = m.number("measurement_td_h0_s", p.measurement_td_h0_s, -kAny, kAny);
   p.measurement_td_r0 = m.number("measurement_td_r0", p.measurement_td_r0, -kAny, kAny);
+  p.measurement_td_speed_mps = m.number("measurement_td_speed_mps", p.measurement_td_speed_mps, -kAny, kAny);
   p.b0_mode = m.choice("b0_mode", toString(p.b0_mode), {"scheduled", "constant"}) == "scheduled"
                   ? AdrcB0Mode::Scheduled
                   : AdrcB0Mode::Constant;
@@ -62,7 +63,8 @@ void writeAdrcGainsFile(const std::string& file, const AdrcParams& p, const std:
     << "\neso_feed: " << toString(p.eso_feed) << "\n";
   // The measurement pre-filter only when it is on, so that a file without it reads as before.
   if (p.measurement_td_h0_s > 0.0)
-    o << "measurement_td_h0_s: " << p.measurement_td_h0_s << "\nmeasurement_td_r0: " << p.measurement_td_r0 << "\n";
+    o << "measurement_td_h0_s: " << p.measurement_td_h0_s << "\nmeasurement_td_r0: " << p.measurement_td_r0
+      << "\nmeasurement_td_speed_mps: " << p.measurement_td_speed_mps << "\n";
   const std::filesystem::path target(file);
   if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
   const std::filesystem::path tmp = target.string() + ".tmp";

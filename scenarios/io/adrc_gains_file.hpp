@@ -3,7 +3,8 @@
 // A gains file is a mapping with any of the keys below; unknown keys are an error:
 //   r0, h0_s, delta, alpha1, alpha2, beta01, beta02, beta03, k1, k2,
 //   b0_mode (scheduled|constant), b0_speed_mps, compensation (canonical|printed),
-//   eso_feed (valve_model|saturated_rate|measured_pressure), measurement_td_h0_s, measurement_td_r0
+//   eso_feed (valve_model|saturated_rate|measured_pressure), measurement_td_h0_s, measurement_td_r0,
+//   measurement_td_speed_mps
 // The compensation key says in which form k1, k2 are meant (spec 6 step 4).
 #pragma once
 
