@@ -1,0 +1,19 @@
+# tuned by: lgsim tune scenarios/paper_mixed_runway.yaml --preset default --scenarios scenarios/ice_to_dry.yaml scenarios/wet.yaml --algorithm improved --particles 12 --iterations 10 --seed 1 --fitness iae --combine sum --bounds wide --compensation canonical --skid-penalty 1 --lock-penalty 10 --recovery-penalty 10 --stability-penalty 0 --stability-margin 0.01 --set anti_skid.off_speed_mps=4 --set end.speed_mps=4 --set controller.eso_feed=measured_pressure --set controller.measurement_td_h0_s=0.003 --set controller.measurement_td_speed_mps=15 --both-tire-laws --robust-samples 8 --robust-seed 1000 --robust-combine mean (best fitness 5.99743)
+# ADRC gains (lgsim, controller type adrc); k1, k2 are in the canonical compensation form.
+k1: 1210.812010941384
+k2: 9.6451751029112138
+beta01: 568.07441875604673
+beta02: 107136.02701433031
+beta03: 6381.9640831592942
+r0: 100
+h0_s: 0.001
+delta: 0.01
+alpha1: 0.75
+alpha2: 1.5
+b0_mode: scheduled
+b0_speed_mps: 40
+compensation: canonical
+eso_feed: measured_pressure
+measurement_td_h0_s: 0.0030000000000000001
+measurement_td_r0: 1000000
+measurement_td_speed_mps: 15
