@@ -102,9 +102,10 @@ TEST(TrackingDifferentiator, AsAMeasurementFilterCutsWhiteNoiseByItsLinearZonesN
   }
 }
 
-TEST(TrackingDifferentiator, AsAMeasurementFilterWithH0EqualToHIsTheMeasurementTwoSamplesLate) {
+TEST(TrackingDifferentiator, AsAMeasurementFilterWithH0EqualToHIsThePreviousSamplesMeasurement) {
   // In fhan's linear zone with h0 = h: v1(k+1) = v1 + h v2 and v2(k+1) = -v1/h - v2 + y(k)/h give
-  // v1(k+2) = y(k) exactly (deadbeat), whatever the signal; a slip-like signal with noise shows it.
+  // two steps after state (v1, v2) the new v1 is exactly the y of the first of them (deadbeat): at sample k the
+  // ESO sees y(k - 1), whatever the signal; a slip-like signal with noise shows it.
   const double h = 0.001;
   std::mt19937_64 rng(3);
   std::normal_distribution<double> noise(0.0, 2e-3);
