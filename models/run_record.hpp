@@ -55,10 +55,8 @@ struct RunRecord {
   std::vector<std::string> extra_columns;
   std::vector<OutputRow> rows;          ///< only when kept (LandingModel::run without an OutputSink)
   std::vector<ControlSample> control;  ///< only when kept (LandingModel::run without a ControlSink); channel 0's
-                                       ///< samples (the planar models' one channel; the 3D model's left wheel)
-  /// A port with several channels (the 3D model, spec 12): channel i's samples are extra_channel_control[i - 1],
-  /// always kept (they are not streamed: the 3D model's right wheel costs memory in simulated time).
-  std::vector<std::vector<ControlSample>> extra_channel_control;
+                                       ///< samples (the planar models' one channel; the 3D model's left wheel; the
+                                       ///< other channels' only stream: ControlSink::channelSample)
   EndReason end_reason = EndReason::TimeLimit;
   double t_end_s = 0.0;
   double x_end_m = 0.0;

@@ -41,11 +41,14 @@ class RunRecorder {
   void holdSamples() { hold_ = true; }
   [[nodiscard]] std::size_t heldSampleCount() const { return held_.size(); }
   [[nodiscard]] ControlSample& heldSample(std::size_t i) { return held_.at(i).sample; }
-  /// Hands the held samples on, in order (the brake application before its sample).
+  /// Hands the held samples on, in order (the brake application before its sample, channel 0's before the other
+  /// channels' of the same time).
   void flushSamples() {
     for (const Held& h : held_) {
       if (h.brake_applied) samples_.brakeApplied(h.sample.t_s);
       samples_.sample(h.sample);
+      for (std::size_t i = 0; i < h.other_channels.size(); ++i)
+        samples_.channelSample(static_cast<int>(i) + 1, h.other_channels[i]);
     }
     held_.clear();
   }
@@ -68,7 +71,7 @@ class RunRecorder {
     const double command = port.sample(truth, pilotPressure(setup, truth.t_s));
     ControlSample c = controlSample(port, truth, x_m, v_mps, Fz_nose_N, command);
     const bool applied = noteArmed(port, truth.t_s, x_m);
-    held_.push_back({c, applied});
+    held_.push_back({c, applied, {}});
     if (!hold_) flushSamples();
     return command;
   }
@@ -76,10 +79,9 @@ class RunRecorder {
   void resetPortChannels(BrakePort& port, const std::vector<PlantTruth>& truths, const LandingSetup& setup,
                          bool wheels_rolling) {
     port.resetChannels(truths, pilotPressure(setup, truths.at(0).t_s), wheels_rolling);
-    rec_.extra_channel_control.assign(truths.size() - 1, {});
   }
   /// samplePort for every channel (BrakePort::sampleChannels): one command per channel, each channel's control
-  /// sample recorded (channel 0 handed to the ControlSink as samplePort does, the others kept in extra_channel_control).
+  /// sample handed to the ControlSink (channel 0 as samplePort does, the others through channelSample after it).
   std::vector<double> samplePortChannels(BrakePort& port, const std::vector<PlantTruth>& truths,
                                          const LandingSetup& setup, double x_m, double v_mps, double Fz_nose_N) {
     const double t = truths.at(0).t_s;
@@ -88,11 +90,10 @@ class RunRecorder {
       throw SimulationError("the brake port returned " + std::to_string(commands.size()) + " commands for " +
                             std::to_string(truths.size()) + " channels");
     const bool applied = noteArmed(port, t, x_m);
-    for (std::size_t i = 0; i < truths.size(); ++i) {
-      ControlSample c = controlSample(port, truths[i], x_m, v_mps, Fz_nose_N, commands[i]);
-      if (i == 0) held_.push_back({c, applied});  // channel 0 goes to the run's ControlSink like a planar run's
-      else rec_.extra_channel_control.at(i - 1).push_back(c);
-    }
+    Held h{controlSample(port, truths.at(0), x_m, v_mps, Fz_nose_N, commands[0]), applied, {}};
+    for (std::size_t i = 1; i < truths.size(); ++i)
+      h.other_channels.push_back(controlSample(port, truths[i], x_m, v_mps, Fz_nose_N, commands[i]));
+    held_.push_back(std::move(h));
     if (!hold_) flushSamples();
     return commands;
   }
@@ -143,6 +144,7 @@ class RunRecorder {
   struct Held {
     ControlSample sample;
     bool brake_applied = false;  ///< the brake was applied at this sample
+    std::vector<ControlSample> other_channels;  ///< channels 1, 2, ... at the same time (a port with several)
   };
   RunRecord& rec_;
   OutputSink& rows_;

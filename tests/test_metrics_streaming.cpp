@@ -77,7 +77,8 @@ class CountingSamples final : public ControlSink {
     last_t = c.t_s;
     ++samples;
   }
-  long samples = 0;
+  void channelSample(int, const ControlSample&) override { ++other_channel_samples; }
+  long samples = 0, other_channel_samples = 0;
   int brake_applications = 0;
   double t_brake_s = -1.0, last_t = -1.0;
 };

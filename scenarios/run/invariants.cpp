@@ -52,8 +52,6 @@ void checkSampleInvariants(const Scenario& sc, const ControlSample& c) {
 void checkRunInvariants(const Scenario& sc, const RunRecord& rec, const RunMetrics& m) {
   const bool reduced = sc.model == "reduced";
   for (const ControlSample& c : rec.control) checkSampleInvariants(sc, c);
-  for (const std::vector<ControlSample>& channel : rec.extra_channel_control)
-    for (const ControlSample& c : channel) checkSampleInvariants(sc, c);
   for (const OutputRow& r : rec.rows) checkRowInvariants(r);
   if (reduced && m.braking_efficiency && *m.braking_efficiency > 1.0 + kEfficiencyTolerance) {
     std::ostringstream w;

@@ -47,8 +47,8 @@ class CheckedRows final : public OutputSink {
   OutputSink& next_;
 };
 
-/// Checks each controller sample as it passes (checkSampleInvariants) and hands it on, so a run that breaks one
-/// ends at that sample, naming its time.
+/// Checks each controller sample as it passes (checkSampleInvariants), of every channel, and hands it on, so a run
+/// that breaks one ends at that sample, naming its time.
 class CheckedSamples final : public ControlSink {
  public:
   /// `scenario` must outlive this.
@@ -57,6 +57,10 @@ class CheckedSamples final : public ControlSink {
   void sample(const ControlSample& c) override {
     checkSampleInvariants(sc_, c);
     next_.sample(c);
+  }
+  void channelSample(int channel, const ControlSample& c) override {
+    checkSampleInvariants(sc_, c);
+    next_.channelSample(channel, c);
   }
 
  private:

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+
+#include "gear_dynamics/errors.hpp"
 
 #include "models/physical_limit.hpp"
 #include "scenarios/scenario.hpp"
@@ -145,6 +148,32 @@ RunMetrics RunMetricsAccumulator::finish(const RunRecord& rec) {
     m.switch_recovery_max_s = *std::max_element(m.switch_recoveries_s.begin(), m.switch_recoveries_s.end());
   m.friction_steps = steps_.report();
   return m;
+}
+
+ChannelMetricsAccumulator::ChannelMetricsAccumulator(const Scenario& sc, int channels) {
+  channels_.reserve(static_cast<std::size_t>(std::max(channels, 0)));
+  for (int i = 0; i < channels; ++i) channels_.emplace_back(sc);
+}
+
+void ChannelMetricsAccumulator::brakeApplied(double t_s) {
+  for (RunMetricsAccumulator& a : channels_) a.brakeApplied(t_s);
+}
+
+void ChannelMetricsAccumulator::sample(const ControlSample& c) {
+  if (!channels_.empty()) channels_.front().sample(c);
+}
+
+void ChannelMetricsAccumulator::channelSample(int channel, const ControlSample& c) {
+  if (channel < 1 || static_cast<std::size_t>(channel) >= channels_.size())
+    throw SimulationError("a sample of brake channel " + std::to_string(channel) + " in a run with " +
+                          std::to_string(channels_.size()) + " channels counted");
+  channels_[static_cast<std::size_t>(channel)].sample(c);
+}
+
+std::vector<RunMetrics> ChannelMetricsAccumulator::finish(const RunRecord& rec) {
+  std::vector<RunMetrics> metrics;
+  for (RunMetricsAccumulator& a : channels_) metrics.push_back(a.finish(rec));
+  return metrics;
 }
 
 RunMetrics computeMetrics(const Scenario& sc, const RunRecord& rec) {

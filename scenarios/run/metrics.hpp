@@ -70,6 +70,8 @@ class RunMetricsAccumulator final : public ControlSink {
   explicit RunMetricsAccumulator(const Scenario& scenario);
   void brakeApplied(double t_s) override;
   void sample(const ControlSample& c) override;
+  /// Channel 0's metrics: the other channels' samples are not counted (ChannelMetricsAccumulator counts them).
+  void channelSample(int, const ControlSample&) override {}
   /// Every metric, from the record's end (time, distance, speed, brake application); the physical limit is
   /// integrated from the speed at brake application. Call once, after the last sample.
   [[nodiscard]] RunMetrics finish(const RunRecord& record);
@@ -102,6 +104,25 @@ class RunMetricsAccumulator final : public ControlSink {
   std::optional<double> stop_crossing_t_s_, stop_crossing_x_m_;  // where the speed first fell to the stop speed
   SlipExcursionTracker skid_{kDeepSkidSlip, false}, lock_{kLockedSlip, true};
   FrictionStepAccumulator steps_;
+};
+
+/// A port with several channels (the 3D model's left and right main wheels, spec 12): each channel's own metrics,
+/// counted as its samples arrive (a RunMetricsAccumulator for each; the brake application holds for all), so no
+/// channel's samples are kept.
+class ChannelMetricsAccumulator final : public ControlSink {
+ public:
+  /// `scenario` must outlive the accumulator; `channels` 0 counts nothing (a one-channel run's metrics are the
+  /// RunMetricsAccumulator's).
+  ChannelMetricsAccumulator(const Scenario& scenario, int channels);
+  void brakeApplied(double t_s) override;
+  void sample(const ControlSample& c) override;
+  /// Throws SimulationError for a channel it was not built for.
+  void channelSample(int channel, const ControlSample& c) override;
+  /// Each channel's metrics, in channel order (RunMetricsAccumulator::finish). Call once, after the last sample.
+  [[nodiscard]] std::vector<RunMetrics> finish(const RunRecord& record);
+
+ private:
+  std::vector<RunMetricsAccumulator> channels_;
 };
 
 /// Recovery times after each high-to-low friction switch met while braking, for a record that kept its samples.

@@ -13,21 +13,12 @@
 namespace lgsim {
 
 namespace {
-/// A record with several brake channels (the 3D model): each main wheel's own skid and lock figures, from its own
+/// A run with several brake channels (the 3D model): each main wheel's own skid and lock figures, from its own
 /// control samples (the common metrics are channel 0's, the left wheel's: README, "The 3D model").
-void addChannelMetrics(const Scenario& sc, RunRecord& rec, const std::vector<ControlSample>& channel0) {
-  if (rec.extra_channel_control.empty()) return;
-  RunRecord one;  // the record without its rows, with one channel's samples in place of channel 0's
-  one.end_reason = rec.end_reason;
-  one.t_end_s = rec.t_end_s;
-  one.x_end_m = rec.x_end_m;
-  one.v_end_mps = rec.v_end_mps;
-  one.t_brake_s = rec.t_brake_s;
-  one.x_brake_m = rec.x_brake_m;
-  for (int channel = 0; channel <= int(rec.extra_channel_control.size()); ++channel) {
-    one.control = channel == 0 ? channel0 : rec.extra_channel_control[std::size_t(channel) - 1];
-    const RunMetrics m = computeMetrics(sc, one);
-    const std::string w = channelName(channel);
+void addChannelMetrics(RunRecord& rec, const std::vector<RunMetrics>& channels) {
+  for (std::size_t channel = 0; channel < channels.size(); ++channel) {
+    const RunMetrics& m = channels[channel];
+    const std::string w = channelName(static_cast<int>(channel));
     rec.extra_summary["deep_skid_count_" + w] = m.deep_skid_count;
     rec.extra_summary["deep_skid_longest_" + w + "_s"] = m.deep_skid_longest_s;
     rec.extra_summary["wheel_locked_" + w] = m.wheel_locked;
@@ -63,6 +54,7 @@ class NoFurtherSamples final : public ControlSink {
  public:
   void brakeApplied(double) override {}
   void sample(const ControlSample&) override {}
+  void channelSample(int, const ControlSample&) override {}
 };
 }  // namespace
 
@@ -82,14 +74,13 @@ RunResult runScenario(const Scenario& sc, OutputSink& rows, ControlSink& samples
   const auto start = std::chrono::steady_clock::now();
   RunResult r;
   CheckedRows checked(rows);
-  // Each sample is checked, then counted by the metrics, then handed to `samples`. The 3D model's per-wheel figures
-  // (addChannelMetrics) also need channel 0's samples whole: only its runs keep them.
+  // Each sample is checked, then counted by the metrics (a port with several channels: also each channel's own,
+  // for the per-wheel figures), then handed to `samples`; none is kept.
   RunMetricsAccumulator metrics(sc);
-  std::vector<ControlSample> channel0;
-  ControlSamplesInMemory kept_channel0(channel0);
-  ControlSinkPair kept_and_samples(kept_channel0, samples);
-  ControlSink& after_metrics = sc.model == "multibody3d" ? static_cast<ControlSink&>(kept_and_samples) : samples;
-  ControlSinkPair counted(metrics, after_metrics);
+  const int channels = brakes->channelCount();
+  ChannelMetricsAccumulator channel_metrics(sc, channels > 1 ? channels : 0);
+  ControlSinkPair channels_and_samples(channel_metrics, samples);
+  ControlSinkPair counted(metrics, channels_and_samples);
   CheckedSamples checked_samples(sc, counted);
   r.record = model->run(sc.setup, *brakes, checked, checked_samples);
   // The brake system's own event counts (protection_activations), read through the port after the run.
@@ -98,7 +89,8 @@ RunResult runScenario(const Scenario& sc, OutputSink& rows, ControlSink& samples
   for (const BrakePortDuration& d : port.durations()) r.record.extra_summary[d.name] = d.seconds;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.metrics = metrics.finish(r.record);
-  addChannelMetrics(sc, r.record, channel0);
+  r.channel_metrics = channel_metrics.finish(r.record);
+  addChannelMetrics(r.record, r.channel_metrics);
   checkRunInvariants(sc, r.record, r.metrics);
   r.summary = makeSummary(sc, r.record, r.metrics, wall);
   r.drawing = makeDrawing(sc);

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <filesystem>
+#include <vector>
+
 #include <nlohmann/json.hpp>
 
 #include "models/control_sink.hpp"
@@ -15,6 +17,9 @@ namespace lgsim {
 struct RunResult {
   RunRecord record;
   RunMetrics metrics;
+  /// A port with several channels (the 3D model: left, right): each channel's own metrics (channel 0's equal
+  /// `metrics`); empty for the planar models' one channel.
+  std::vector<RunMetrics> channel_metrics;
   nlohmann::json summary;
   nlohmann::json drawing;  ///< drawing.json (makeDrawing): the renderer's geometry, not a result
 };

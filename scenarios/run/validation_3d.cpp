@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "gear_dynamics/errors.hpp"
+#include "models/brake_port.hpp"
 #include "scenarios/run/full_precision.hpp"
 #include "scenarios/run/runner.hpp"
 
@@ -41,17 +42,10 @@ Validation3dCase validate3dCase(const std::string& controller, const Scenario& p
                              kValidation3dStopTolerance));
     c.rows.push_back(compare("main_load_mean_N", p.metrics.main_load_mean_N, t.metrics.main_load_mean_N,
                              kValidation3dLoadTolerance));
-    // The right wheel's mean load from its own samples, as computeMetrics takes it (from brake application on; the
-    // summary's keys are the left wheel's).
-    double sum = 0.0;
-    long n = 0;
-    for (const ControlSample& s : t.record.extra_channel_control.at(0))
-      if (s.t_s >= t.record.t_brake_s) {
-        sum += s.Fz_main_N;
-        ++n;
-      }
-    c.rows.push_back(compare("main_load_mean_right_N", p.metrics.main_load_mean_N, n > 0 ? sum / double(n) : 0.0,
-                             kValidation3dLoadTolerance));
+    // The right wheel's mean load from its own samples (from brake application on; the summary's keys are the left
+    // wheel's).
+    c.rows.push_back(compare("main_load_mean_right_N", p.metrics.main_load_mean_N,
+                             t.channel_metrics.at(kRightChannel).main_load_mean_N, kValidation3dLoadTolerance));
     c.rows.push_back(compare("nose_load_mean_N", p.metrics.nose_load_mean_N, t.metrics.nose_load_mean_N,
                              kValidation3dLoadTolerance));
     // A touchdown: the spin-up drag of both main wheels (a load, the spec's 1 %).
