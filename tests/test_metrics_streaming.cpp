@@ -1,7 +1,7 @@
 // The metrics computed as the samples arrive (issue "Reliability": memory flat in simulated time). A run hands
 // each controller sample to the metrics and keeps none, so the heap a run needs does not grow with its simulated
 // time; the metrics are bit for bit those computed from a record that kept every sample (the shipped-scenario and
-// determinism tests compare the outputs themselves).
+// determinism tests compare the outputs themselves). The same for each brake channel of the 3D model (issue 13).
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "controller/channel_combiner.hpp"
+#include "models/brake_port.hpp"
 #include "models/control_sink.hpp"
 #include "models/output_sink.hpp"
 #include "scenarios/run/metrics.hpp"
@@ -183,7 +185,78 @@ TEST(MetricsStreaming, MetricsCountedAsTheRunGoesEqualThoseOfTheWholeRecord) {
   EXPECT_GT(brake_applications, 0u);
 }
 
+/// Dry on the left of the centreline, ice on the right (scenarios/split_mu.yaml's runway): the 3D model's two brake
+/// channels see different friction.
+Runway splitMu() {
+  RunwaySegment left = test::segment(0.0, "dry"), right = test::segment(0.0, "ice");
+  left.side = RunwaySide::Left;
+  right.side = RunwaySide::Right;
+  return Runway({left, right}, false);
+}
+
+/// Keeps every channel's samples (what the 3D model's runs did with all but channel 0 before, issue 13).
+class EveryChannelKept final : public ControlSink {
+ public:
+  void brakeApplied(double) override {}
+  void sample(const ControlSample& c) override { channelSample(0, c); }
+  void channelSample(int channel, const ControlSample& c) override {
+    if (static_cast<std::size_t>(channel) >= channels.size()) channels.resize(static_cast<std::size_t>(channel) + 1);
+    channels[static_cast<std::size_t>(channel)].push_back(c);
+  }
+  std::vector<std::vector<ControlSample>> channels;
+};
+
+// The 3D model's two channels (left wheel on dry, right on ice, bang-bang so that the icy wheel skids): each
+// channel's metrics counted as its samples arrive equal those of its whole record, the common metrics are channel
+// 0's, and the summary's per-wheel keys are the channels' own.
+TEST(MetricsStreaming, EachBrakeChannelsMetricsCountedAsTheRunGoesEqualThoseOfItsWholeRecord) {
+  Scenario sc = test::with(test::landing(splitMu(), "multibody3d", "split"), test::controller(BangBangParams{}));
+  sc.brakes.channels.mode = ChannelMode::Independent;
+  sc.setup.end.time_max_s = 1.5;
+  DiscardRows rows;
+  EveryChannelKept kept;
+  const RunResult r = runScenario(sc, rows, kept);
+  ASSERT_EQ(kept.channels.size(), 2u);
+  ASSERT_EQ(r.channel_metrics.size(), 2u);
+  EXPECT_EQ(kept.channels[0].size(), kept.channels[1].size());
+  expectSameMetrics(r.channel_metrics[0], r.metrics);
+  int skids = 0;
+  for (std::size_t channel = 0; channel < 2; ++channel) {
+    SCOPED_TRACE(channelName(static_cast<int>(channel)));
+    RunRecord one = r.record;
+    one.control = kept.channels[channel];
+    const RunMetrics whole = computeMetrics(sc, one);
+    expectSameMetrics(r.channel_metrics[channel], whole);
+    const std::string w = channelName(static_cast<int>(channel));
+    EXPECT_EQ(r.summary.at("deep_skid_count_" + w).get<int>(), whole.deep_skid_count);
+    EXPECT_EQ(r.summary.at("peak_slip_" + w).get<double>(), whole.peak_slip);
+    EXPECT_EQ(r.summary.at("slip_in_band_fraction_" + w).get<double>(), whole.slip_in_band_fraction);
+    skids += whole.deep_skid_count;
+  }
+  // The wheels differ (else the test could not tell the channels apart) and a skid is counted.
+  EXPECT_NE(r.channel_metrics[0].peak_slip, r.channel_metrics[1].peak_slip);
+  EXPECT_GT(skids, 0);
+}
+
 #if defined(LGSIM_COUNT_HEAP)
+/// The most heap a 3D-model run on the split-mu runway holds at once [bytes] over `end_s` of simulated time, its
+/// rows discarded; with `keep_samples`, the run also keeps every channel's samples (what it did before, issue 13).
+long long peakHeapOf3dRun(double end_s, bool keep_samples = false) {
+  Scenario sc = test::landing(splitMu(), "multibody3d", "split");
+  sc.brakes.channels.mode = ChannelMode::Independent;
+  sc.setup.end.time_max_s = end_s;
+  DiscardRows rows;
+  EveryChannelKept kept;
+  CountingSamples counted;
+  g_heap_peak.store(g_heap_bytes.load());
+  const long long before = g_heap_bytes.load();
+  const RunResult r = keep_samples ? runScenario(sc, rows, kept) : runScenario(sc, rows, counted);
+  EXPECT_FALSE(r.metrics.stopped);
+  EXPECT_NEAR(r.record.t_end_s, end_s, 1e-9);
+  if (!keep_samples) EXPECT_EQ(counted.other_channel_samples, counted.samples);  // the right wheel's, one a tick
+  return g_heap_peak.load() - before;
+}
+
 /// The most heap a reduced-model run on ice without anti-skid holds at once [bytes] over `end_s` of simulated
 /// time (the roll does not stop in 120 s: spec 3), its rows discarded.
 /// With `keep_samples`, the run also keeps every sample (what every run did before).
@@ -216,6 +289,24 @@ TEST(MetricsStreaming, TheHeapARunHoldsDoesNotGrowWithSimulatedTime) {
   const long long kept_growth = peakHeapOfRun(10.0, true) - peakHeapOfRun(2.0, true);
   std::printf("keeping the samples: %lld B more over 8 s more\n", kept_growth);
   EXPECT_GT(kept_growth, static_cast<long long>(8.0 / 0.001 * sizeof(ControlSample)));
+#else
+  GTEST_SKIP() << "the heap is counted by AddressSanitizer here";
+#endif
+}
+
+// Before (issue 13), the 3D model kept every sample of its right wheel's channel, and the run kept the left wheel's
+// too for the per-wheel figures: 2 s more simulated time held about 0.5 MB more. Now each channel's metrics are
+// counted as its samples arrive, and the heap a 3D run holds is the same for 1 s and 3 s.
+TEST(MetricsStreaming, TheHeapOfA3dRunDoesNotGrowWithSimulatedTime) {
+#if defined(LGSIM_COUNT_HEAP)
+  const long long short_run = peakHeapOf3dRun(1.0);
+  const long long long_run = peakHeapOf3dRun(3.0);
+  std::printf("peak heap of a 3D run: %lld B over 1 s, %lld B over 3 s simulated\n", short_run, long_run);
+  EXPECT_LT(long_run - short_run, 8 * 1024);
+  // The count sees what keeping the two channels' samples costs: at least a sample's size per period and channel.
+  const long long kept_growth = peakHeapOf3dRun(3.0, true) - peakHeapOf3dRun(1.0, true);
+  std::printf("keeping the samples: %lld B more over 2 s more\n", kept_growth);
+  EXPECT_GT(kept_growth, static_cast<long long>(2 * 2.0 / 0.001 * sizeof(ControlSample)));
 #else
   GTEST_SKIP() << "the heap is counted by AddressSanitizer here";
 #endif
