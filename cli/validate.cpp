@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <set>
 #include <sstream>
 
 #include "controller/controller_config.hpp"
@@ -27,7 +28,8 @@ and peak main and nose loads and the slip history within the tolerances of the t
 physical reason. Beside each comparison: the reduced model re-run with the multibody run's measured loaded radius
 and braking attitude, and whether that closes the gap. constant_pressure runs at 1.5 MPa unless --set
 controller.pressure_MPa says otherwise (below the ice friction torque: no lock on any runway).
-Default scenarios: the shipped dry, wet, ice, paper_mixed_runway and ice_to_dry.
+Default scenarios: the shipped dry, wet, ice, paper_mixed_runway and ice_to_dry. A touchdown file is not compared with
+the reduced model (it starts on the ground); the 3D check below takes it.
 The 3D model (spec 12): each symmetric scenario (default: those five, paper_mixed_runway_time, touchdown_dry and
 touchdown_mixed) also runs on the planar multibody model and on multibody3d with the same controller: stop distance
 within 0.5 %, mean main load (each wheel), nose load and a touchdown's spin-up drag within 1 % (the spec's
@@ -102,6 +104,7 @@ int runValidateCommand(const ValidateOptions& o) {
     Scenario reduced, multibody;
   };
   std::vector<Job> jobs;
+  std::set<std::string> touchdown_files;
   for (const auto& file : files) {
     for (const auto& c : controllers) {
       std::vector<std::string> base = {"reduced_model.tire_relaxation=true", "controller.type=" + c};
@@ -110,7 +113,14 @@ int runValidateCommand(const ValidateOptions& o) {
       std::vector<std::string> red = base, mb = base;
       red.push_back("model=reduced");
       mb.push_back("model=multibody");
-      jobs.push_back({c, loadScenarioFile(file, red), loadScenarioFile(file, mb)});
+      Scenario multibody = loadScenarioFile(file, mb);
+      // The reduced model starts on the ground, so a touchdown has no reduced run to compare with; the 3D check
+      // below still takes it.
+      if (multibody.setup.initial.touchdown) {
+        touchdown_files.insert(file);
+        continue;
+      }
+      jobs.push_back({c, loadScenarioFile(file, red), std::move(multibody)});
     }
   }
   // The 3D model against the planar multibody model (spec 12) on the symmetric scenarios among the files.
@@ -132,6 +142,12 @@ int runValidateCommand(const ValidateOptions& o) {
       jobs3d.push_back({c, std::move(p), loadScenarioFile(file, three_d)});
     }
   }
+  if (jobs.empty() && jobs3d.empty())
+    throw InputError("nothing to compare: the reduced model has no touchdown start, and the 3D check "
+                     "takes only symmetric scenarios" + std::string(o.skip_3d ? " (and --skip-3d leaves it out)" : ""));
+  for (const std::string& file : touchdown_files)
+    std::cout << file << ": a touchdown start, not compared with the reduced model (it starts on the ground)"
+              << (o.skip_3d ? "" : "; the 3D check takes it") << "\n";
   OutputFolder folder(o.out_dir);
   std::vector<ValidationCase> cases;
   int run_failures = 0, failing = 0;

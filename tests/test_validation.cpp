@@ -53,6 +53,28 @@ TEST(ValidateCommand, ToleranceTighterThanAKnownGapFailsWithExitThreeAndNamesIt)
   EXPECT_NE(test::readText(dir / "v" / "validation.md").find("**FAIL**"), std::string::npos);
 }
 
+// A touchdown file has no reduced run (the reduced model starts on the ground): validate leaves that comparison out
+// and says so, the 3D check still takes it; with --skip-3d nothing is left, which is bad input (exit 2), and no
+// output folder is written.
+TEST(ValidateCommand, ATouchdownFileSkipsTheReducedComparisonAndAloneWithSkip3dIsBadInput) {
+  test::TempDir dir;
+  const test::CliOutcome alone =
+      test::runLgsim("validate " + shipped("touchdown_dry") + " --skip-3d --out " + (dir / "none").string());
+  EXPECT_EQ(alone.exit_code, 2) << alone.output;
+  EXPECT_NE(alone.output.find("nothing to compare"), std::string::npos) << alone.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "none"));
+  // With a dry ground start beside it, the touchdown is named as skipped and the dry case is compared alone.
+  const test::CliOutcome both = test::runLgsim("validate " + shipped("dry") + " " + shipped("touchdown_dry") +
+                                               " --controller oracle --skip-3d --out " + (dir / "v").string());
+  EXPECT_EQ(both.exit_code, 0) << both.output;
+  EXPECT_NE(both.output.find("touchdown_dry.yaml: a touchdown start, not compared with the reduced model"),
+            std::string::npos)
+      << both.output;
+  const std::string csv = test::readText(dir / "v" / "validation.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), std::ptrdiff_t(1 + validationComparisons().size()));
+  EXPECT_EQ(csv.find("touchdown"), std::string::npos);
+}
+
 TEST(ValidateTolerancesFile, UnknownKeyIsBadInputNamingFileLineAndKey) {
   test::TempDir dir;
   std::string text = test::readText(kSource + "/scenarios/validation/tolerances.yaml");
