@@ -45,6 +45,26 @@ TEST(LowSpeedTire, BlendWeightClosedForm) {
   EXPECT_DOUBLE_EQ(relaxedForceSlip(0.4, 0.1, 9.0, vb), 0.25);
 }
 
+/// The dry runway and one main wheel's static share of the weight, b / (a + b) W / n (spec 1), without lift: the
+/// heaviest low-speed load, and the load every wheel-spin check below rolls under.
+struct MainWheelOnDry {
+  PacejkaCoefficients dry;
+  double rolling_radius_m = 0.0, Fz_N = 0.0;
+  /// The wheel sub-model's inputs at hub speed v, unbraked, with the friction slope mu'(0) = B C D (spec 2).
+  [[nodiscard]] WheelSubmodelInputs inputs(double v_mps) const {
+    WheelSubmodelInputs in{v_mps, 0.0, Fz_N, 0.0, 0.0, 0.0, rolling_radius_m, 0.0};
+    in.friction_slope = dry.B * dry.C * dry.D;
+    return in;
+  }
+};
+MainWheelOnDry mainWheelOnDry(const AircraftParams& ac) {
+  MainWheelOnDry w;
+  if (!findNamedCondition("dry", w.dry)) throw std::runtime_error("no dry runway");
+  w.rolling_radius_m = ac.mainWheel().rolling_radius_m;
+  w.Fz_N = (1.0 - ac.staticNoseShare()) * ac.weight_N() / ac.braked_wheels;
+  return w;
+}
+
 /// Lowest kinematic slip of a main wheel released from a lock (omega = 0, relaxed slip 1, brake pressure
 /// and command 0) at hub speed v, rolling on dry under the quasi-static load of one main wheel, over 0.4 s.
 double lowestSlipAfterRelease(double v_mps, const RelaxedSlipLaw& law) {
@@ -54,13 +74,10 @@ double lowestSlipAfterRelease(double v_mps, const RelaxedSlipLaw& law) {
   p.bearing_damping_Nms = ac.mainWheel().bearing_damping_Nms;
   p.tire_law = law;
   p.brake = ac.brake;
-  PacejkaCoefficients dry;
-  if (!findNamedCondition("dry", dry)) throw std::runtime_error("no dry runway");
-  const double R = ac.mainWheel().rolling_radius_m;
-  // Static share of one main wheel, b / (a + b) W / n (spec 1), without lift: the heaviest low-speed load.
-  const double Fz = (1.0 - ac.staticNoseShare()) * ac.weight_N() / ac.braked_wheels;
-  WheelSubmodelInputs in{v_mps, 0.0, Fz, 0.0, 0.0, 0.0, R, 0.0};
-  in.friction_slope = dry.B * dry.C * dry.D;
+  const MainWheelOnDry wheel = mainWheelOnDry(ac);
+  const PacejkaCoefficients& dry = wheel.dry;
+  const double R = wheel.rolling_radius_m;
+  const WheelSubmodelInputs in = wheel.inputs(v_mps);
   WheelSubmodelState x{0.0, 1.0, 0.0};
   WheelSubmodelIntegrals acc;
   auto mu = [&dry](double slip, double) { return dry.mu(slip); };
@@ -84,9 +101,9 @@ RelaxedSlipLaw withSlidingTreadAndCarcassDamping(RelaxedSlipLaw law) {
 /// to the peak force D Fz stores E = (D Fz)^2 / (2 c_x); spent on the wheel's spin, E = J (dv / R)^2 / 2.
 double carcassOverSpinBound_mps() {
   const AircraftParams ac = referenceAircraft();
-  PacejkaCoefficients dry;
-  findNamedCondition("dry", dry);
-  const double Fz = (1.0 - ac.staticNoseShare()) * ac.weight_N() / ac.braked_wheels;
+  const MainWheelOnDry wheel = mainWheelOnDry(ac);
+  const PacejkaCoefficients& dry = wheel.dry;
+  const double Fz = wheel.Fz_N;
   const double c_x = Fz * dry.B * dry.C * dry.D / ac.mainTire().relaxation_length_m;
   const double E = 0.5 * std::pow(dry.D * Fz, 2) / c_x;
   return ac.mainWheel().rolling_radius_m * std::sqrt(2.0 * E / ac.mainWheel().spin_inertia_kgm2);
@@ -106,12 +123,10 @@ SpinMode measuredSpinMode(double v_mps, double carcass_damping_time_s) {
   p.braked = false;
   p.tire_law = ac.mainTire().relaxedSlipLaw();
   p.tire_law.carcass_damping_time_s = carcass_damping_time_s;
-  PacejkaCoefficients dry;
-  if (!findNamedCondition("dry", dry)) throw std::runtime_error("no dry runway");
-  const double R = ac.mainWheel().rolling_radius_m;
-  const double Fz = (1.0 - ac.staticNoseShare()) * ac.weight_N() / ac.braked_wheels;
-  WheelSubmodelInputs in{v_mps, 0.0, Fz, 0.0, 0.0, 0.0, R, 0.0};
-  in.friction_slope = dry.B * dry.C * dry.D;
+  const MainWheelOnDry wheel = mainWheelOnDry(ac);
+  const PacejkaCoefficients& dry = wheel.dry;
+  const double R = wheel.rolling_radius_m;
+  const WheelSubmodelInputs in = wheel.inputs(v_mps);
   WheelSubmodelState x{v_mps / R * (1.0 - 1e-4), 0.0, 0.0};
   WheelSubmodelIntegrals acc;
   auto mu = [&dry](double slip, double) { return dry.mu(slip); };
@@ -142,11 +157,11 @@ SpinMode measuredSpinMode(double v_mps, double carcass_damping_time_s) {
 // measurably), the formula itself at 0, 1 and 2 ms, where the mode still rings.
 TEST(LowSpeedTire, CarcassDamperDampsTheWheelTireModeAsDerived) {
   const AircraftParams ac = referenceAircraft();
-  PacejkaCoefficients dry;
-  ASSERT_TRUE(findNamedCondition("dry", dry));
-  const double R = ac.mainWheel().rolling_radius_m, J = ac.mainWheel().spin_inertia_kgm2;
+  const MainWheelOnDry wheel = mainWheelOnDry(ac);
+  const PacejkaCoefficients& dry = wheel.dry;
+  const double R = wheel.rolling_radius_m, J = ac.mainWheel().spin_inertia_kgm2;
   const double sigma = ac.mainTire().relaxation_length_m;
-  const double Fz = (1.0 - ac.staticNoseShare()) * ac.weight_N() / ac.braked_wheels;
+  const double Fz = wheel.Fz_N;
   const double omega_n0 = std::sqrt(R * R * Fz * dry.B * dry.C * dry.D / (J * sigma));
   auto predicted = [&](double v, double tau) {
     const double b = v / sigma;
