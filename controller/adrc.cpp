@@ -27,7 +27,9 @@ void AdrcParams::validate() const {
 
 double AdrcParams::measurementFilterTime(double speed_mps, double h_s) const {
   if (!(measurement_td_h0_s > 0.0)) return 0.0;
-  if (!(measurement_td_speed_mps > 0.0)) return measurement_td_h0_s;
+  // h is the discrete TD's deadbeat case; below it the linear zone rings (double pole at 1 - h/h0 < 0) and below
+  // h/2 it is unstable, so both branches floor at h.
+  if (!(measurement_td_speed_mps > 0.0)) return std::max(h_s, measurement_td_h0_s);
   return std::max(h_s, measurement_td_h0_s * measurement_td_speed_mps / std::max(speed_mps, kSlipSpeedFloor_mps));
 }
 

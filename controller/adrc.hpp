@@ -58,8 +58,8 @@ struct AdrcParams {
   AdrcEsoFeed eso_feed = AdrcEsoFeed::ValveModel;
   // Measurement pre-filter (Han 2009: the TD as a noise-tolerant tracker of a measured signal): the ESO is fed
   // v1 of a second TD that tracks the measured slip, instead of the slip itself. Off by default.
-  double measurement_td_h0_s = 0.0;  ///< h0 of the measurement TD [s], >= 0: its filter time; 0: off; use >= h
-                                     ///< (below h the TD's linear zone is not stable)
+  double measurement_td_h0_s = 0.0;  ///< h0 of the measurement TD [s], >= 0: its filter time; 0: off; below h taken as h
+                                     ///< (h is its deadbeat case; below h its linear zone rings, below h/2 it is unstable)
   double measurement_td_r0 = 1e6;    ///< its speed factor (slip acceleration limit) [1/s^2], > 0
   /// v_f: the speed at which h0 is measurement_td_h0_s [m/s], >= 0; 0: h0 constant. Otherwise the filter time
   /// follows the slip noise, which grows as sigma_omega r / v: h0(v) = max(h, measurement_td_h0_s v_f / v).

@@ -5,6 +5,7 @@
 #include <random>
 #include <vector>
 
+#include "controller/adrc.hpp"
 #include "controller/adrc_laws.hpp"
 
 namespace lgsim::adrc {
@@ -117,6 +118,22 @@ TEST(TrackingDifferentiator, AsAMeasurementFilterWithH0EqualToHIsThePreviousSamp
     td.step(y.back(), 1e6, h, h);
     if (k >= 2) EXPECT_NEAR(td.v1, y[k - 1], 1e-12) << k;  // v1 after step k is y(k - 1)
   }
+}
+
+// The filter time the ADRC gives the measurement TD: 0 when off; never below h, the TD's deadbeat case (the test
+// above): below h its linear zone's double pole 1 - h/h0 is negative (ringing), below h/2 outside the unit circle;
+// with v_f set, h0 v_f / v above that floor.
+TEST(TrackingDifferentiator, AsAMeasurementFilterItsTimeNeverFallsBelowTheSampleTime) {
+  const double h = 0.001;
+  AdrcParams p;
+  EXPECT_EQ(p.measurementFilterTime(30.0, h), 0.0);  // off by default
+  p.measurement_td_h0_s = 0.3 * h;
+  EXPECT_EQ(p.measurementFilterTime(30.0, h), h);    // constant, asked below h
+  p.measurement_td_h0_s = 3.0 * h;
+  EXPECT_EQ(p.measurementFilterTime(30.0, h), 3.0 * h);
+  p.measurement_td_speed_mps = 15.0;                 // follows the slip noise, sigma_omega r / v
+  EXPECT_DOUBLE_EQ(p.measurementFilterTime(7.5, h), 6.0 * h);
+  EXPECT_EQ(p.measurementFilterTime(60.0, h), h);    // 0.75 h asked at 60 m/s: floored
 }
 
 TEST(ExtendedStateObserver, EstimatesAConstantUnknownDisturbance) {
