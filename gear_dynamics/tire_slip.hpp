@@ -79,8 +79,8 @@ inline constexpr double kSlipSpeedFloor_mps = 1.0;
 /// wheel at its static load on dry, 240 wet, 162 on ice) and, with the damper, the damping ratio
 ///     zeta = (b + omega_n0^2 tau_c) / (2 omega_n0 sqrt(1 + b tau_c)),   b = max(|v|, 1 m/s) / sigma
 /// (zeta = b / (2 omega_n0) without it: 0.06 at 12 m/s on dry, where controllers drove the mode into a limit cycle).
-/// 5 ms is the value that keeps zeta >= 0.5 on the three named runways from v_b = 12 m/s to 72 m/s: 0.86-0.92 on
-/// dry, 0.63-0.77 wet, 0.50-0.83 on ice.
+/// 5 ms is the value that brings zeta to about 0.5 or more on the three named runways from v_b = 12 m/s to 72 m/s:
+/// 0.86-0.92 on dry, 0.63-0.77 wet, 0.496-0.83 on ice (the least, 0.496, on ice at 12 m/s).
 inline constexpr double kDefaultCarcassDampingTime_s = 0.005;
 
 /// The relaxation-length tire's parameters as its slip law needs them (TireParams holds them per tire).
