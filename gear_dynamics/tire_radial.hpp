@@ -18,9 +18,9 @@ struct TireParams {
   /// v_b: below it the friction is handed from the relaxed to the kinematic slip, fully kinematic at
   /// v_b / 2 (tire_slip.hpp, relaxedSlipWeight) [m/s], in [0, 50]; 0 keeps the relaxed slip at every speed
   double relaxation_blend_speed_mps = 12.0;
-  /// floor of the relaxation length's share left to a sliding tire (tire_slip.hpp, slidingRelaxationShare) [-],
-  /// in [0.01, 1]; 1 (the default, spec 2) keeps sigma constant at every slip; 0.1 turns M3a on
-  double sliding_relaxation_share_min = 1.0;
+  /// floor of the relaxation length's share left to a sliding tire (tire_slip.hpp, slidingRelaxationShare, M3a) [-],
+  /// in [0.01, 1]; default 0.1 (kDefaultSlidingShareMin says why); 1 keeps sigma constant at every slip (spec 2)
+  double sliding_relaxation_share_min = kDefaultSlidingShareMin;
   /// tau_c: carcass damping over carcass stiffness, damping the wheel-tire spin oscillation (tire_slip.hpp,
   /// relaxedTireSlip, M3c) [s], in [0, 0.05]; default 5 ms (kDefaultCarcassDampingTime_s says why); 0: spec 2's (M3)
   double carcass_damping_time_s = kDefaultCarcassDampingTime_s;

@@ -83,11 +83,17 @@ inline constexpr double kSlipSpeedFloor_mps = 1.0;
 /// 0.86-0.92 on dry, 0.63-0.77 wet, 0.496-0.83 on ice (the least, 0.496, on ice at 12 m/s).
 inline constexpr double kDefaultCarcassDampingTime_s = 0.005;
 
+/// The sliding tread's floor s_min by default [-] (M3a, slidingRelaxationShare; docs/model.md 3.4). It bounds the carcass
+/// deflection (M3) can store at a lock to what the carcass spring holds when the tread slides, so a wheel released from
+/// a lock runs ahead of rolling only on that (a main wheel on dry at 12 m/s: slip -0.19 against the bound -0.37; with a
+/// constant sigma -1.30). 0.1 keeps the rate |v| / sigma_eff of a locked wheel within 10x that at rolling.
+inline constexpr double kDefaultSlidingShareMin = 0.1;
+
 /// The relaxation-length tire's parameters as its slip law needs them (TireParams holds them per tire).
 struct RelaxedSlipLaw {
   double relaxation_length_m = 0.25;     ///< sigma [m], > 0
   double blend_speed_mps = 12.0;         ///< v_b (relaxedSlipWeight) [m/s], >= 0
-  double sliding_share_min = 1.0;        ///< s_min (slidingRelaxationShare) [-], in (0, 1]; 1: off
+  double sliding_share_min = kDefaultSlidingShareMin;  ///< s_min (slidingRelaxationShare) [-], in (0, 1]; 1: off
   /// tau_c = d_x / c_x, carcass damper over carcass spring [s], >= 0; 0: (M3) alone
   double carcass_damping_time_s = kDefaultCarcassDampingTime_s;
 };

@@ -36,8 +36,9 @@ BrakeActuatorParams valve(double delay_s, double lag_s, double rate_MPa_per_s) {
 
 /// Spec 11's set-up: the main wheel held at slip 0.10 on dry at speed v with load Fz (0: the quasi-static load
 /// braking at mu(0.10), chute out), the valve settled on the pressure that holds it, then the step to wet.
-/// Spec 11's figures are for spec 2's tire, (M3) without the carcass damper (tau_c = 0); `carcass_damping_time_s`
-/// < 0 keeps that, otherwise the tire has the given tau_c (the default's figures: CarcassDamperMovesTheBoundLittle).
+/// Spec 11's figures are for spec 2's tire, (M3) with a constant sigma and without the carcass damper (tau_c = 0);
+/// `carcass_damping_time_s` < 0 keeps that, otherwise the tire is the shipped one (the sliding tread M3a on) with the
+/// given tau_c (the default's figures: CarcassDamperPassesTheDropSoonerSoTheBoundPeaksNoLower).
 ReleaseBoundInput heldOnDry(double v, double Fz, const BrakeActuatorParams& plant_valve, bool relaxation,
                             double carcass_damping_time_s = -1.0) {
   const AircraftParams ac = referenceAircraft();
@@ -51,6 +52,7 @@ ReleaseBoundInput heldOnDry(double v, double Fz, const BrakeActuatorParams& plan
   in.wheel.bearing_damping_Nms = ac.mainWheel().bearing_damping_Nms;
   in.wheel.tire_law = ac.mainTire().relaxedSlipLaw();
   in.wheel.tire_law.carcass_damping_time_s = std::max(carcass_damping_time_s, 0.0);
+  if (carcass_damping_time_s < 0.0) in.wheel.tire_law.sliding_share_min = 1.0;
   in.wheel.relaxation = relaxation;
   in.wheel.brake = plant_valve;
   in.tire = named("wet");
@@ -251,30 +253,37 @@ TEST(FrictionSteps, ASkidFarFromAnyStepIsAvoidable) {
 
 TEST(FrictionSteps, OnTheTimeLayoutTheTireLawDecidesWhoseTheSwitchSkidIs) {
   // Reduced model, the paper's time layout with the ADRC: one dry-to-wet step at 10 s near 14 m/s. With the
-  // relaxation tire the bound stays under 50 ms above 0.3 (38 ms: the quasi-static load on the mains jumps about
-  // 12 % at the step, as the braking load transfer drops with mu, and spins the released wheel up sooner), so every
-  // deep skid there is the controller's; with instantaneous slip (spec 11: "worse") the bound exceeds 50 ms and
-  // reaches lock, and the first deep skid and lock after the step are the physics'. Every skid and lock is
-  // counted once either way.
-  for (bool relaxation : {true, false}) {
+  // relaxation tire at a constant sigma (the sliding tread off) the bound stays under 50 ms above 0.3 (39 ms: the
+  // quasi-static load on the mains jumps about 12 % at the step, as the braking load transfer drops with mu, and
+  // spins the released wheel up sooner), so every deep skid there is the controller's. The shipped tire's sliding
+  // tread (M3a) shortens sigma at the held slip (0.46 sigma at 0.1 on dry), so the wheel feels the drop sooner and
+  // the bound exceeds 50 ms, as it does with instantaneous slip (spec 11: "worse", and reaches lock): the first deep
+  // skid after the step is the physics'. Every skid and lock is counted once either way.
+  enum class TireLaw { ConstantSigma, Shipped, Instantaneous };
+  for (TireLaw law : {TireLaw::ConstantSigma, TireLaw::Shipped, TireLaw::Instantaneous}) {
+    SCOPED_TRACE(int(law));
     Scenario sc = test::with(test::landing(test::mixedRunwayByTime()), test::adrc());
-    sc.setup.reduced.tire_relaxation = relaxation;
+    sc.setup.reduced.tire_relaxation = law != TireLaw::Instantaneous;
+    if (law == TireLaw::ConstantSigma) sc.setup.aircraft.gear.main.tire.sliding_relaxation_share_min = 1.0;
     const RunResult r = runScenario(sc);
     const FrictionStepReport& f = r.metrics.friction_steps;
-    ASSERT_EQ(f.steps.size(), 1u) << relaxation;
+    ASSERT_EQ(f.steps.size(), 1u);
     EXPECT_NEAR(f.steps[0].t_s, 10.0, 1.5e-3);
     EXPECT_EQ(f.steps[0].from, "dry");
     EXPECT_EQ(f.steps[0].to, "wet");
     EXPECT_NEAR(f.steps[0].v_mps, 14.3, 1.0);
     EXPECT_EQ(f.deep_skids_avoidable + f.deep_skids_unavoidable, r.metrics.deep_skid_count);
     EXPECT_EQ(f.wheel_locks_avoidable + f.wheel_locks_unavoidable > 0, r.metrics.wheel_locked);
-    if (relaxation) {
+    std::printf("tire law %d: bound %.0f ms above 0.3, peak %.3f; deep skids %d (unavoidable %d)\n", int(law),
+                f.steps[0].bound_time_above_0p3_s * 1e3, f.steps[0].bound_peak_slip, r.metrics.deep_skid_count,
+                f.deep_skids_unavoidable);
+    if (law == TireLaw::ConstantSigma) {
       EXPECT_LT(f.steps[0].bound_time_above_0p3_s, kDeepSkidMinDuration_s);
       EXPECT_EQ(f.deep_skids_unavoidable, 0);
       EXPECT_EQ(f.wheel_locks_unavoidable, 0);
     } else {
       EXPECT_GT(f.steps[0].bound_time_above_0p3_s, kDeepSkidMinDuration_s);
-      EXPECT_GE(f.steps[0].bound_peak_slip, kLockedSlip);
+      if (law == TireLaw::Instantaneous) EXPECT_GE(f.steps[0].bound_peak_slip, kLockedSlip);
       ASSERT_GE(r.metrics.deep_skid_count, 1);
       EXPECT_EQ(f.deep_skids_unavoidable, 1);  // one step excuses at most one skid
       EXPECT_LE(f.wheel_locks_unavoidable, 1);

@@ -90,13 +90,6 @@ double lowestSlipAfterRelease(double v_mps, const RelaxedSlipLaw& law) {
   return lowest;
 }
 
-/// The shipped tire law (the blend M3b and the carcass damper M3c, tau_c = 5 ms) with the optional sliding tread
-/// (M3a, s_min = 0.1) on as well.
-RelaxedSlipLaw withSlidingTreadAndCarcassDamping(RelaxedSlipLaw law) {
-  law.sliding_share_min = 0.1;
-  return law;
-}
-
 /// The rim's largest lead over rolling that the carcass can pay for: a spring c_x = Fz mu'(0) / sigma loaded
 /// to the peak force D Fz stores E = (D Fz)^2 / (2 c_x); spent on the wheel's spin, E = J (dv / R)^2 / 2.
 double carcassOverSpinBound_mps() {
@@ -184,41 +177,47 @@ TEST(LowSpeedTire, CarcassDamperDampsTheWheelTireModeAsDerived) {
   EXPECT_GT(predicted(72.0, tau).zeta, 0.85);
 }
 
-// With the blend, a released wheel never runs ahead of rolling by more than 2 % of the speed at any speed
-// from 4 m/s (the lowest anti-skid off speed shipped) to 40 m/s. Without it (v_b = 0), the stored deflection
-// of the relaxation model drives it far past rolling at low speed (the defect the blend fixes).
+// A released wheel runs ahead of rolling only on what its carcass can store, at every speed from 4 m/s (the lowest
+// anti-skid off speed shipped) to 60 m/s, with the shipped law: the sliding tread (M3a), the blend (M3b) and the
+// carcass damper (M3c). The rows before it show what each part guards against: (M3) as spec 2 writes it stores an
+// unbounded deflection at a lock and throws the wheel far past rolling at any speed; the blend removes that below
+// v_b / 2; the damper does not bound what a constant sigma stored (the former default, 3.5x the bound at 12 m/s).
 TEST(LowSpeedTire, ReleasedWheelDoesNotOverSpinOverSpeedGrid) {
-  const RelaxedSlipLaw shipped = referenceAircraft().mainTire().relaxedSlipLaw();  // the blend (M3b) and damper (M3c)
+  const RelaxedSlipLaw shipped = referenceAircraft().mainTire().relaxedSlipLaw();  // M3a, M3b and M3c
+  ASSERT_LT(shipped.sliding_share_min, 1.0);
   ASSERT_GT(shipped.blend_speed_mps, 0.0);
   ASSERT_GT(shipped.carcass_damping_time_s, 0.0);
   RelaxedSlipLaw plain = shipped;  // (M3) as spec 2 writes it
+  plain.sliding_share_min = 1.0;
   plain.blend_speed_mps = 0.0;
   plain.carcass_damping_time_s = 0.0;
-  RelaxedSlipLaw blend_only = shipped;  // the default before the damper
-  blend_only.carcass_damping_time_s = 0.0;
-  const RelaxedSlipLaw refined = withSlidingTreadAndCarcassDamping(shipped);
+  RelaxedSlipLaw blend_only = plain;  // the first default
+  blend_only.blend_speed_mps = shipped.blend_speed_mps;
+  RelaxedSlipLaw constant_sigma = shipped;  // the former default: blend and damper, sigma constant
+  constant_sigma.sliding_share_min = 1.0;
   for (double v : {4.0, 5.0, 6.0, 7.0, 8.0, 10.0, 12.0, 14.0, 17.0, 20.0, 25.0, 30.0, 40.0, 60.0}) {
     SCOPED_TRACE("v = " + std::to_string(v) + " m/s");
     const double lowest_shipped = lowestSlipAfterRelease(v, shipped);
-    const double lowest_refined = lowestSlipAfterRelease(v, refined);
-    std::printf("v %5.1f m/s: lowest slip (M3) %.4f | M3b %.4f | M3b+M3c (default) %.4f | with M3a-c %.4f | "
-                "carcass bound %.4f\n",
-                v, lowestSlipAfterRelease(v, plain), lowestSlipAfterRelease(v, blend_only), lowest_shipped,
-                lowest_refined, -carcassOverSpinBound_mps() / v);
-    // Below v_b / 2 the friction follows the kinematic slip: no over-spin at all, with or without M3a and M3c.
+    std::printf("v %5.1f m/s: lowest slip (M3) %.4f | M3b %.4f | M3b+M3c (former default) %.4f | M3a-c (default) %.4f"
+                " | carcass bound %.4f\n",
+                v, lowestSlipAfterRelease(v, plain), lowestSlipAfterRelease(v, blend_only),
+                lowestSlipAfterRelease(v, constant_sigma), lowest_shipped, -carcassOverSpinBound_mps() / v);
+    // Below v_b / 2 the friction follows the kinematic slip: no over-spin at all.
     if (v <= 0.5 * shipped.blend_speed_mps) EXPECT_GE(lowest_shipped, -1e-3);
-    // With the sliding tread and the carcass damper the rim runs ahead of rolling only on what the carcass stored.
-    EXPECT_GE(lowest_refined * v, -carcassOverSpinBound_mps());
+    // Above, the rim runs ahead of rolling only on what the carcass stored.
+    EXPECT_GE(lowest_shipped * v, -carcassOverSpinBound_mps());
   }
-  // (M3) alone stores far more than a carcass can: three times the bound at 5 m/s.
+  // (M3) alone stores far more than a carcass can: three times the bound at 5 m/s; with a constant sigma the blend
+  // and the damper still leave twice the bound at 12 m/s, where the blend has not yet begun.
   EXPECT_LT(lowestSlipAfterRelease(5.0, plain) * 5.0, -3.0 * carcassOverSpinBound_mps());
+  EXPECT_LT(lowestSlipAfterRelease(12.0, constant_sigma) * 12.0, -2.0 * carcassOverSpinBound_mps());
 }
 
 // The closed loop at low speed: the reduced model with the relaxation tire (where the over-spin was found: slip
-// down to -1.72 at 3.6 m/s), its defaults (M3b, M3c) and the sliding tread (M3a), from 20 m/s down to 4 m/s under
+// down to -1.72 at 3.6 m/s) and its defaults (the sliding tread M3a, the blend M3b, the damper M3c), from 20 m/s down to 4 m/s under
 // every feedback controller on each runway. Every run completes (its invariants hold, scenarios/run/invariants.hpp)
 // and its lowest slip (`slip_min`) stays within what the carcass can store.
-TEST(LowSpeedTire, ClosedLoopRunsWithTheRefinedRelaxationTireStayNearRollingDownToTheOffSpeed) {
+TEST(LowSpeedTire, ClosedLoopRunsWithTheShippedRelaxationTireStayNearRollingDownToTheOffSpeed) {
   const std::vector<std::pair<std::string, ControllerConfig>> controllers = {
       {"pid", test::controller(PidParams{})},         {"bang_bang", test::controller(BangBangParams{})},
       {"adrc", test::adrc()},                         {"ladrc", test::controller(LadrcParams{})},
@@ -229,10 +228,6 @@ TEST(LowSpeedTire, ClosedLoopRunsWithTheRefinedRelaxationTireStayNearRollingDown
       SCOPED_TRACE(name + " on " + runway);
       Scenario sc = test::with(test::landingOn(runway), config);
       sc.setup.reduced.tire_relaxation = true;
-      TireParams& tire = sc.setup.aircraft.gear.main.tire;
-      const RelaxedSlipLaw refined = withSlidingTreadAndCarcassDamping(tire.relaxedSlipLaw());
-      tire.sliding_relaxation_share_min = refined.sliding_share_min;
-      tire.carcass_damping_time_s = refined.carcass_damping_time_s;
       sc.setup.initial.speed_mps = 20.0;
       sc.setup.end.speed_mps = 4.0;
       sc.brakes.anti_skid.off_speed_mps = 4.0;
@@ -255,19 +250,20 @@ TEST(LowSpeedTire, ClosedLoopRunsWithTheRefinedRelaxationTireStayNearRollingDown
 // default (M3c) the same run brakes to 12 m/s with both gear loads >= 0 at every controller sample and the rim never
 // leading rolling by more than the carcass can pay for (carcassOverSpinBound_mps, 4.5 m/s; measured 2.6 m/s).
 TEST(LowSpeedTire, TheCarcassDamperEndsTheLimitCycleThatDroveTheNoseLoadNegative) {
-  auto reproducer = [](double carcass_damping_time_s) {
+  auto reproducer = [](double carcass_damping_time_s, double sliding_share_min) {
     Scenario sc = test::with(test::landingOn("dry"), test::controller(BangBangParams{}));
     sc.setup.reduced.tire_relaxation = true;
     sc.setup.aircraft.geometry.main_gear_aft_m = 0.4;
     sc.setup.aircraft.geometry.cg_height_m = 2.0;
     sc.setup.aircraft.gear.main.tire.carcass_damping_time_s = carcass_damping_time_s;
+    sc.setup.aircraft.gear.main.tire.sliding_relaxation_share_min = sliding_share_min;
     sc.setup.initial.speed_mps = 25.0;
     sc.setup.end.speed_mps = 12.0;
     return sc;
   };
   const double shipped = referenceAircraft().mainTire().carcass_damping_time_s;
   ASSERT_GT(shipped, 0.0);
-  const RunResult r = runScenarioKeepingSamples(reproducer(shipped));
+  const RunResult r = runScenarioKeepingSamples(reproducer(shipped, referenceAircraft().mainTire().sliding_relaxation_share_min));
   ASSERT_TRUE(r.metrics.stopped);
   ASSERT_FALSE(r.record.control.empty());
   double lead_max_mps = 0.0;
@@ -280,12 +276,16 @@ TEST(LowSpeedTire, TheCarcassDamperEndsTheLimitCycleThatDroveTheNoseLoadNegative
               shipped, r.metrics.slip_min, lead_max_mps, carcassOverSpinBound_mps());
   EXPECT_LE(lead_max_mps, carcassOverSpinBound_mps());
   EXPECT_GE(r.metrics.slip_min, -carcassOverSpinBound_mps() / 12.0);
-  // Spec 2's (M3) alone: the run's own check ends it on the negative nose load.
-  try {
-    (void)runScenario(reproducer(0.0));
-    ADD_FAILURE() << "(M3) without the damper was expected to drive the nose load negative";
-  } catch (const SimulationError& e) {
-    EXPECT_NE(std::string(e.what()).find("nose-gear load"), std::string::npos) << e.what();
+  // Spec 2's (M3) with the blend: the run's own check ends it on the negative nose load; so it does with the sliding
+  // tread (M3a) but no damper, since M3a bounds the deflection at large slip, not the mode's damping about rolling.
+  for (double sliding_share_min : {1.0, 0.1}) {
+    SCOPED_TRACE("sliding share min " + std::to_string(sliding_share_min));
+    try {
+      (void)runScenario(reproducer(0.0, sliding_share_min));
+      ADD_FAILURE() << "(M3) without the damper was expected to drive the nose load negative";
+    } catch (const SimulationError& e) {
+      EXPECT_NE(std::string(e.what()).find("nose-gear load"), std::string::npos) << e.what();
+    }
   }
 }
 

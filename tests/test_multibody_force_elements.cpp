@@ -104,6 +104,7 @@ struct Fixture {
 /// Spec 1, 10: the radial spring-damper of one (lumped) tire, only pushing.
 struct HandTire {
   double h = 0, R = 0, omega = 0, v = 0, Fz = 0, mu = 0, Fx = 0;
+  double sliding_share = 1;  ///< sigma_eff / sigma of the sliding tread at the relaxed slip (M3a)
 };
 HandTire handTire(Fixture& f, const SimTK::State& s, Leg leg) {
   const TireParams& p = f.sys.lumpedTire(leg);
@@ -119,6 +120,9 @@ HandTire handTire(Fixture& f, const SimTK::State& s, Leg leg) {
   // mu at the relaxation tire's force slip (tire_slip.hpp: the relaxed slip, handed to the kinematic one below v_b)
   const PacejkaCoefficients c = conditionAt(p_GH[0]);
   const double kappa = f.sys.tire(leg).getRelaxedSlip(s);
+  // M3a by hand: the secant slip stiffness over the initial one, mu(kappa) / (kappa B C D), within [s_min, 1].
+  if (kappa > 1e-9)
+    t.sliding_share = std::clamp(pacejkaMu(c, kappa) / (kappa * c.B * c.C * c.D), p.sliding_relaxation_share_min, 1.0);
   const double force_slip = relaxedTireSlip(p.relaxedSlipLaw(), kappa, pacejkaMu(c, kappa), c.B * c.C * c.D, t.v,
                                             t.omega, t.R).force_slip;
   t.mu = pacejkaMu(c, force_slip);
@@ -152,13 +156,13 @@ TEST(MultibodyForceElements, TireAppliesRadialLoadAndPacejkaForceAtTheContactPoi
       for (SimTK::MobilizedBodyIndex b(1); b < f.sys.matter().getNumBodies(); ++b)
         if (b != wheel) EXPECT_EQ(c.body[b].norm(), 0.0) << "body " << int(b);
       EXPECT_EQ(c.mobility.norm(), 0.0);
-      // Relaxation-length slip with the carcass damper (spec 2's M3 with M3c, docs/model.md 3.4):
-      // (sigma + tau_c V) kappa_dot = v - omega R - V kappa, V = max(|v|, 1).
+      // Relaxation-length slip with the sliding tread and the carcass damper (spec 2's M3 with M3a and M3c,
+      // docs/model.md 3.4): (sigma_eff + tau_c V) kappa_dot = v - omega R - V kappa, V = max(|v|, 1).
       const TireParams& tire = leg == Leg::Main ? f.ac.gear.main.tire : f.ac.gear.nose.tire;
       const double V = std::max(std::abs(t.v), 1.0);
       const double kappa = f.sys.tire(leg).getRelaxedSlip(s);
       const double kappa_dot = (t.v - t.omega * t.R - V * kappa) /
-                               (tire.relaxation_length_m + tire.carcass_damping_time_s * V);
+                               (tire.relaxation_length_m * t.sliding_share + tire.carcass_damping_time_s * V);
       EXPECT_NEAR(f.sys.tire(leg).getRelaxedSlipRate(s), kappa_dot, 1e-9 * std::max(std::abs(kappa_dot), 1.0));
 
       const TireParams& p = f.sys.lumpedTire(leg);

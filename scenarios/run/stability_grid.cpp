@@ -32,7 +32,11 @@ StabilityReport stabilityGrid(const Scenario& sc, const AdrcParams& gains, const
       p.radius_m = ac.mainWheel().rolling_radius_m;
       p.inertia_kgm2 = ac.mainWheel().spin_inertia_kgm2;
       p.bearing_damping_Nms = ac.mainWheel().bearing_damping_Nms;
-      p.relaxation_length_m = ac.mainTire().relaxation_length_m;
+      // The sliding tread (M3a) shortens sigma with the slip; linearised about kappa = lambda = s*, only its value at
+      // s* enters, since its derivative multiplies lambda - kappa = 0.
+      p.relaxation_length_m =
+          ac.mainTire().relaxation_length_m * slidingRelaxationShare(tire.mu(p.slip), p.slip, tire.B * tire.C * tire.D,
+                                                                     ac.mainTire().sliding_relaxation_share_min);
       p.carcass_damping_time_s = ac.mainTire().carcass_damping_time_s;
       p.valve = ac.brake;
       p.transducer_lag_s = sc.brakes.sensors.pressure_lag_s;
