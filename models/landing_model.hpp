@@ -24,6 +24,10 @@ class LandingModel {
   /// asks for something this model cannot do.
   [[nodiscard]] virtual RunRecord run(const LandingSetup& setup, BrakePort& brakes, OutputSink& rows,
                                       ControlSink& samples) const = 0;
+  /// Throws InputError when this model has no state to start `setup` from: the multibody models' ground start is a
+  /// quasi-static trim, which some accepted data leave without an equilibrium (models/trim_newton.hpp). The scenario
+  /// loader calls it, so such a file is bad input before anything runs. The reduced model has no such state.
+  virtual void checkStart(const LandingSetup& setup) const { (void)setup; }
   /// The same, keeping the controller samples in the record's `control`.
   [[nodiscard]] RunRecord run(const LandingSetup& setup, BrakePort& brakes, OutputSink& rows) const;
   /// The same, keeping the rows in `rows` and the samples in `control` (tests, short runs).

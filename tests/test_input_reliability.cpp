@@ -108,6 +108,26 @@ TEST_F(InputReliability, AnAircraftThatCannotSlowDownIsBadInputAtLoadTime) {
   }
 }
 
+TEST_F(InputReliability, AGroundStartWithoutAnEquilibriumOnTheGearIsBadInputAtLoadTime) {
+  // A CG 5 m high: at 72 m/s the lift and the chute pitch the aircraft nose up, the high CG shifts aft with the pitch
+  // and the nose unloads faster than its strut extends, so the multibody trim has no root (followed in speed from
+  // rest it is lost between 67.5 and 72 m/s). It used to be exit 1 after Newton's iteration ran to a NaN residual.
+  // At 4 m the same models trim and run (the reduced model, which has no pitch, runs both).
+  for (const std::string model : {"multibody", "multibody3d"}) {
+    SCOPED_TRACE(model);
+    const fs::path out = dir_ / ("out_" + model);
+    const std::string run = "run " + scenario() + " --out " + out.string() + " --set model=" + model +
+                            " --set aircraft.geometry.cg_height_m=";
+    const Outcome bad = runLgsim(run + "5");
+    expectBadInput(bad, "short.yaml", "key 'aircraft'");
+    EXPECT_NE(bad.output.find("no quasi-static equilibrium"), std::string::npos) << bad.output;
+    EXPECT_NE(bad.output.find("geometry.cg_height_m (5 m)"), std::string::npos) << bad.output;
+    EXPECT_FALSE(fs::exists(out));
+    const Outcome good = runLgsim(run + "4 --set end.time_max_s=0.2");
+    EXPECT_EQ(good.exit_code, 0) << good.output;
+  }
+}
+
 TEST_F(InputReliability, AnExplicitEmptyValueIsAnErrorNotTheDefault) {
   expectBadInput(runLgsim("run " + scenario("chute: {deploy_time_s: }\n") + " --out " + (dir_ / "o").string()),
                  "short.yaml:8", "chute.deploy_time_s");

@@ -6,6 +6,7 @@
 
 #include "gear_dynamics/tire_slip.hpp"
 #include "gear_dynamics/errors.hpp"
+#include "models/trim_newton.hpp"
 
 namespace lgsim::mb {
 
@@ -167,23 +168,13 @@ State LandingSystem::makeTrimmedState(double speed_mps) const {
                            legs_[1].strut.getOneUDot(s, 0));
   };
   Eigen::Vector4d z(getHeight(s), getPitch(s), legs_[0].strut.getOneQ(s, 0), legs_[1].strut.getOneQ(s, 0));
-  Eigen::Vector4d r = residual(z);
-  for (int iter = 0; iter < 50 && r.norm() > 1e-10; ++iter) {
-    Eigen::Matrix4d J;
-    for (int j = 0; j < 4; ++j) {
-      Eigen::Vector4d zp = z;
-      const double dz = 1e-7;
-      zp[j] += dz;
-      J.col(j) = (residual(zp) - r) / dz;
-    }
-    z -= J.partialPivLu().solve(r);
-    r = residual(z);
-  }
-  if (!(r.norm() <= 1e-8)) {
-    std::ostringstream m;
-    m << "the multibody trim at " << speed_mps << " m/s did not converge (residual " << r.norm() << ")";
-    throw SimulationError(m.str());
-  }
+  const TrimNewtonResult<4> trim = solveTrim<4>(residual, z);
+  if (trim.residual_norm <= kTrimConvergedNorm) return s;
+  // From far away Newton can stall on the nose strut's extension stop; followed in speed from rest, the trim either
+  // reaches the target speed or shows where the quasi-static equilibrium is lost.
+  const TrimContinuation<4> path = continueTrimInSpeed<4>([&](double v) { fuselage_.setOneU(s, 1, v); }, residual, z,
+                                                          speed_mps, kTrimConvergedNorm);
+  if (!path.converged) throw InputError(trimLostMessage("multibody", ac_, speed_mps, path));
   return s;
 }
 

@@ -690,6 +690,13 @@ class MultirateRun {
 
 }  // namespace
 
+void MultibodyModel::checkStart(const LandingSetup& sc) const {
+  if (sc.initial.touchdown) return;  // airborne: no trim
+  const LandingSystem sys(sc.aircraft, sc.runway, sc.chute,
+                          {true, sc.multibody.tire_relaxation, 0.0, sc.multibody.coupling == "multirate"});
+  (void)sys.makeTrimmedState(sc.initial.speed_mps);
+}
+
 RunRecord MultibodyModel::run(const LandingSetup& sc, BrakePort& brakes, OutputSink& rows,
                               ControlSink& samples) const {
   const MultibodyOptions& opt = sc.multibody;

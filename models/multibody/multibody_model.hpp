@@ -11,6 +11,8 @@ class MultibodyModel final : public LandingModel {
  public:
   [[nodiscard]] std::string name() const override { return "multibody"; }
   using LandingModel::run;
+  /// A ground start's trim at the initial speed (LandingModel::checkStart).
+  void checkStart(const LandingSetup& setup) const override;
   [[nodiscard]] RunRecord run(const LandingSetup& setup, BrakePort& brakes, OutputSink& rows,
                               ControlSink& samples) const override;
 

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "gear_dynamics/errors.hpp"
+#include "models/trim_newton.hpp"
 #include "gear_dynamics/oleo_strut.hpp"
 
 namespace lgsim::mb3d {
@@ -177,7 +178,6 @@ State LandingSystem3d::makeTrimmedState(double speed_mps) const {
   fuselage_.setUToFitLinearVelocity(s, Vec3(speed_mps, 0, 0));
   fuselage_.setUToFitAngularVelocity(s, Vec3(0));
   using Vec6 = Eigen::Matrix<double, 6, 1>;
-  using Mat6 = Eigen::Matrix<double, 6, 6>;
   // Unknowns: height, theta, roll, the three strokes. Residual: their accelerations (quasi-static trim).
   auto apply = [&](const Vec6& z) {
     setAttitude(s, z[0], z[1], z[2]);
@@ -195,22 +195,12 @@ State LandingSystem3d::makeTrimmedState(double speed_mps) const {
   Vec6 z;
   z << ac_.geometry.cg_height_m, 0.0, 0.0, legs_[0].strut.getOneQ(s, 0), legs_[1].strut.getOneQ(s, 0),
       legs_[2].strut.getOneQ(s, 0);
-  Vec6 r = residual(z);
-  for (int iter = 0; iter < 50 && r.norm() > 1e-10; ++iter) {
-    Mat6 J;
-    for (int j = 0; j < 6; ++j) {
-      Vec6 zp = z;
-      zp[j] += 1e-7;
-      J.col(j) = (residual(zp) - r) / 1e-7;
-    }
-    z -= J.partialPivLu().solve(r);
-    r = residual(z);
-  }
-  if (!(r.norm() <= 1e-8)) {
-    std::ostringstream m;
-    m << "the 3D multibody trim at " << speed_mps << " m/s did not converge (residual " << r.norm() << ")";
-    throw SimulationError(m.str());
-  }
+  const TrimNewtonResult<6> trim = solveTrim<6>(residual, z);
+  if (trim.residual_norm <= kTrimConvergedNorm) return s;
+  // As in the planar model: followed in speed from rest, the trim reaches the target or shows where it is lost.
+  const TrimContinuation<6> path = continueTrimInSpeed<6>(
+      [&](double v) { fuselage_.setUToFitLinearVelocity(s, Vec3(v, 0, 0)); }, residual, z, speed_mps, kTrimConvergedNorm);
+  if (!path.converged) throw InputError(trimLostMessage("multibody3d", ac_, speed_mps, path));
   return s;
 }
 

@@ -290,6 +290,15 @@ class OutputReporter final : public SimTK::PeriodicEventReporter {
 
 }  // namespace
 
+void Multibody3dModel::checkStart(const LandingSetup& sc) const {
+  if (sc.initial.touchdown) return;  // airborne: no trim
+  mb3d::LandingSystem3dOptions options;
+  options.tire_relaxation = sc.multibody.tire_relaxation;
+  options.nose_steered = sc.nose_steering.mode == NoseSteeringMode::Pilot;
+  const LandingSystem3d sys(sc.aircraft, sc.runway, sc.chute, options);
+  (void)sys.makeTrimmedState(sc.initial.speed_mps);
+}
+
 RunRecord Multibody3dModel::run(const LandingSetup& sc, BrakePort& brakes, OutputSink& rows, ControlSink& samples) const {
   if (brakes.channelCount() != 2) {
     throw InputError("model multibody3d brakes its left and right main wheels apart: it needs a brake system with 2 "

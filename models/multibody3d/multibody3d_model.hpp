@@ -13,6 +13,8 @@ class Multibody3dModel final : public LandingModel {
  public:
   [[nodiscard]] std::string name() const override { return "multibody3d"; }
   using LandingModel::run;
+  /// A ground start's trim at the initial speed (LandingModel::checkStart).
+  void checkStart(const LandingSetup& setup) const override;
   /// Throws InputError for a port whose channelCount() is not 2, a touchdown start, or an aircraft without two
   /// braked main wheels.
   [[nodiscard]] RunRecord run(const LandingSetup& setup, BrakePort& brakes, OutputSink& rows,

@@ -392,6 +392,11 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
                              k + (std::string(k).find('_') == std::string::npos ? ".<key>" : "") + "=value)");
   top.finish();
   checkQuasiStaticLoads(sc, top);
+  try {
+    makeLandingModel(sc.model)->checkStart(sc.setup);
+  } catch (const InputError& e) {
+    throw top.error("aircraft", e.what());
+  }
   return sc;
 }
 
