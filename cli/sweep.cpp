@@ -44,13 +44,48 @@ const char* kSweepHelp =
     "probabilities. Reproducible by --seed with any --threads and any number of mpirun processes.\n"
     "Checkpoints: the rows done are saved in DIR.partial/ after each batch of samples; on SIGINT or SIGTERM the sweep\n"
     "stops after the current batch (exit 130 or 143) and prints the command that continues it (--resume DIR, same\n"
-    "options; one process only, not under mpirun).";
+    "options; under mpirun rank 0 saves it, and a sweep resumes with any number of processes).";
 
 /// The checkpoint file of batch b (from 0).
 std::string batchFileName(std::size_t b) {
   std::ostringstream s;
   s << "batch-" << std::setw(6) << std::setfill('0') << b << ".json";
   return s.str();
+}
+
+/// A rank's share of a batch spread over the processes: batch[rank], batch[rank + K], ... (the cost of a sample
+/// varies; interleaving evens it out).
+std::vector<std::size_t> shareOf(const std::vector<std::size_t>& batch, const ProcessGroup& group) {
+  std::vector<std::size_t> share;
+  for (std::size_t k = static_cast<std::size_t>(group.rank()); k < batch.size(); k += static_cast<std::size_t>(group.size()))
+    share.push_back(batch[k]);
+  return share;
+}
+
+/// What a rank hands rank 0 after a batch: its share's outcomes by sample index, and the stop request it has had
+/// (the signal, or 0), so that a signal to any one rank stops the whole sweep.
+std::string batchReply(const std::vector<std::size_t>& share, const std::vector<SweepOutcome>& outcomes) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (std::size_t k = 0; k < share.size(); ++k) rows.push_back({{"i", share[k]}, {"o", outcomes[k].toJson()}});
+  return nlohmann::json{{"stop_signal", stopRequested()}, {"rows", rows}}.dump();
+}
+
+/// The ranks other than 0 under mpirun: evaluate their share of each batch rank 0 broadcasts, until it sends none
+/// (the sweep has finished, or stopped on a signal once rank 0 has written the checkpoint and said so). Rank 0's
+/// exit code is the launch's: these ranks end with 0, so that mpirun never ends rank 0 before it has finished.
+void serveSweepBatches(const ProcessGroup& group, const SweepPlan& plan, const SweepLoader& loader, int threads) {
+  for (;;) {
+    std::string message;
+    group.broadcast(message);
+    const nlohmann::json m = nlohmann::json::parse(message);
+    if (!m.contains("batch")) return;
+    // From the first batch on, a signal waits for rank 0's checkpoint. Not before: when rank 0 refuses the
+    // command (a checkpoint of other options, say), mpirun's SIGTERM ends this rank as usual, without a "stop
+    // requested" line.
+    installStopRequestHandlers();
+    const std::vector<std::size_t> share = shareOf(m.at("batch").get<std::vector<std::size_t>>(), group);
+    (void)group.gather(batchReply(share, evaluateSweep(plan, share, loader, threads)));
+  }
 }
 
 }  // namespace
@@ -126,16 +161,10 @@ int runSweepCommand(const SweepOptions& given_options) {
     for (const auto& value : ends) check({v.key + "=" + value}, "--vary " + v.key + "=" + d.text() + " at " + value);
   }
 
-  // Checkpoints (one process only): DIR.partial/checkpoint.json records the options and how many batch files hold
-  // rows; each batch-N.json holds one batch's outcomes, written once, so a checkpoint costs the batch, not the sweep.
-  if (!o.resume_dir.empty() && group.size() > 1)
-    throw InputError("--resume: not under mpirun (checkpoints are written by single-process sweeps; resume with one process)");
-  const bool checkpointing = group.size() == 1;
-  // Under mpirun each rank holds its own samples' rows until the final gather, so there is no checkpoint to write:
-  // said once, so that nobody counts on one.
-  if (!checkpointing && group.isRoot())
-    std::cerr << "lgsim sweep: under mpirun the sweep is not checkpointed (an interrupted one starts again; run it "
-                 "with one process and --threads to be able to --resume)\n";
+  // Checkpoints: DIR.partial/checkpoint.json records the options and how many batch files hold rows; each
+  // batch-N.json holds one batch's outcomes by sample index, written once, so a checkpoint costs the batch, not the
+  // sweep. Rank 0 gathers every batch's rows as it goes, so it alone writes and reads the checkpoint; since an
+  // outcome depends on the seed and the sample index only, a sweep resumes with any number of processes.
   const CheckpointFolder checkpoint(o.out_dir);
   const nlohmann::json recorded_options = {
       {"scenario", {{"path", std::filesystem::absolute(o.scenario).lexically_normal().string()},
@@ -145,6 +174,14 @@ int runSweepCommand(const SweepOptions& given_options) {
       {"robustness", o.robustness},
       {"samples", o.samples},
       {"seed", o.seed}};
+  const int threads = group.threadsPerProcess(o.threads);
+  // Under mpirun a signal may reach any rank (mpirun passes SIGINT and SIGTERM on to all of them): each records it
+  // and goes on serving, and the sweep stops after the batch in which any rank had one, once rank 0 has saved it.
+  if (!group.isRoot()) {
+    serveSweepBatches(group, plan, loader, threads);
+    return 0;
+  }
+
   std::vector<std::optional<SweepOutcome>> done(plan.samples.size());
   std::size_t batches_written = 0;
   double elapsed_before = 0.0;
@@ -168,50 +205,62 @@ int runSweepCommand(const SweepOptions& given_options) {
     } catch (const std::out_of_range& e) {
       throw InputError(file + ": not a sweep checkpoint (" + e.what() + ")");
     }
-  } else if (checkpointing && checkpoint.exists()) {
+  } else if (checkpoint.exists()) {
     throw InputError(checkpoint.path().string() + " holds the checkpoint of an interrupted sweep: continue it with --resume " +
                      o.out_dir + " (same options), or delete that folder to start afresh");
   }
 
-  std::optional<OutputFolder> folder;
-  if (group.isRoot()) folder.emplace(o.out_dir);  // checked now; replaced whole when the sweep has finished
+  OutputFolder folder(o.out_dir);  // checked now; replaced whole when the sweep has finished
+  installStopRequestHandlers();
 
-  // This process's share: samples rank, rank + K, ... (the cost of a sample varies; interleaving evens it out),
-  // less those a resumed sweep has done.
-  std::vector<std::size_t> mine;
-  for (std::size_t i = static_cast<std::size_t>(group.rank()); i < plan.samples.size(); i += group.size()) mine.push_back(i);
+  // The samples left, in sample order.
   std::vector<std::size_t> todo;
-  for (std::size_t i : mine)
+  for (std::size_t i = 0; i < plan.samples.size(); ++i)
     if (!done[i]) todo.push_back(i);
 
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   const auto elapsed = [&] { return elapsed_before + std::chrono::duration<double>(Clock::now() - start).count(); };
-  const bool show = group.isRoot() && ProgressLine::wanted(o.progress);
-  const std::size_t done_before = mine.size() - todo.size();
-  std::size_t done_in_earlier_batches = done_before;
-  ProgressLine line("sample", mine.size(), show);
-  const auto progress = [&](std::size_t done_in_batch, std::size_t) {
-    line.update(done_in_earlier_batches + done_in_batch, elapsed(), group.size() > 1 ? "(this process)" : "");
-  };
+  const bool show = ProgressLine::wanted(o.progress);
+  std::size_t done_count = plan.samples.size() - todo.size();
+  ProgressLine line("sample", plan.samples.size(), show);
+  const std::string progress_detail = group.size() > 1 ? "(" + std::to_string(group.size()) + " processes)" : "";
 
-  // Batches of samples, a checkpoint after each: big enough to keep the threads busy, at most about 1000 of them.
-  const int threads = group.threadsPerProcess(o.threads);
-  const std::size_t batch_size =
-      std::max<std::size_t>(32 * static_cast<std::size_t>(std::max(1, threads)), plan.samples.size() / 1000);
-  if (checkpointing) installStopRequestHandlers();
+  // Batches of samples, a checkpoint after each: 32 per thread of the launch (enough to keep every thread busy
+  // however the samples' costs vary), at most about 1000 of them. Under mpirun each rank evaluates its share of a
+  // batch and rank 0 gathers the rows before it writes the checkpoint.
+  const std::size_t batch_size = std::max<std::size_t>(
+      32 * static_cast<std::size_t>(std::max(1, threads)) * static_cast<std::size_t>(group.size()), plan.samples.size() / 1000);
+  const auto releaseOtherRanks = [&] {
+    std::string message = nlohmann::json{{"finished", true}}.dump();
+    group.broadcast(message);
+  };
   for (std::size_t first = 0; first < todo.size(); first += batch_size) {
     const std::vector<std::size_t> batch(todo.begin() + static_cast<std::ptrdiff_t>(first),
                                          todo.begin() + static_cast<std::ptrdiff_t>(std::min(todo.size(), first + batch_size)));
-    const std::vector<SweepOutcome> outcomes = evaluateSweep(plan, batch, loader, threads, progress);
-    done_in_earlier_batches += batch.size();
-    nlohmann::json rows = nlohmann::json::array();
-    for (std::size_t k = 0; k < batch.size(); ++k) {
-      done[batch[k]] = outcomes[k];
-      rows.push_back({{"i", batch[k]}, {"o", outcomes[k].toJson()}});
+    std::string message = nlohmann::json{{"batch", batch}}.dump();
+    group.broadcast(message);
+    const std::vector<std::size_t> share = shareOf(batch, group);
+    const auto progress = [&](std::size_t done_in_share, std::size_t) {
+      // Rank 0 sees its own share only; the other ranks' equal shares go at about its pace.
+      line.update(done_count + done_in_share * batch.size() / share.size(), elapsed(), progress_detail);
+    };
+    const std::vector<std::string> replies =
+        group.gather(batchReply(share, evaluateSweep(plan, share, loader, threads, progress)));
+    int stop_signal = 0;
+    for (const auto& reply : replies) {
+      const nlohmann::json r = nlohmann::json::parse(reply);
+      if (stop_signal == 0) stop_signal = r.at("stop_signal").get<int>();
+      for (const auto& item : r.at("rows")) done.at(item.at("i").get<std::size_t>()) = SweepOutcome::fromJson(item.at("o"));
     }
+    nlohmann::json rows = nlohmann::json::array();
+    for (std::size_t i : batch) {
+      if (!done[i]) throw std::runtime_error("lgsim sweep: sample " + std::to_string(i) + " was not evaluated");
+      rows.push_back({{"i", i}, {"o", done[i]->toJson()}});
+    }
+    done_count += batch.size();
     const bool last = first + batch_size >= todo.size();
-    if (!checkpointing || last) continue;  // the last batch's rows go straight into the outputs
+    if (last) break;  // the last batch's rows go straight into the outputs
     // The batch's rows first, then the main file that counts them: a checkpoint is always a whole one.
     checkpoint.write(batchFileName(batches_written), nlohmann::json{{"rows", rows}}.dump() + "\n");
     ++batches_written;
@@ -220,34 +269,20 @@ int runSweepCommand(const SweepOptions& given_options) {
                                     {"batches", batches_written}, {"elapsed_s", elapsed()}}
                              .dump(2) +
                          "\n");
-    if (const int signal = stopRequested(); signal != 0) {
+    if (stop_signal == 0) stop_signal = stopRequested();  // one that came while rank 0 wrote
+    if (stop_signal != 0) {
       if (show) std::cerr << "\n";
-      std::cerr << "lgsim sweep: stopped by " << signalName(signal) << " after " << done_in_earlier_batches << " of "
-                << mine.size() << " samples; checkpoint in " << checkpoint.path().string() << "\n  to continue: "
+      std::cerr << "lgsim sweep: stopped by " << signalName(stop_signal) << " after " << done_count << " of "
+                << plan.samples.size() << " samples; checkpoint in " << checkpoint.path().string() << "\n  to continue: "
                 << (o.command_line.empty() ? std::string("lgsim sweep ... (the same options)") : o.command_line)
-                << (o.resume_dir.empty() ? " --resume " + o.out_dir : std::string()) << "\n";
-      return exitCodeForSignal(signal);
+                << (o.resume_dir.empty() ? " --resume " + o.out_dir : std::string()) << std::endl;
+      releaseOtherRanks();
+      return exitCodeForSignal(stop_signal);
     }
   }
-  std::vector<SweepOutcome> my_outcomes;
-  for (std::size_t i : mine) my_outcomes.push_back(*done[i]);
-
-  // Gather every rank's outcomes on rank 0, in sample order.
-  nlohmann::json mine_json = nlohmann::json::array();
-  for (std::size_t k = 0; k < mine.size(); ++k) mine_json.push_back({{"i", mine[k]}, {"o", my_outcomes[k].toJson()}});
-  const std::vector<std::string> parts = group.gather(mine_json.dump());
-  if (!group.isRoot()) return 0;
-  std::vector<SweepOutcome> outcomes(plan.samples.size());
-  std::vector<bool> filled(plan.samples.size(), false);
-  for (const auto& part : parts) {
-    for (const auto& item : nlohmann::json::parse(part)) {
-      const std::size_t i = item.at("i").get<std::size_t>();
-      outcomes.at(i) = SweepOutcome::fromJson(item.at("o"));
-      filled.at(i) = true;
-    }
-  }
-  for (std::size_t i = 0; i < filled.size(); ++i)
-    if (!filled[i]) throw std::runtime_error("lgsim sweep: sample " + std::to_string(i) + " was not evaluated");
+  releaseOtherRanks();
+  std::vector<SweepOutcome> outcomes;
+  for (const auto& outcome : done) outcomes.push_back(*outcome);
   const double wall = elapsed();
 
   const SweepStatistics stats = computeSweepStatistics(outcomes);
@@ -261,15 +296,15 @@ int runSweepCommand(const SweepOptions& given_options) {
   about["set"] = o.overrides;
   about["processes"] = group.size();
   about["wall_time_s"] = wall;
-  writeFileAtomically(folder->staging() / "samples.csv", sweepSamplesCsv(plan, outcomes));
-  writeFileAtomically(folder->staging() / "statistics.json", sweepStatisticsJson(stats, about).dump(2) + "\n");
-  folder->commit();
-  if (checkpointing) checkpoint.remove();  // the results are complete: nothing left to continue
+  writeFileAtomically(folder.staging() / "samples.csv", sweepSamplesCsv(plan, outcomes));
+  writeFileAtomically(folder.staging() / "statistics.json", sweepStatisticsJson(stats, about).dump(2) + "\n");
+  folder.commit();
+  checkpoint.remove();  // the results are complete: nothing left to continue
 
   std::cout << "sweep of " << o.scenario << ": " << plan.samples.size() << " samples in " << std::fixed
             << std::setprecision(1) << wall << " s" << std::defaultfloat << "\n"
-            << sweepStatisticsTable(stats) << "  results: " << (folder->target() / "samples.csv").string() << ", "
-            << (folder->target() / "statistics.json").string() << "\n";
+            << sweepStatisticsTable(stats) << "  results: " << (folder.target() / "samples.csv").string() << ", "
+            << (folder.target() / "statistics.json").string() << "\n";
   return 0;
 }
 
