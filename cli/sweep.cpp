@@ -44,7 +44,8 @@ const char* kSweepHelp =
     "probabilities. Reproducible by --seed with any --threads and any number of mpirun processes.\n"
     "Checkpoints: the rows done are saved in DIR.partial/ after each batch of samples; on SIGINT or SIGTERM the sweep\n"
     "stops after the current batch (exit 130 or 143) and prints the command that continues it (--resume DIR, same\n"
-    "options; under mpirun rank 0 saves it, and a sweep resumes with any number of processes).";
+    "options). Under mpirun rank 0 saves the checkpoint and a sweep resumes with any number of processes; to stop\n"
+    "one, signal the lgsim processes, not mpirun (which kills them a second after passing the signal on).";
 
 /// The checkpoint file of batch b (from 0).
 std::string batchFileName(std::size_t b) {
