@@ -115,6 +115,12 @@ void RunMetricsAccumulator::sample(const ControlSample& c) {
 }
 
 RunMetrics RunMetricsAccumulator::finish(const RunRecord& rec) {
+  // S_ideal from the state at brake application.
+  const double v_brake = v_brake_mps_.value_or(sc_.setup.initial.speed_mps);
+  return finish(rec, physicalLimit(sc_.setup, sc_.stopSpeed(), v_brake, rec.x_brake_m, rec.t_brake_s));
+}
+
+RunMetrics RunMetricsAccumulator::finish(const RunRecord& rec, const PhysicalLimit& limit) {
   closeSkid(skid_.finish());
   closeLock(lock_.finish());
   RunMetrics m = m_;
@@ -135,9 +141,6 @@ RunMetrics RunMetricsAccumulator::finish(const RunRecord& rec) {
   const AircraftParams& ac = sc_.setup.aircraft;
   m.nose_load_transfer = m.nose_load_peak_N / (ac.weight_N() * ac.staticNoseShare());
 
-  // S_ideal from the state at brake application.
-  const double v_brake = v_brake_mps_.value_or(sc_.setup.initial.speed_mps);
-  const PhysicalLimit limit = physicalLimit(sc_.setup, sc_.stopSpeed(), v_brake, rec.x_brake_m, rec.t_brake_s);
   m.ideal_stop_distance_m = limit.stop_distance_m;
   m.ideal_stop_time_s = limit.stop_time_s;
   if (m.stopped && m.stop_distance_m > 0.0) m.braking_efficiency = limit.stop_distance_m / m.stop_distance_m;
@@ -150,29 +153,29 @@ RunMetrics RunMetricsAccumulator::finish(const RunRecord& rec) {
   return m;
 }
 
-ChannelMetricsAccumulator::ChannelMetricsAccumulator(const Scenario& sc, int channels) {
-  channels_.reserve(static_cast<std::size_t>(std::max(channels, 0)));
-  for (int i = 0; i < channels; ++i) channels_.emplace_back(sc);
+ChannelMetricsAccumulator::ChannelMetricsAccumulator(const Scenario& sc, int channels)
+    : channel_count_(std::max(channels, 0)) {
+  from_channel1_.reserve(static_cast<std::size_t>(std::max(channel_count_ - 1, 0)));
+  for (int i = 1; i < channel_count_; ++i) from_channel1_.emplace_back(sc);
 }
 
 void ChannelMetricsAccumulator::brakeApplied(double t_s) {
-  for (RunMetricsAccumulator& a : channels_) a.brakeApplied(t_s);
-}
-
-void ChannelMetricsAccumulator::sample(const ControlSample& c) {
-  if (!channels_.empty()) channels_.front().sample(c);
+  for (RunMetricsAccumulator& a : from_channel1_) a.brakeApplied(t_s);
 }
 
 void ChannelMetricsAccumulator::channelSample(int channel, const ControlSample& c) {
-  if (channel < 1 || static_cast<std::size_t>(channel) >= channels_.size())
+  if (channel < 1 || channel >= channel_count_)
     throw SimulationError("a sample of brake channel " + std::to_string(channel) + " in a run with " +
-                          std::to_string(channels_.size()) + " channels counted");
-  channels_[static_cast<std::size_t>(channel)].sample(c);
+                          std::to_string(channel_count_) + " channels counted");
+  from_channel1_[static_cast<std::size_t>(channel - 1)].sample(c);
 }
 
-std::vector<RunMetrics> ChannelMetricsAccumulator::finish(const RunRecord& rec) {
+std::vector<RunMetrics> ChannelMetricsAccumulator::finish(const RunRecord& rec, const RunMetrics& channel0) {
   std::vector<RunMetrics> metrics;
-  for (RunMetricsAccumulator& a : channels_) metrics.push_back(a.finish(rec));
+  if (channel_count_ == 0) return metrics;
+  metrics.push_back(channel0);
+  const PhysicalLimit limit{channel0.ideal_stop_time_s, channel0.ideal_stop_distance_m};
+  for (RunMetricsAccumulator& a : from_channel1_) metrics.push_back(a.finish(rec, limit));
   return metrics;
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "models/control_sink.hpp"
+#include "models/physical_limit.hpp"
 #include "models/run_record.hpp"
 #include "scenarios/run/friction_steps.hpp"
 
@@ -75,6 +76,9 @@ class RunMetricsAccumulator final : public ControlSink {
   /// Every metric, from the record's end (time, distance, speed, brake application); the physical limit is
   /// integrated from the speed at brake application. Call once, after the last sample.
   [[nodiscard]] RunMetrics finish(const RunRecord& record);
+  /// finish with the physical limit already integrated for this run (`limit`: another accumulator's of the same run;
+  /// it depends only on the aircraft's speed at brake application, which every brake channel shares).
+  [[nodiscard]] RunMetrics finish(const RunRecord& record, const PhysicalLimit& limit);
 
  private:
   /// Recovery after one high-to-low switch (RunMetrics::switch_recovery_max_s).
@@ -107,22 +111,26 @@ class RunMetricsAccumulator final : public ControlSink {
 };
 
 /// A port with several channels (the 3D model's left and right main wheels, spec 12): each channel's own metrics,
-/// counted as its samples arrive (a RunMetricsAccumulator for each; the brake application holds for all), so no
-/// channel's samples are kept.
+/// counted as its samples arrive (a RunMetricsAccumulator for each channel from 1 on; the brake application holds
+/// for all), so no channel's samples are kept. Channel 0's are the run's RunMetricsAccumulator's, which sits beside
+/// this one on the same samples: counting them here too would do the same work twice.
 class ChannelMetricsAccumulator final : public ControlSink {
  public:
   /// `scenario` must outlive the accumulator; `channels` 0 counts nothing (a one-channel run's metrics are the
   /// RunMetricsAccumulator's).
   ChannelMetricsAccumulator(const Scenario& scenario, int channels);
   void brakeApplied(double t_s) override;
-  void sample(const ControlSample& c) override;
+  /// Channel 0's sample: counted by the run's RunMetricsAccumulator, not here.
+  void sample(const ControlSample&) override {}
   /// Throws SimulationError for a channel it was not built for.
   void channelSample(int channel, const ControlSample& c) override;
-  /// Each channel's metrics, in channel order (RunMetricsAccumulator::finish). Call once, after the last sample.
-  [[nodiscard]] std::vector<RunMetrics> finish(const RunRecord& record);
+  /// Each channel's metrics, in channel order: channel 0's are `channel0`, the run's RunMetricsAccumulator::finish
+  /// (whose physical limit the other channels reuse); empty for `channels` 0. Call once, after the last sample.
+  [[nodiscard]] std::vector<RunMetrics> finish(const RunRecord& record, const RunMetrics& channel0);
 
  private:
-  std::vector<RunMetricsAccumulator> channels_;
+  int channel_count_;
+  std::vector<RunMetricsAccumulator> from_channel1_;  ///< channels 1, 2, ...
 };
 
 /// Recovery times after each high-to-low friction switch met while braking, for a record that kept its samples.

@@ -89,7 +89,7 @@ RunResult runScenario(const Scenario& sc, OutputSink& rows, ControlSink& samples
   for (const BrakePortDuration& d : port.durations()) r.record.extra_summary[d.name] = d.seconds;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.metrics = metrics.finish(r.record);
-  r.channel_metrics = channel_metrics.finish(r.record);
+  r.channel_metrics = channel_metrics.finish(r.record, r.metrics);
   addChannelMetrics(r.record, r.channel_metrics);
   checkRunInvariants(sc, r.record, r.metrics);
   r.summary = makeSummary(sc, r.record, r.metrics, wall);
