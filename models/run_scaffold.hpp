@@ -5,7 +5,6 @@
 
 #include <cstddef>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "gear_dynamics/errors.hpp"
@@ -44,13 +43,16 @@ class RunRecorder {
   /// Hands the held samples on, in order (the brake application before its sample, channel 0's before the other
   /// channels' of the same time).
   void flushSamples() {
+    std::size_t next_other = 0;
     for (const Held& h : held_) {
       if (h.brake_applied) samples_.brakeApplied(h.sample.t_s);
       samples_.sample(h.sample);
-      for (std::size_t i = 0; i < h.other_channels.size(); ++i)
-        samples_.channelSample(static_cast<int>(i) + 1, h.other_channels[i]);
+      for (std::size_t i = 0; i < h.other_channel_count; ++i)
+        samples_.channelSample(static_cast<int>(i) + 1, held_other_channels_[next_other++]);
     }
+    // clear() keeps the capacity: after the first samples a run holds and hands on without allocating.
     held_.clear();
+    held_other_channels_.clear();
   }
 
   /// The pilot's pressure the port gets at a sample at t (LandingSetup::pilotPressureAt): the ramp starts at the
@@ -71,7 +73,7 @@ class RunRecorder {
     const double command = port.sample(truth, pilotPressure(setup, truth.t_s));
     ControlSample c = controlSample(port, truth, x_m, v_mps, Fz_nose_N, command);
     const bool applied = noteArmed(port, truth.t_s, x_m);
-    held_.push_back({c, applied, {}});
+    held_.push_back({c, applied, 0});
     if (!hold_) flushSamples();
     return command;
   }
@@ -90,10 +92,10 @@ class RunRecorder {
       throw SimulationError("the brake port returned " + std::to_string(commands.size()) + " commands for " +
                             std::to_string(truths.size()) + " channels");
     const bool applied = noteArmed(port, t, x_m);
-    Held h{controlSample(port, truths.at(0), x_m, v_mps, Fz_nose_N, commands[0]), applied, {}};
+    const std::size_t other_channels = truths.size() - 1;
+    held_.push_back({controlSample(port, truths.at(0), x_m, v_mps, Fz_nose_N, commands[0]), applied, other_channels});
     for (std::size_t i = 1; i < truths.size(); ++i)
-      h.other_channels.push_back(controlSample(port, truths[i], x_m, v_mps, Fz_nose_N, commands[i]));
-    held_.push_back(std::move(h));
+      held_other_channels_.push_back(controlSample(port, truths[i], x_m, v_mps, Fz_nose_N, commands[i]));
     if (!hold_) flushSamples();
     return commands;
   }
@@ -144,12 +146,16 @@ class RunRecorder {
   struct Held {
     ControlSample sample;
     bool brake_applied = false;  ///< the brake was applied at this sample
-    std::vector<ControlSample> other_channels;  ///< channels 1, 2, ... at the same time (a port with several)
+    /// Its channels 1, 2, ... (a port with several), the next ones in held_other_channels_.
+    std::size_t other_channel_count = 0;
   };
   RunRecord& rec_;
   OutputSink& rows_;
   ControlSink& samples_;
   std::vector<Held> held_;
+  /// The held samples' channels 1, 2, ..., one after the other in held_'s order: one vector for them all rather than
+  /// one per sample, so that its storage is reused from sample to sample.
+  std::vector<ControlSample> held_other_channels_;
   bool hold_ = false;
   long row_count_ = 0;
   double last_row_t_s_ = 0.0;
