@@ -66,6 +66,17 @@ struct GearLoads {
   return ac.aero.lift_coefficient + lift_slope_per_rad * (pitch_rad > 0.0 ? pitch_rad : 0.0);
 }
 
+/// The lift at `speed` and nose-up pitch theta [N]: Cy(theta) q S (liftCoefficientAtPitch), both multibody models'
+/// airframe elements. Summed as airframeForces' ground-roll lift Cy q S plus the pitch's share (Cy(theta) - Cy) q S,
+/// so that without nose-up pitch it is that lift to the bit, as in the reduced model.
+[[nodiscard]] inline double liftAtPitch(const AircraftParams& ac, double speed_mps, double lift_slope_per_rad,
+                                        double pitch_rad) {
+  const double ground_roll_lift_N = airframeForces(ac, speed_mps, false).lift_N;
+  const double q_S = 0.5 * ac.air_density_kgpm3 * speed_mps * speed_mps * ac.aero.reference_area_m2;
+  return ground_roll_lift_N +
+         q_S * (liftCoefficientAtPitch(ac, lift_slope_per_rad, pitch_rad) - ac.aero.lift_coefficient);
+}
+
 /// Longitudinal acceleration m v_dot = T0 - Fxa - Fs - n mu Fzm (spec 3) [m/s^2].
 [[nodiscard]] inline double longitudinalAcceleration(const AircraftParams& ac, const AirframeForces& f, double mu_main,
                                 double main_load_per_wheel_N) {

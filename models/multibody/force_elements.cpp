@@ -177,11 +177,9 @@ AirframeLoadsElement::Loads AirframeLoadsElement::calcLoads(const State& s) cons
   const double v = fuselage_.getBodyOriginVelocity(s)[0];
   const AirframeForces f = airframeForces(ac_, v, chute_.outAt(s.getTime()));
   const SimTK::Rotation& R_GB = fuselage_.getBodyRotation(s);
-  // airframeForces gives the ground-roll lift Cy q S; the pitch adds (Cy(theta) - Cy) q S (class comment).
+  // The lift at the pitch: Cy(theta) q S (class comment).
   const double pitch = std::atan2(R_GB.x()[1], R_GB.x()[0]);
-  const double q_S = 0.5 * ac_.air_density_kgpm3 * v * v * ac_.aero.reference_area_m2;
-  const double lift = f.lift_N + q_S * (calcLiftCoefficient(pitch) - ac_.aero.lift_coefficient);
-  l.drag_lift = Vec3(-f.drag_N, lift, 0.0);
+  l.drag_lift = Vec3(-f.drag_N, liftAtPitch(ac_, v, lift_slope_per_rad_, pitch), 0.0);
   l.chute = Vec3(-f.chute_N, 0.0, 0.0);
   l.thrust = f.thrust_N * R_GB.x();
   const Vec3 v_chute = fuselage_.findStationVelocityInGround(s, Vec3(0, ac_.geometry.chute_line_above_cg_m, 0));

@@ -182,13 +182,10 @@ Airframe3dElement::Loads Airframe3dElement::calcLoads(const State& s) const {
   const double v = std::hypot(v_O[0], v_O[1]);
   const Vec3 along = horizontalUnit(v_O, horizontalUnit(fuselage_.getBodyRotation(s).x(), Vec3(1, 0, 0)));
   const AirframeForces f = airframeForces(ac_, v, chute_.outAt(s.getTime()));
-  // airframeForces gives the ground-roll lift Cy q S; a nose-up pitch adds (Cy(theta) - Cy) q S (class comment).
+  // The lift at the pitch: Cy(theta) q S (class comment).
   const Vec3 body_x = fuselage_.getBodyRotation(s).x();
   const double pitch = std::atan2(body_x[2], std::hypot(body_x[0], body_x[1]));
-  const double q_S = 0.5 * ac_.air_density_kgpm3 * v * v * ac_.aero.reference_area_m2;
-  const double lift_coefficient = liftCoefficientAtPitch(ac_, lift_slope_per_rad_, pitch);
-  const double lift = f.lift_N + q_S * (lift_coefficient - ac_.aero.lift_coefficient);
-  l.drag_lift = -f.drag_N * along + lift * kUp;
+  l.drag_lift = -f.drag_N * along + liftAtPitch(ac_, v, lift_slope_per_rad_, pitch) * kUp;
   l.chute = -f.chute_N * along;
   l.thrust = f.thrust_N * fuselage_.getBodyRotation(s).x();
   const Vec3 v_chute = fuselage_.findStationVelocityInGround(s, Vec3(0, 0, ac_.geometry.chute_line_above_cg_m));
