@@ -16,7 +16,8 @@ namespace lgsim {
 
 namespace {
 /// The data can be checked up front: the quasi-static loads of Eqs. 2-3 stay >= 0 on both gears over the run's
-/// speed range, unbraked and at the runway's highest peak friction, with and without the chute.
+/// speed range, unbraked and at the runway's highest peak friction, with and without the chute; and at each speed
+/// the drag, the chute (when the scenario has one) and the runway's best braking beat the residual thrust.
 void checkQuasiStaticLoads(const Scenario& sc, const YamlMap& top) {
   const LandingSetup& s = sc.setup;
   double mu_max = 0.0;
@@ -36,19 +37,20 @@ void checkQuasiStaticLoads(const Scenario& sc, const YamlMap& top) {
             << " N < 0: the aircraft would leave the ground or tip over; check geometry, mass, lift and thrust";
           throw top.error("aircraft", w.str());
         }
-        // A run is checked up front only over [v_end, v0]: an aircraft whose residual thrust beats the drag, the
-        // chute and the runway's best braking at some speed in it would speed up past v0 (where nothing was checked)
-        // or never reach the stop speed.
-        const AirframeForces f = airframeForces(s.aircraft, v, chute);
-        const double braking_N = mu * loads.main_per_wheel_N * s.aircraft.braked_wheels;
-        if (mu == mu_max && chute == s.chute.enabled && !(braking_N + f.drag_N + f.chute_N > f.thrust_N)) {
-          std::ostringstream w;
-          w << "aircraft '" << s.aircraft.name << "': at " << v << " m/s the residual thrust (" << f.thrust_N
-            << " N) is not below the drag, the chute and the runway's best braking (mu = " << mu << ": "
-            << braking_N + f.drag_N + f.chute_N << " N): the aircraft cannot slow down; check thrust, mass and the runway";
-          throw top.error("aircraft", w.str());
-        }
       }
+    }
+    // A run is checked up front only over [v_end, v0]: an aircraft whose residual thrust beats the drag, the chute
+    // and the runway's best braking at some speed in it would speed up past v0 (where nothing was checked) or never
+    // reach the stop speed.
+    const AirframeForces f = airframeForces(s.aircraft, v, s.chute.enabled);
+    const GearLoads loads = quasiStaticGearLoads(s.aircraft, f, mu_max);
+    const double braking_N = mu_max * loads.main_per_wheel_N * s.aircraft.braked_wheels;
+    if (!(braking_N + f.drag_N + f.chute_N > f.thrust_N)) {
+      std::ostringstream w;
+      w << "aircraft '" << s.aircraft.name << "': at " << v << " m/s the residual thrust (" << f.thrust_N
+        << " N) is not below the drag, the chute and the runway's best braking (mu = " << mu_max << ": "
+        << braking_N + f.drag_N + f.chute_N << " N): the aircraft cannot slow down; check thrust, mass and the runway";
+      throw top.error("aircraft", w.str());
     }
   }
 }
