@@ -1,5 +1,8 @@
 #include "scenarios/io/aircraft_file.hpp"
 
+#include <algorithm>
+#include <stdexcept>
+
 #include "scenarios/io/strict_yaml.hpp"
 
 namespace lgsim {
@@ -137,9 +140,22 @@ AircraftParams loadAircraftFile(const std::string& file, const std::vector<std::
   p.gear.nose = readLeg(gear.map("nose"), p.staticNoseTireLoad_N());
   gear.finish();
   top.finish();
+  // The scenario reader's hint names these keys from aircraftFileTopLevelKeys(): a key read here but missing there
+  // fails every aircraft load (and so the tests) instead of leaving the hint silent about it.
+  const std::vector<std::string>& listed = aircraftFileTopLevelKeys();
+  for (const std::string& k : top.knownKeys())
+    if (std::find(listed.begin(), listed.end(), k) == listed.end())
+      throw std::logic_error("aircraft file key '" + k + "' is missing from aircraftFileTopLevelKeys()");
   // What is left: the top-level fields and the checks across sections (mass against the unsprung masses).
   top.validate(p);
   return p;
+}
+
+const std::vector<std::string>& aircraftFileTopLevelKeys() {
+  static const std::vector<std::string> keys = {
+      "name", "mass_kg", "gravity_mps2", "air_density_kgpm3", "braked_wheels", "pitch_inertia_kgm2",
+      "roll_inertia_kgm2", "yaw_inertia_kgm2", "aero", "chute", "thrust", "geometry", "brake", "gear"};
+  return keys;
 }
 
 AircraftParams referenceAircraft() {

@@ -18,6 +18,10 @@ namespace lgsim {
 [[nodiscard]] AircraftParams loadAircraftFile(const std::string& file, const std::vector<std::string>& overrides,
                                               const std::string& shown_prefix);
 
+/// Every top-level key of an aircraft file, in the order loadAircraftFile reads them (which checks that it reads no
+/// other): for the scenario reader's hint when one of them is written at a scenario's top level.
+[[nodiscard]] const std::vector<std::string>& aircraftFileTopLevelKeys();
+
 /// The repository's reference aircraft, models/aircraft/fighter_chute.yaml (spec section 1).
 [[nodiscard]] AircraftParams referenceAircraft();
 

@@ -386,12 +386,12 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   law.max_rate_radps = ns.quantity("max_rate_degps", law.max_rate_radps, kDeg);
   ns.validate(law);
   ns.finish();
-  // An aircraft-file key written at the scenario's top level (`--set gear.main...`): say where it belongs.
-  for (const char* k : {"mass_kg", "gravity_mps2", "air_density_kgpm3", "braked_wheels", "pitch_inertia_kgm2",
-                        "roll_inertia_kgm2", "yaw_inertia_kgm2", "aero", "thrust", "geometry", "brake", "gear"})
-    if (top.has(k))
-      throw top.error(k, std::string("unknown key of a scenario: it is a key of the aircraft file (set it there, or with --set aircraft.") +
-                             k + (std::string(k).find('_') == std::string::npos ? ".<key>" : "") + "=value)");
+  // An aircraft-file key written at the scenario's top level (`--set gear.main...`): say where it belongs. Keys the
+  // scenario has too (name, chute) were read above and are the scenario's.
+  for (const std::string& k : aircraftFileTopLevelKeys())
+    if (top.has(k) && top.knownKeys().count(k) == 0)
+      throw top.error(k, "unknown key of a scenario: it is a key of the aircraft file (set it there, or with "
+                         "--set aircraft." + k + (k.find('_') == std::string::npos ? ".<key>" : "") + "=value)");
   top.finish();
   checkQuasiStaticLoads(sc, top);
   try {

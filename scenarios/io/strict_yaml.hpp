@@ -54,6 +54,8 @@ class YamlMap {
   [[nodiscard]] YAML::Node raw(const std::string& key);
   /// Marks a key as known without reading it (it is read elsewhere).
   void accept(const std::string& key);
+  /// The keys read or accepted so far (present in the mapping or not).
+  [[nodiscard]] const std::set<std::string>& knownKeys() const { return read_; }
 
   /// Throws InputError for the first key that was never read.
   void finish() const;
