@@ -30,6 +30,7 @@
 #include "scenarios/run/run_output.hpp"
 #include "scenarios/io/scenario_file.hpp"
 #include "gear_dynamics/errors.hpp"
+#include "models/landing_model.hpp"
 #include "scenarios/run/tunable_controller.hpp"
 #include "scenarios/run/tuning_objective.hpp"
 
@@ -225,10 +226,11 @@ std::vector<Scenario> loadScenarios(const TuneOptions& o, const std::string& def
   }
   // The robustness term (issue 10): K fixed perturbed plants, last (TuningObjectiveSettings::robust_cases).
   for (auto& sc : robustTuningScenarios(o.scenario, overrides, o.robust_samples, o.robust_seed)) out.push_back(std::move(sc));
-  // The fitness is one channel's metrics (TuningObjective runs a one-channel brake system): the 3D model's two
-  // channels are not tuned. Refused here, before the swarm starts, rather than at the first evaluation.
+  // The fitness is one channel's metrics (TuningObjective runs a one-channel brake system): a model that brakes
+  // several channels apart (the 3D model's two) is not tuned. Refused here, before the swarm starts, rather than at
+  // the first evaluation.
   for (const Scenario& sc : out)
-    if (sc.model == "multibody3d")
+    if (makeLandingModel(sc.model)->brakeChannels() > 1)
       throw InputError("lgsim tune: " + sc.name + ": model multibody3d is not tunable (the fitness is one brake "
                        "channel's; the 3D model brakes two): tune on the planar models (--model multibody or reduced; "
                        "a split-mu runway needs multibody3d) and run the gains on multibody3d with lgsim run");

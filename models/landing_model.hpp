@@ -28,6 +28,9 @@ class LandingModel {
   /// quasi-static trim, which some accepted data leave without an equilibrium (models/trim_newton.hpp). The scenario
   /// loader calls it, so such a file is bad input before anything runs. The reduced model has no such state.
   virtual void checkStart(const LandingSetup& setup) const { (void)setup; }
+  /// The brake channels the model brakes apart: the BrakePort::channelCount() its port must have (the planar models
+  /// brake every main wheel alike through one; the 3D model its left and right wheels through one each).
+  [[nodiscard]] virtual int brakeChannels() const { return 1; }
   /// The same, keeping the controller samples in the record's `control`.
   [[nodiscard]] RunRecord run(const LandingSetup& setup, BrakePort& brakes, OutputSink& rows) const;
   /// The same, keeping the rows in `rows` and the samples in `control` (tests, short runs).

@@ -300,7 +300,7 @@ void Multibody3dModel::checkStart(const LandingSetup& sc) const {
 }
 
 RunRecord Multibody3dModel::run(const LandingSetup& sc, BrakePort& brakes, OutputSink& rows, ControlSink& samples) const {
-  if (brakes.channelCount() != 2) {
+  if (brakes.channelCount() != brakeChannels()) {
     throw InputError("model multibody3d brakes its left and right main wheels apart: it needs a brake system with 2 "
                      "channels (this one has " + std::to_string(brakes.channelCount()) + ")");
   }

@@ -15,6 +15,8 @@ class Multibody3dModel final : public LandingModel {
   using LandingModel::run;
   /// A ground start's trim at the initial speed (LandingModel::checkStart).
   void checkStart(const LandingSetup& setup) const override;
+  /// Channel 0 the left main wheel, 1 the right.
+  [[nodiscard]] int brakeChannels() const override { return 2; }
   /// Throws InputError for a port whose channelCount() is not 2, a touchdown start, or an aircraft without two
   /// braked main wheels.
   [[nodiscard]] RunRecord run(const LandingSetup& setup, BrakePort& brakes, OutputSink& rows,

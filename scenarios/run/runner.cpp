@@ -65,10 +65,10 @@ RunResult runScenario(const Scenario& sc, OutputSink& rows) {
 
 RunResult runScenario(const Scenario& sc, OutputSink& rows, ControlSink& samples) {
   const auto model = makeLandingModel(sc.model);
-  // The 3D model brakes its left and right main wheels apart: one anti-skid channel each (spec 12).
+  // A model that brakes wheels apart (the 3D model's left and right main wheels, spec 12): one anti-skid channel each.
   std::unique_ptr<BrakePort> brakes;
-  if (sc.model == "multibody3d")
-    brakes = std::make_unique<ChannelledBrakeSystem>(assembleChannelledBrakeSystem(sc.brakes, 2));
+  if (const int model_channels = model->brakeChannels(); model_channels > 1)
+    brakes = std::make_unique<ChannelledBrakeSystem>(assembleChannelledBrakeSystem(sc.brakes, model_channels));
   else
     brakes = std::make_unique<AntiSkidBrakeSystem>(assembleBrakeSystem(sc.brakes));
   const auto start = std::chrono::steady_clock::now();
