@@ -16,7 +16,8 @@ namespace lgsim {
 
 namespace {
 /// The data can be checked up front: the quasi-static loads of Eqs. 2-3 stay >= 0 on both gears over the run's
-/// speed range, unbraked and at the runway's highest peak friction, with and without the chute.
+/// speed range, unbraked and at the runway's highest peak friction, with and without the chute; and at each speed
+/// the drag, the chute (when the scenario has one) and the runway's best braking beat the residual thrust.
 void checkQuasiStaticLoads(const Scenario& sc, const YamlMap& top) {
   const LandingSetup& s = sc.setup;
   double mu_max = 0.0;
@@ -36,19 +37,20 @@ void checkQuasiStaticLoads(const Scenario& sc, const YamlMap& top) {
             << " N < 0: the aircraft would leave the ground or tip over; check geometry, mass, lift and thrust";
           throw top.error("aircraft", w.str());
         }
-        // A run is checked up front only over [v_end, v0]: an aircraft whose residual thrust beats the drag, the
-        // chute and the runway's best braking at some speed in it would speed up past v0 (where nothing was checked)
-        // or never reach the stop speed.
-        const AirframeForces f = airframeForces(s.aircraft, v, chute);
-        const double braking_N = mu * loads.main_per_wheel_N * s.aircraft.braked_wheels;
-        if (mu == mu_max && chute == s.chute.enabled && !(braking_N + f.drag_N + f.chute_N > f.thrust_N)) {
-          std::ostringstream w;
-          w << "aircraft '" << s.aircraft.name << "': at " << v << " m/s the residual thrust (" << f.thrust_N
-            << " N) is not below the drag, the chute and the runway's best braking (mu = " << mu << ": "
-            << braking_N + f.drag_N + f.chute_N << " N): the aircraft cannot slow down; check thrust, mass and the runway";
-          throw top.error("aircraft", w.str());
-        }
       }
+    }
+    // A run is checked up front only over [v_end, v0]: an aircraft whose residual thrust beats the drag, the chute
+    // and the runway's best braking at some speed in it would speed up past v0 (where nothing was checked) or never
+    // reach the stop speed.
+    const AirframeForces f = airframeForces(s.aircraft, v, s.chute.enabled);
+    const GearLoads loads = quasiStaticGearLoads(s.aircraft, f, mu_max);
+    const double braking_N = mu_max * loads.main_per_wheel_N * s.aircraft.braked_wheels;
+    if (!(braking_N + f.drag_N + f.chute_N > f.thrust_N)) {
+      std::ostringstream w;
+      w << "aircraft '" << s.aircraft.name << "': at " << v << " m/s the residual thrust (" << f.thrust_N
+        << " N) is not below the drag, the chute and the runway's best braking (mu = " << mu_max << ": "
+        << braking_N + f.drag_N + f.chute_N << " N): the aircraft cannot slow down; check thrust, mass and the runway";
+      throw top.error("aircraft", w.str());
     }
   }
 }
@@ -384,12 +386,12 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   law.max_rate_radps = ns.quantity("max_rate_degps", law.max_rate_radps, kDeg);
   ns.validate(law);
   ns.finish();
-  // An aircraft-file key written at the scenario's top level (`--set gear.main...`): say where it belongs.
-  for (const char* k : {"mass_kg", "gravity_mps2", "air_density_kgpm3", "braked_wheels", "pitch_inertia_kgm2",
-                        "roll_inertia_kgm2", "yaw_inertia_kgm2", "aero", "thrust", "geometry", "brake", "gear"})
-    if (top.has(k))
-      throw top.error(k, std::string("unknown key of a scenario: it is a key of the aircraft file (set it there, or with --set aircraft.") +
-                             k + (std::string(k).find('_') == std::string::npos ? ".<key>" : "") + "=value)");
+  // An aircraft-file key written at the scenario's top level (`--set gear.main...`): say where it belongs. Keys the
+  // scenario has too (name, chute) were read above and are the scenario's.
+  for (const std::string& k : aircraftFileTopLevelKeys())
+    if (top.has(k) && top.knownKeys().count(k) == 0)
+      throw top.error(k, "unknown key of a scenario: it is a key of the aircraft file (set it there, or with "
+                         "--set aircraft." + k + (k.find('_') == std::string::npos ? ".<key>" : "") + "=value)");
   top.finish();
   checkQuasiStaticLoads(sc, top);
   try {
