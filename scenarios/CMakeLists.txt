@@ -8,6 +8,7 @@ add_library(lgsim_scenarios STATIC
   io/controller_section.cpp
   io/controller_file.cpp
   io/scenario_file.cpp
+  io/model_start_check.cpp
   io/sweep_vary.cpp
   io/validation_tolerances_file.cpp
   run/invariants.cpp

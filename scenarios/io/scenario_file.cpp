@@ -10,6 +10,7 @@
 #include "models/landing_model.hpp"
 #include "scenarios/io/aircraft_file.hpp"
 #include "scenarios/io/controller_section.hpp"
+#include "scenarios/io/model_start_check.hpp"
 #include "scenarios/io/strict_yaml.hpp"
 
 namespace lgsim {
@@ -395,7 +396,7 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   top.finish();
   checkQuasiStaticLoads(sc, top);
   try {
-    makeLandingModel(sc.model)->checkStart(sc.setup);
+    checkModelStart(sc);
   } catch (const InputError& e) {
     throw top.error("aircraft", e.what());
   }

@@ -15,7 +15,8 @@ if(LGSIM_FUZZ)
     ${src}/controller/channel_combiner.cpp ${src}/controller/channelled_brake_system.cpp
     ${src}/controller/pbm.cpp ${src}/controller/pid.cpp ${src}/controller/sensors.cpp ${src}/controller/valve_model.cpp
     ${src}/scenarios/io/strict_yaml.cpp ${src}/scenarios/io/aircraft_file.cpp ${src}/scenarios/io/adrc_gains_file.cpp
-    ${src}/scenarios/io/controller_section.cpp ${src}/scenarios/io/scenario_file.cpp)
+    ${src}/scenarios/io/controller_section.cpp ${src}/scenarios/io/scenario_file.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/no_model_start_check.cpp)
   target_include_directories(lgsim_inputs PUBLIC ${src})
   target_compile_definitions(lgsim_inputs PUBLIC LGSIM_SOURCE_DIR="${src}")
   target_link_libraries(lgsim_inputs PUBLIC yaml-cpp Eigen3::Eigen Boost::headers)
