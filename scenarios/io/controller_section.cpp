@@ -20,7 +20,8 @@ AdrcParams readAdrcSection(YamlMap& m, double sample_time_s) {
     std::filesystem::path gp(m.string("gains_file"));
     if (gp.is_relative()) gp = std::filesystem::path(m.file()).parent_path() / gp;
     const std::string gains = gp.lexically_normal().string();
-    if (!std::filesystem::exists(gains)) throw m.error("gains_file", "file '" + gains + "' does not exist");
+    std::error_code gains_status;  // a path the system refuses is a missing file, not an exception
+    if (!std::filesystem::exists(gains, gains_status)) throw m.error("gains_file", "file '" + gains + "' does not exist");
     p = loadAdrcGainsFile(gains, p);
   }
   return readAdrcParams(m, p);

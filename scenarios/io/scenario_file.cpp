@@ -204,7 +204,9 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   std::filesystem::path ap(aircraft_rel);
   if (ap.is_relative()) ap = std::filesystem::path(file).parent_path() / ap;
   sc.aircraft_file = ap.lexically_normal().string();
-  if (!std::filesystem::is_regular_file(sc.aircraft_file))
+  // The error_code overload: a path the system refuses (too long, say) is a missing file, not an exception.
+  std::error_code aircraft_status;
+  if (!std::filesystem::is_regular_file(sc.aircraft_file, aircraft_status))
     throw top.error("aircraft", "file '" + sc.aircraft_file + "' does not exist or is not a file");
   LandingSetup& setup = sc.setup;
   BrakeSystemSpec& brake_system = sc.brakes;

@@ -226,7 +226,8 @@ void YamlMap::finish() const {
 }
 
 YAML::Node loadYamlFile(const std::string& file) {
-  if (std::filesystem::exists(file) && !std::filesystem::is_regular_file(file))
+  std::error_code status;  // a path the system refuses (too long, say) is reported by the open below, not thrown
+  if (std::filesystem::exists(file, status) && !std::filesystem::is_regular_file(file, status))
     throw InputError(file + ": not a file");
   std::ifstream raw(file, std::ios::binary);
   if (!raw) throw InputError(file + ": cannot open file");
