@@ -30,10 +30,11 @@ struct TrimNewtonResult {
 };
 
 /// Solves residual(z) = 0 from z0. The full Newton step is taken whenever it lowers |r| by the Armijo fraction
-/// 1e-4 alpha; otherwise it is halved until it does. Why the line search: from the start the trim is built at (the
-/// gravity-only equilibrium), a high CG at speed moves the nose strut onto its extension stop, where the strut's force
-/// has a kink; a full step across the kink jumped to a state whose residual was 1e5 larger and then to NaN (a CG 5 m
-/// high at 72 m/s). `residual` may change its caller's state; on return it was last evaluated at the returned z.
+/// 1e-4 alpha; otherwise it is halved until it does. Why the line search: with a CG 5 m high at 72 m/s the plain
+/// iteration stepped across the nose strut's extension stop to a residual 1e5 larger and then to NaN; with it the
+/// iteration stalls at a finite residual instead, and continueTrimInSpeed tells a solver that lost its way from an
+/// aircraft that has no equilibrium there. `residual` may change its caller's state; on return it was last evaluated
+/// at the returned z.
 template <int N, class Residual>
 [[nodiscard]] TrimNewtonResult<N> solveTrim(Residual&& residual, Eigen::Matrix<double, N, 1> z,
                                             const TrimNewtonOptions& options = {}) {
@@ -108,7 +109,7 @@ template <int N, class SetSpeed, class Residual>
 /// aircraft has no quasi-static equilibrium on its gear there, so there is no state to start the run from. Measured
 /// cause (a CG 5 m high, the reference aircraft at 72 m/s): the lift and the chute unload the nose and pitch the
 /// aircraft nose up; a high CG then shifts aft by hc theta, unloading the nose further faster than the nose strut's
-/// gas spring extends to follow, and the equilibrium branch folds (nose stroke 0.13 m at 50 m/s, 0.065 m at 67.5 m/s,
+/// gas spring extends to follow, and the equilibrium branch folds (nose stroke 0.13 m at 49.5 m/s, 0.065 m at 67.5 m/s,
 /// none at 72 m/s).
 template <int N>
 [[nodiscard]] std::string trimLostMessage(const std::string& model, const AircraftParams& ac, double speed_mps,
