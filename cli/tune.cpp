@@ -130,6 +130,13 @@ CLI::App* addTuneCommand(CLI::App& app, TuneOptions& o) {
       ->check(CLI::Range(0.0, 0.5))
       ->capture_default_str();
   c->add_option("--base-gains", o.base_gains, "gains file whose other ADRC parameters are kept");
+  c->add_option("--refine-around", o.refine_around,
+                "controller file (an ADRC gains file or a baseline's best_controller.yaml) to refine: the box is its "
+                "tuned values +- --refine-span decades, one particle starts there, its other parameters are kept");
+  c->add_option("--refine-span", o.refine_span, "half-width of the --refine-around box [decades]")
+      ->check(CLI::Range(0.01, 2.0))
+      ->capture_default_str()
+      ->each([&o](const std::string&) { o.refine_span_given = true; });
   c->add_option("--out", o.out_dir, "output folder (required, unless --resume names it)");
   c->add_option("--resume", o.resume_dir,
                 "continue the interrupted run whose --out was DIR from DIR.partial/ (give its options again)");
@@ -196,6 +203,14 @@ std::vector<Scenario> loadScenarios(const TuneOptions& o, const std::string& def
   if (!o.base_gains.empty()) {
     if (!std::filesystem::is_regular_file(o.base_gains)) throw InputError(o.base_gains + ": cannot open file");
     overrides.push_back("controller.gains_file=" + std::filesystem::absolute(o.base_gains).string());
+  }
+  if (!o.refine_around.empty()) {
+    // The refined controller is the base: its tuned values centre the box, its other parameters are kept.
+    std::vector<std::string> file = controllerFileOverrides(o.refine_around);
+    if (file.front() != "controller.type=" + type)
+      throw InputError("--refine-around " + o.refine_around + ": holds " + file.front().substr(16) +
+                       ", but --controller " + o.controller + " tunes " + type);
+    overrides.insert(overrides.end(), file.begin() + 1, file.end());
   }
   // The compensation form the bounds are meant for, unless the user says otherwise (--compensation wins).
   if (o.compensation.empty() && type == "adrc") overrides.push_back("controller.compensation=" + default_compensation);
@@ -336,6 +351,8 @@ nlohmann::json checkpointOptions(const TuneOptions& o, const std::string& compen
           {"stability_penalty", o.stability_penalty},
           {"stability_margin", o.stability_margin},
           {"base_gains", o.base_gains.empty() ? std::string() : fileFingerprint(o.base_gains)},
+          {"refine_around", o.refine_around.empty() ? std::string() : fileFingerprint(o.refine_around)},
+          {"refine_span", o.refine_around.empty() ? 0.0 : o.refine_span},
           {"controller", o.controller},
           {"robust_samples", o.robust_samples},
           {"robust_seed", o.robust_seed},
@@ -401,6 +418,12 @@ int runTuneCommand(const TuneOptions& given_options) {
     if (std::find(o.given.begin(), o.given.end(), "--stability-penalty") != o.given.end())
       throw InputError("--stability-penalty: only for --controller adrc (the linearisation is the ADRC's)");
   }
+  if (!o.refine_around.empty()) {
+    if (!o.base_gains.empty()) throw InputError("--refine-around: the refined file is the base; drop --base-gains");
+    if (type == "adrc" && o.bounds != "wide") throw InputError("--refine-around: only with --bounds wide (a log10 box)");
+  } else if (o.refine_span_given) {
+    throw InputError("--refine-span: only applies with --refine-around");
+  }
   const std::string compensation = type != "adrc"          ? std::string()  // only the ADRC has a compensation form
                                    : !o.compensation.empty() ? o.compensation
                                                              : (o.bounds == "table3" ? "printed" : "canonical");
@@ -423,7 +446,19 @@ int runTuneCommand(const TuneOptions& given_options) {
   ts.robust_cases = o.robust_samples;
   ts.robust_combine = o.robust_combine == "worst" ? TuningRobustCombine::Worst : TuningRobustCombine::Mean;
   const TuningObjective objective(scenarios, ts);
-  const PsoBounds bounds = type == "adrc" ? adrcTuningBounds(o.bounds) : tunableLogBounds(type);
+  PsoBounds bounds = type == "adrc" ? adrcTuningBounds(o.bounds) : tunableLogBounds(type);
+  std::vector<double> refine_centre;  // log10 of the refined file's tuned values
+  if (!o.refine_around.empty()) {
+    // A narrow box around a good controller (e.g. tuned on the reduced model, refined on the multibody one):
+    // +- span decades per parameter, half the box per move at most, and the centre is the first particle.
+    for (const double v : tunableValues(scenarios.front().brakes.controller.params)) {
+      if (!(v > 0.0)) throw InputError("--refine-around " + o.refine_around + ": a tuned value is not > 0");
+      refine_centre.push_back(std::log10(v));
+    }
+    for (std::size_t j = 0; j < bounds.size(); ++j)
+      bounds.dimensions[j] = {bounds[j].name, refine_centre[j] - o.refine_span, refine_centre[j] + o.refine_span,
+                              o.refine_span / 2.0};
+  }
 
   PsoSettings ps;
   (void)findPsoAlgorithm(o.algorithm, ps.algorithm);
@@ -431,6 +466,7 @@ int runTuneCommand(const TuneOptions& given_options) {
   ps.iterations = o.iterations;
   ps.seed = o.seed;
   ps.threads = o.threads;
+  if (!refine_centre.empty()) ps.seeded_positions = {refine_centre};
   const PsoObjective fn = [&objective](const std::vector<double>& g) { return objective(g); };
 
   // Under mpirun: every rank has loaded the same scenarios; rank 0 runs the swarm, the others evaluate.
@@ -619,6 +655,7 @@ int runTuneCommand(const TuneOptions& given_options) {
   how << (o.both_tire_laws ? " --both-tire-laws" : " --one-tire-law");
   for (const auto& v : o.valve_variants) how << " --valve-variant " << v;
   if (!o.base_gains.empty()) how << " --base-gains " << o.base_gains;
+  if (!o.refine_around.empty()) how << " --refine-around " << o.refine_around << " --refine-span " << o.refine_span;
   if (type != "adrc") how << " --controller " << o.controller;
   if (o.robust_samples > 0)
     how << " --robust-samples " << o.robust_samples << " --robust-seed " << o.robust_seed << " --robust-combine "
@@ -641,6 +678,13 @@ int runTuneCommand(const TuneOptions& given_options) {
     j["stability_margin"] = o.stability_margin;
     // The best gains over `lgsim stability`'s grid (the first scenario's plant), whether or not the term was on.
     j["best_stability_radius"] = objective.stabilityRadius(r.best_position);
+  }
+  if (!o.refine_around.empty()) {
+    // Where the refinement started: the refined file's own fitness on this objective (particle 0's first
+    // evaluation, evaluated again here), so the summary says what the refinement gained.
+    j["refine_around"] = o.refine_around;
+    j["refine_span_decades"] = o.refine_span;
+    j["refine_start_fitness"] = objective(refine_centre);
   }
   j["best_position"] = r.best_position;
   j["log_scale"] = ts.log_scale;

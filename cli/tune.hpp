@@ -36,6 +36,9 @@ struct TuneOptions {
   double stability_penalty = 0.0;  // --stability-penalty (adrc): step of the linearised-stability term, 0 = off
   double stability_margin = 0.01;   // --stability-margin: required 1 - |z|max over the `lgsim stability` grid
   std::string base_gains;
+  std::string refine_around;  // --refine-around FILE: a controller file whose tuned values centre a narrow box
+  double refine_span = 0.3;   // --refine-span: the box's half-width [decades of each tuned parameter]
+  bool refine_span_given = false;  // --refine-span on the command line (it only applies with --refine-around)
   std::string out_dir;
   std::string resume_dir;  // --resume DIR: continue the interrupted run whose --out was DIR
   bool compare_algorithms = false;

@@ -215,6 +215,15 @@ TEST_F(InputReliability, TuneOptionsThatDoNothingAreErrorsAndHelpShowsTheDefault
   const std::string common = "tune " + scenario() + " --particles 2 --iterations 1 --out " + (dir_ / "t").string();
   EXPECT_EQ(runLgsim(common + " --seeds 3").exit_code, 2);  // --seeds without --compare-algorithms
   EXPECT_EQ(runLgsim(common + " --set controller.type=pid").exit_code, 2);  // tune tunes the ADRC
+  EXPECT_EQ(runLgsim(common + " --refine-span 0.2").exit_code, 2);  // --refine-span without --refine-around
+  const std::string pbm_file = (dir_ / "pbm.yaml").string();
+  std::ofstream(pbm_file) << "type: pbm\n";
+  const Outcome other_type = runLgsim(common + " --refine-around " + pbm_file);  // a PD+PBM file to refine an ADRC
+  EXPECT_EQ(other_type.exit_code, 2) << other_type.output;
+  EXPECT_NE(other_type.output.find("--refine-around"), std::string::npos) << other_type.output;
+  EXPECT_EQ(runLgsim(common + " --refine-around " + (dir_ / "absent.yaml").string()).exit_code, 2);
+  EXPECT_EQ(runLgsim(common + " --bounds table3 --refine-around " + std::string(LGSIM_SOURCE_DIR) +
+                     "/controller/gains/adrc_default.yaml").exit_code, 2);  // a refinement is a log10 box
   // The 3D model's two channels are not tuned: refused with one line before the swarm starts, nothing written.
   const Outcome three_d = runLgsim(common + " --set model=multibody3d");
   EXPECT_EQ(three_d.exit_code, 2) << three_d.output;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <mutex>
 #include <numbers>
 #include <random>
 #include <stdexcept>
@@ -338,6 +339,43 @@ TEST(PsoRun, BookkeepingIsConsistent) {
     }
     EXPECT_EQ(r.history.front().global_best, r.history.front().swarm_best);
   }
+}
+
+// A refinement (lgsim tune --refine-around) seeds the point it refines as particle 0. The global best can then
+// never be worse than that point, and only that particle's start differs: the random stream is unchanged, so every
+// other particle's initial draw (seen at the first evaluation) is the unseeded run's.
+TEST(PsoRun, ASeededPositionIsEvaluatedFirstAndLeavesTheOtherDrawsAlone) {
+  const PsoBounds bounds = rastriginBounds();
+  PsoSettings plain = settingsFor(PsoAlgorithm::Improved, 8, 1, 5);
+  PsoSettings seeded = plain;
+  const std::vector<double> origin(5, 0.0);  // Rastrigin's global minimum, f = 0
+  seeded.seeded_positions = {origin};
+  std::vector<std::vector<double>> seen_plain, seen_seeded;
+  const auto recorder = [](std::vector<std::vector<double>>& seen) {
+    return [&seen](const std::vector<double>& x) {
+      static std::mutex m;
+      const std::lock_guard<std::mutex> lock(m);
+      seen.push_back(x);
+      return rastrigin(x);
+    };
+  };
+  plain.threads = seeded.threads = 1;  // evaluation order = particle order
+  const PsoResult a = runPso(recorder(seen_plain), bounds, plain);
+  const PsoResult b = runPso(recorder(seen_seeded), bounds, seeded);
+  ASSERT_EQ(seen_plain.size(), 8u);
+  ASSERT_EQ(seen_seeded.size(), 8u);
+  EXPECT_EQ(seen_seeded[0], origin);
+  EXPECT_NE(seen_plain[0], origin);
+  for (std::size_t i = 1; i < 8; ++i) EXPECT_EQ(seen_seeded[i], seen_plain[i]) << "particle " << i;
+  EXPECT_EQ(b.best_fitness, 0.0);
+  EXPECT_GT(a.best_fitness, 0.0);
+
+  PsoSettings outside = plain;
+  outside.seeded_positions = {std::vector<double>(5, 6.0)};  // beyond 5.12
+  EXPECT_THROW((void)runPso(rastrigin, bounds, outside), std::invalid_argument);
+  PsoSettings too_many = plain;
+  too_many.seeded_positions.assign(9, origin);
+  EXPECT_THROW((void)runPso(rastrigin, bounds, too_many), std::invalid_argument);
 }
 
 // Tolerance: f is the squared distance to the optimum in units of each coordinate's range, so 1e-6

@@ -5,7 +5,9 @@
 // timidly. Each tuning here has a tiny budget; the gains it writes are then run as `lgsim run --gains` would.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <map>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -55,6 +57,28 @@ TEST(TunePresets, TheDefaultSetUpGivesABrakingControllerAndThePapersDoesNot) {
   EXPECT_EQ(s.at("bounds"), "wide");
   EXPECT_EQ(s.at("compensation"), "canonical");
   EXPECT_EQ(s.at("fitness"), "itae");  // still the paper's
+}
+
+// `--refine-around FILE` searches log10(value) +- span around the file's tuned values and starts one particle
+// there, so the best it reports is never worse than the file itself (the issue's "tune on the reduced model first
+// and refine on the multibody model").
+TEST(TunePresets, ARefinementStaysInItsBoxAndEndsNoWorseThanItsStart) {
+  TempDir dir("tune_refine");
+  const std::string dry = dir.write("dry.yaml", scenarioYaml("refine_dry", "runway: {segments: [{from_m: 0, condition: dry}]}\n"
+                                                                           "controller: {type: adrc}\n"));
+  const std::string shipped = std::string(LGSIM_SOURCE_DIR) + "/controller/gains/adrc_default.yaml";
+  const auto tuned = runLgsim("tune " + dry + " --particles 3 --iterations 2 --model reduced --one-tire-law "
+                              "--refine-around " + shipped + " --refine-span 0.1 --out " + (dir / "r").string());
+  ASSERT_EQ(tuned.exit_code, 0) << tuned.output;
+  const nlohmann::json s = nlohmann::json::parse(readText(dir / "r" / "summary.json"));
+  EXPECT_LE(s.at("best_fitness").get<double>(), s.at("refine_start_fitness").get<double>());
+  const std::map<std::string, double> centre = {{"k1", 1470.44033}, {"k2", 33.03300291}, {"beta01", 402.4483835},
+                                                {"beta02", 49924.9915}, {"beta03", 320734.8638}};
+  for (const auto& [key, value] : centre) {
+    const double g = s.at("best_gains").at(key).get<double>();
+    EXPECT_GE(g, value * std::pow(10.0, -0.1) * (1 - 1e-12)) << key;
+    EXPECT_LE(g, value * std::pow(10.0, 0.1) * (1 + 1e-12)) << key;
+  }
 }
 
 TEST(TunePresets, HelpShowsEveryDefaultAndBothPresets) {

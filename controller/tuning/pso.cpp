@@ -188,6 +188,23 @@ PsoResult runPsoFrom(const PsoObjective& objective, const PsoBounds& bounds, con
     p.best_position = p.position;
     p.best_fitness = std::numeric_limits<double>::infinity();
   }
+  if (from == nullptr) {
+    if (settings.seeded_positions.size() > n_particles)
+      throw std::invalid_argument("PsoSettings: " + std::to_string(settings.seeded_positions.size()) +
+                                  " seeded positions for a swarm of " + std::to_string(n_particles));
+    for (std::size_t i = 0; i < settings.seeded_positions.size(); ++i) {
+      const std::vector<double>& x = settings.seeded_positions[i];
+      if (x.size() != n_dims)
+        throw std::invalid_argument("PsoSettings: seeded position " + std::to_string(i) + " has " +
+                                    std::to_string(x.size()) + " coordinates, the bounds " + std::to_string(n_dims));
+      for (std::size_t j = 0; j < n_dims; ++j)
+        if (!(x[j] >= bounds[j].lower && x[j] <= bounds[j].upper))
+          throw std::invalid_argument("PsoSettings: seeded position " + std::to_string(i) + " lies outside the bounds in " +
+                                      (bounds[j].name.empty() ? "coordinate " + std::to_string(j) : bounds[j].name));
+      swarm[i].position = x;
+      swarm[i].best_position = x;
+    }
+  }
 
   PsoResult result;
   result.threads_used = pool.threadCount();

@@ -63,6 +63,11 @@ struct PsoSettings {
   double w_max = 0.9;   ///< w_max: inertia of a particle at or above the mean fitness, in [0, 1], >= w_min
   double w_min = 0.36;  ///< w_min: inertia of the best particle, in [0, 1]
 
+  /// Starting positions for the first particles (a refinement seeds the point it refines, so the search cannot
+  /// end worse than where it started). The initial draws are made as usual and then replaced, so the random
+  /// stream, and every other particle, is the same as without them. At most `particles`; each inside the bounds.
+  std::vector<std::vector<double>> seeded_positions;
+
   /// Fitness given to an evaluation that throws or returns NaN or an infinity; finite, > 0. Choose it
   /// above any fitness a successful evaluation can return.
   double failure_penalty = 1e12;
