@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "controller/adrc.hpp"
+#include "controller/basic_controllers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -76,6 +77,29 @@ TEST_P(AdrcTargetsMultibody, MeetsTheSlipBandEfficiencyAndSkidTargets) {
 INSTANTIATE_TEST_SUITE_P(IssueFourScenarios, AdrcTargetsMultibody,
                          ::testing::Values("dry", "wet", "ice", "mixed", "ice_to_dry"),
                          [](const auto& info) { return std::string(info.param); });
+
+// Issue 10 asks every controller for >= 0.99 of the oracle's efficiency on ice, and for slip in [0.08, 0.12]. A
+// controller that holds the spec's slip_ref 0.10 exactly cannot have both on ice, where lambda* = 0.130 (spec 2):
+// mu(0.10)/D = sin(C atan(0.10 B)) = 0.9643 there (0.9833 wet, 0.9939 dry). Measured with the oracle itself held
+// 0.03 below lambda* (so at 0.10): 0.977 of the oracle at lambda* on the reduced model (0.9762 / 0.9992) -- the
+// ratio the ADRC reaches on ice (README, "Issue 10's targets"). So that target on ice is the reference's, not the
+// controller's.
+TEST(SlipReference, HoldingTenPercentSlipOnIceCostsMoreThanTheOnePercentTheTargetAllows) {
+  const double B = 7.201788, C = 2.0875;  // ice, spec 2
+  const double friction_ratio = std::sin(C * std::atan(0.10 * B));
+  EXPECT_NEAR(friction_ratio, 0.9643, 5e-5);
+  const Scenario at_peak = landingOn("ice");
+  OracleParams held_low;
+  held_low.slip_margin = 0.03;  // lambda* 0.130 - 0.03 = 0.10
+  const Scenario at_ref = test::with(landingOn("ice"), test::controller(held_low));
+  const RunResult peak = runScenario(at_peak), ref = runScenario(at_ref);
+  ASSERT_TRUE(peak.metrics.braking_efficiency.has_value() && ref.metrics.braking_efficiency.has_value());
+  const double ratio = *ref.metrics.braking_efficiency / *peak.metrics.braking_efficiency;
+  EXPECT_LT(ratio, 0.99);
+  // Between the friction ratio and 1: drag and the chute brake too, at any slip.
+  EXPECT_GT(ratio, friction_ratio);
+  EXPECT_NEAR(ratio, 0.977, 0.002);
+}
 
 TEST(AdrcCompensationForms, PrintedFormWithGainsOverB0MatchesCanonicalAtConstantB0) {
   // Spec 6 step 4: u = u0 - z3/b0 equals (u0 - z3)/b0 when k_printed = k_canonical / b0 (constant b0).
