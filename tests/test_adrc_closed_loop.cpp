@@ -10,6 +10,7 @@
 #include <cmath>
 #include <string>
 
+#include "scenarios/io/scenario_file.hpp"
 #include "scenarios/run/metrics.hpp"
 #include "scenarios/run/runner.hpp"
 #include "scenarios/scenario.hpp"
@@ -77,6 +78,24 @@ TEST_P(AdrcTargetsMultibody, MeetsTheSlipBandEfficiencyAndSkidTargets) {
 INSTANTIATE_TEST_SUITE_P(IssueFourScenarios, AdrcTargetsMultibody,
                          ::testing::Values("dry", "wet", "ice", "mixed", "ice_to_dry"),
                          [](const auto& info) { return std::string(info.param); });
+
+// controller/gains/adrc_robust.yaml, the ADRC tuned with the locked-wheel protection off (README, "Tuned with the
+// protection off"), meets issue 10's targets for paper_mixed_runway_time on the multibody model with the protection
+// off: its 10 s switch at 14 m/s allows one deep skid of at most 120 ms and a lock under 60 ms (spec 11's causal
+// bound), and the slip must then come back to the band rather than cycle (the shipped gains skid 54 times there).
+// Measured: 1 skid of 107 ms, a 47 ms lock, 0.962 in band.
+TEST(AdrcRobustGains, MeetTheTimeLayoutsTargetsOnTheMultibodyModelWithoutTheProtection) {
+  const std::string root = LGSIM_SOURCE_DIR;
+  const Scenario sc = loadScenarioFile(root + "/scenarios/paper_mixed_runway_time.yaml",
+                                       {"controller.type=adrc", "controller.gains_file=" + root + "/controller/gains/adrc_robust.yaml",
+                                        "model=multibody", "anti_skid.locked_wheel_protection=false"});
+  const RunResult r = runScenario(sc);
+  ASSERT_TRUE(r.metrics.stopped);
+  EXPECT_LE(r.metrics.deep_skid_count, 1);
+  EXPECT_LE(r.metrics.deep_skid_longest_s, 0.120);
+  EXPECT_LT(r.metrics.wheel_lock_longest_s, 0.060);
+  EXPECT_GE(r.metrics.slip_in_band_fraction, 0.8);
+}
 
 // Issue 10 asks every controller for >= 0.99 of the oracle's efficiency on ice, and for slip in [0.08, 0.12]. A
 // controller that holds the spec's slip_ref 0.10 exactly cannot have both on ice, where lambda* = 0.130 (spec 2):

@@ -1,0 +1,19 @@
+# tuned by: lgsim tune scenarios/paper_mixed_runway.yaml --preset default --scenarios scenarios/ice_to_dry.yaml scenarios/wet.yaml scenarios/paper_mixed_runway_time.yaml --algorithm improved --particles 30 --iterations 20 --seed 1 --fitness iae --combine sum --bounds wide --compensation canonical --skid-penalty 1 --lock-penalty 10 --recovery-penalty 10 --stability-penalty 0 --stability-margin 0.01 --set anti_skid.off_speed_mps=4 --set end.speed_mps=4 --set anti_skid.locked_wheel_protection=false --set controller.measurement_td_h0_s=0.003 --set controller.measurement_td_speed_mps=15 --both-tire-laws --robust-samples 16 --robust-seed 1000 --robust-combine mean (best fitness 27.5556)
+# ADRC gains (lgsim, controller type adrc); k1, k2 are in the canonical compensation form.
+k1: 873.85106898855736
+k2: 15.81140997996347
+beta01: 187.54890716044079
+beta02: 26499.339906115467
+beta03: 3503.271162417333
+r0: 100
+h0_s: 0.001
+delta: 0.01
+alpha1: 0.75
+alpha2: 1.5
+b0_mode: scheduled
+b0_speed_mps: 40
+compensation: canonical
+eso_feed: valve_model
+measurement_td_h0_s: 0.0030000000000000001
+measurement_td_r0: 1000000
+measurement_td_speed_mps: 15

@@ -1,0 +1,18 @@
+# The ADRC tuned with the locked-wheel protection off over spec 11's robust plants (README, "Tuned with the
+# protection off"): feed (b). Not the default: it skids once or twice at the mixed runway's dry-to-wet step.
+# tuned by: lgsim tune scenarios/paper_mixed_runway.yaml --preset default --scenarios scenarios/ice_to_dry.yaml scenarios/wet.yaml scenarios/paper_mixed_runway_time.yaml --algorithm improved --particles 30 --iterations 20 --seed 1 --fitness iae --combine sum --bounds wide --compensation canonical --skid-penalty 1 --lock-penalty 10 --recovery-penalty 10 --stability-penalty 0 --stability-margin 0.01 --set anti_skid.off_speed_mps=4 --set end.speed_mps=4 --set anti_skid.locked_wheel_protection=false --both-tire-laws --robust-samples 16 --robust-seed 1000 --robust-combine mean (best fitness 27.4512)
+# ADRC gains (lgsim, controller type adrc); k1, k2 are in the canonical compensation form.
+k1: 1027.109719915471
+k2: 18.983527556057545
+beta01: 257.50532682518156
+beta02: 36382.79301280967
+beta03: 6969.235303012334
+r0: 100
+h0_s: 0.001
+delta: 0.01
+alpha1: 0.75
+alpha2: 1.5
+b0_mode: scheduled
+b0_speed_mps: 40
+compensation: canonical
+eso_feed: valve_model
