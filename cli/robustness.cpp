@@ -1,5 +1,7 @@
 #include "cli/robustness.hpp"
 
+#include "cli/progress.hpp"
+
 #include <unistd.h>
 
 #include <chrono>
@@ -66,6 +68,7 @@ CLI::App* addRobustnessCommand(CLI::App& app, RobustnessOptions& o) {
       ->check(CLI::IsMember({"on", "off", "both"}));
   c->add_option("--threads", o.threads, "threads (0: all cores)")->check(CLI::Range(0, 1024));
   c->add_option("--out", o.out_dir, "output folder")->required();
+  c->add_flag("--progress", o.progress, "show the progress line also when stderr is not a terminal");
   return c;
 }
 
@@ -133,15 +136,8 @@ int runRobustnessCommand(const RobustnessOptions& o) {
     }
   }
 
-  const bool show = ::isatty(STDERR_FILENO) != 0;
-  const auto progress = [&](std::size_t done, std::size_t total) {
-    if (!show) return;
-    const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-    std::cerr << "\r  run " << done << "/" << total << "  elapsed " << std::fixed << std::setprecision(0) << elapsed
-              << " s  left ~" << elapsed / static_cast<double>(done) * static_cast<double>(total - done) << " s   "
-              << std::defaultfloat << std::flush;
-    if (done == total) std::cerr << "\n";
-  };
+  ProgressLine line("run", cases.size() * samples.size(), ProgressLine::wanted(o.progress));
+  const auto progress = [&](std::size_t done, std::size_t) { line.update(done); };
   const std::vector<RobustnessOutcome> outcomes = evaluateRobustness(cases, samples, loader, o.threads, progress);
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
 

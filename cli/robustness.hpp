@@ -23,6 +23,7 @@ struct RobustnessOptions {
   std::string protection = "both";            // on | off | both
   int threads = 0;
   std::string out_dir;
+  bool progress = false;  // --progress: the progress line also when stderr is not a terminal
 };
 
 /// The keys every robustness run sets before the command's --set (README, "Robustness"): the anti-skid stays

@@ -204,16 +204,17 @@ std::vector<Scenario> loadScenarios(const TuneOptions& o, const std::string& def
     if (!std::filesystem::is_regular_file(o.base_gains)) throw InputError(o.base_gains + ": cannot open file");
     overrides.push_back("controller.gains_file=" + std::filesystem::absolute(o.base_gains).string());
   }
+  // The compensation form the bounds are meant for, unless the user says otherwise (--compensation wins).
+  if (o.compensation.empty() && type == "adrc") overrides.push_back("controller.compensation=" + default_compensation);
   if (!o.refine_around.empty()) {
-    // The refined controller is the base: its tuned values centre the box, its other parameters are kept.
+    // The refined controller is the base: its tuned values centre the box, its other parameters (its compensation
+    // form too, hence after the default's) are kept.
     std::vector<std::string> file = controllerFileOverrides(o.refine_around);
     if (file.front() != "controller.type=" + type)
       throw InputError("--refine-around " + o.refine_around + ": holds " + file.front().substr(16) +
                        ", but --controller " + o.controller + " tunes " + type);
     overrides.insert(overrides.end(), file.begin() + 1, file.end());
   }
-  // The compensation form the bounds are meant for, unless the user says otherwise (--compensation wins).
-  if (o.compensation.empty() && type == "adrc") overrides.push_back("controller.compensation=" + default_compensation);
   overrides.insert(overrides.end(), o.overrides.begin(), o.overrides.end());
   if (!o.compensation.empty()) overrides.push_back("controller.compensation=" + o.compensation);
   if (!o.model.empty()) overrides.push_back("model=" + o.model);
@@ -421,13 +422,17 @@ int runTuneCommand(const TuneOptions& given_options) {
   if (!o.refine_around.empty()) {
     if (!o.base_gains.empty()) throw InputError("--refine-around: the refined file is the base; drop --base-gains");
     if (type == "adrc" && o.bounds != "wide") throw InputError("--refine-around: only with --bounds wide (a log10 box)");
+    if (!o.compensation.empty()) throw InputError("--compensation: with --refine-around the refined file's form is kept");
+    if (o.compare_algorithms) throw InputError("--refine-around: not with --compare-algorithms (every run would start at the same point)");
   } else if (o.refine_span_given) {
     throw InputError("--refine-span: only applies with --refine-around");
   }
-  const std::string compensation = type != "adrc"          ? std::string()  // only the ADRC has a compensation form
-                                   : !o.compensation.empty() ? o.compensation
-                                                             : (o.bounds == "table3" ? "printed" : "canonical");
+  std::string compensation = type != "adrc"          ? std::string()  // only the ADRC has a compensation form
+                             : !o.compensation.empty() ? o.compensation
+                                                       : (o.bounds == "table3" ? "printed" : "canonical");
   const std::vector<Scenario> scenarios = loadScenarios(o, compensation);
+  if (type == "adrc" && !o.refine_around.empty())  // the refined file's own form
+    compensation = toString(std::get<AdrcParams>(scenarios.front().brakes.controller.params).compensation);
 
   for (const auto& [name, value] : {std::pair<const char*, double>{"--skid-penalty", o.skid_penalty},
                                     {"--lock-penalty", o.lock_penalty}, {"--recovery-penalty", o.recovery_penalty},
@@ -450,10 +455,14 @@ int runTuneCommand(const TuneOptions& given_options) {
   std::vector<double> refine_centre;  // log10 of the refined file's tuned values
   if (!o.refine_around.empty()) {
     // A narrow box around a good controller (e.g. tuned on the reduced model, refined on the multibody one):
-    // +- span decades per parameter, half the box per move at most, and the centre is the first particle.
-    for (const double v : tunableValues(scenarios.front().brakes.controller.params)) {
-      if (!(v > 0.0)) throw InputError("--refine-around " + o.refine_around + ": a tuned value is not > 0");
-      refine_centre.push_back(std::log10(v));
+    // +- span decades per parameter, a move of at most span/2 (a quarter of the box), the centre the first particle.
+    // The box is not cut to the --bounds/--controller box: a refinement searches around its file, wherever it lies.
+    const std::vector<double> values = tunableValues(scenarios.front().brakes.controller.params);
+    for (std::size_t j = 0; j < values.size(); ++j) {
+      if (!(values[j] > 0.0 && std::isfinite(values[j])))
+        throw InputError("--refine-around " + o.refine_around + ": " + tunableParameters(type)[j].key + " = " +
+                         std::to_string(values[j]) + " is not > 0 (the refinement searches its log10)");
+      refine_centre.push_back(std::log10(values[j]));
     }
     for (std::size_t j = 0; j < bounds.size(); ++j)
       bounds.dimensions[j] = {bounds[j].name, refine_centre[j] - o.refine_span, refine_centre[j] + o.refine_span,
@@ -682,9 +691,15 @@ int runTuneCommand(const TuneOptions& given_options) {
   if (!o.refine_around.empty()) {
     // Where the refinement started: the refined file's own fitness on this objective (particle 0's first
     // evaluation, evaluated again here), so the summary says what the refinement gained.
-    j["refine_around"] = o.refine_around;
+    j["refine_around"] = std::filesystem::absolute(o.refine_around).lexically_normal().string();
     j["refine_span_decades"] = o.refine_span;
-    j["refine_start_fitness"] = objective(refine_centre);
+    try {
+      const double start = objective(refine_centre);
+      j["refine_start_fitness"] = std::isfinite(start) ? nlohmann::json(start) : nlohmann::json();
+    } catch (const std::exception& e) {  // the swarm gave it the failure penalty; the summary says why
+      j["refine_start_fitness"] = nlohmann::json();
+      j["refine_start_failure"] = e.what();
+    }
   }
   j["best_position"] = r.best_position;
   j["log_scale"] = ts.log_scale;

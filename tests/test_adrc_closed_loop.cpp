@@ -92,9 +92,15 @@ TEST(AdrcRobustGains, MeetTheTimeLayoutsTargetsOnTheMultibodyModelWithoutTheProt
   const RunResult r = runScenario(sc);
   ASSERT_TRUE(r.metrics.stopped);
   EXPECT_LE(r.metrics.deep_skid_count, 1);
-  EXPECT_LE(r.metrics.deep_skid_longest_s, 0.120);
+  EXPECT_LT(r.metrics.deep_skid_longest_s, 0.120);
   EXPECT_LT(r.metrics.wheel_lock_longest_s, 0.060);
   EXPECT_GE(r.metrics.slip_in_band_fraction, 0.8);
+  // Efficiency >= 0.99 of the multibody oracle's on the same scenario (measured 0.991).
+  Scenario oracle = sc;
+  oracle.brakes.controller = test::controller(OracleParams{});
+  const RunResult o = runScenario(oracle);
+  ASSERT_TRUE(r.metrics.braking_efficiency.has_value() && o.metrics.braking_efficiency.has_value());
+  EXPECT_GE(*r.metrics.braking_efficiency / *o.metrics.braking_efficiency, 0.99);
 }
 
 // Issue 10 asks every controller for >= 0.99 of the oracle's efficiency on ice, and for slip in [0.08, 0.12]. A

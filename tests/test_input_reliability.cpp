@@ -222,6 +222,11 @@ TEST_F(InputReliability, TuneOptionsThatDoNothingAreErrorsAndHelpShowsTheDefault
   EXPECT_EQ(other_type.exit_code, 2) << other_type.output;
   EXPECT_NE(other_type.output.find("--refine-around"), std::string::npos) << other_type.output;
   EXPECT_EQ(runLgsim(common + " --refine-around " + (dir_ / "absent.yaml").string()).exit_code, 2);
+  const std::string shipped = std::string(LGSIM_SOURCE_DIR) + "/controller/gains/adrc_default.yaml";
+  EXPECT_EQ(runLgsim(common + " --refine-around " + shipped + " --base-gains " + shipped).exit_code, 2);
+  EXPECT_EQ(runLgsim(common + " --refine-around " + shipped + " --compensation printed").exit_code, 2);
+  EXPECT_EQ(runLgsim(common + " --refine-around " + shipped + " --refine-span 5").exit_code, 2);  // out of range
+  EXPECT_FALSE(fs::exists(dir_ / "t" / "best_gains.yaml"));
   EXPECT_EQ(runLgsim(common + " --bounds table3 --refine-around " + std::string(LGSIM_SOURCE_DIR) +
                      "/controller/gains/adrc_default.yaml").exit_code, 2);  // a refinement is a log10 box
   // The 3D model's two channels are not tuned: refused with one line before the swarm starts, nothing written.

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "controller/adrc.hpp"
 #include "support/files.hpp"
 
 namespace lgsim {
@@ -72,8 +73,10 @@ TEST(TunePresets, ARefinementStaysInItsBoxAndEndsNoWorseThanItsStart) {
   ASSERT_EQ(tuned.exit_code, 0) << tuned.output;
   const nlohmann::json s = nlohmann::json::parse(readText(dir / "r" / "summary.json"));
   EXPECT_LE(s.at("best_fitness").get<double>(), s.at("refine_start_fitness").get<double>());
-  const std::map<std::string, double> centre = {{"k1", 1470.44033}, {"k2", 33.03300291}, {"beta01", 402.4483835},
-                                                {"beta02", 49924.9915}, {"beta03", 320734.8638}};
+  const AdrcParams shipped_params;  // = adrc_default.yaml (tests/test_tuning.cpp keeps the two equal)
+  const std::map<std::string, double> centre = {{"k1", shipped_params.k1}, {"k2", shipped_params.k2},
+                                                {"beta01", shipped_params.beta01}, {"beta02", shipped_params.beta02},
+                                                {"beta03", shipped_params.beta03}};
   for (const auto& [key, value] : centre) {
     const double g = s.at("best_gains").at(key).get<double>();
     EXPECT_GE(g, value * std::pow(10.0, -0.1) * (1 - 1e-12)) << key;
