@@ -369,6 +369,22 @@ TEST(PsoRun, ASeededPositionIsEvaluatedFirstAndLeavesTheOtherDrawsAlone) {
   for (std::size_t i = 1; i < 8; ++i) EXPECT_EQ(seen_seeded[i], seen_plain[i]) << "particle " << i;
   EXPECT_EQ(b.best_fitness, 0.0);
   EXPECT_GT(a.best_fitness, 0.0);
+  // The seed replaces a draw without skipping or adding one: after the first move both streams are in the same
+  // state (the seeded particle's velocity was drawn as usual).
+  std::string state_plain, state_seeded;
+  const auto stateAfterFirstMove = [&](PsoSettings st, std::string& state) {
+    st.iterations = 2;
+    PsoHooks hooks;
+    hooks.checkpoint = [&state](const PsoCheckpoint& c) {
+      if (state.empty()) state = c.random_state;
+      return true;
+    };
+    (void)runPso(rastrigin, bounds, st, hooks);
+  };
+  stateAfterFirstMove(plain, state_plain);
+  stateAfterFirstMove(seeded, state_seeded);
+  ASSERT_FALSE(state_plain.empty());
+  EXPECT_EQ(state_seeded, state_plain);
 
   PsoSettings outside = plain;
   outside.seeded_positions = {std::vector<double>(5, 6.0)};  // beyond 5.12
