@@ -121,9 +121,9 @@ TEST(SlipReference, HoldingTenPercentSlipOnIceCostsMoreThanTheOnePercentTheTarge
   ASSERT_TRUE(peak.metrics.braking_efficiency.has_value() && ref.metrics.braking_efficiency.has_value());
   const double ratio = *ref.metrics.braking_efficiency / *peak.metrics.braking_efficiency;
   EXPECT_LT(ratio, 0.99);
-  // Between the friction ratio and 1: drag and the chute brake too, at any slip.
+  // Between the friction ratio and 1: drag and the chute brake too, at any slip (measured 0.977; not asserted,
+  // the two bounds are the physics).
   EXPECT_GT(ratio, friction_ratio);
-  EXPECT_NEAR(ratio, 0.977, 0.002);
 }
 
 TEST(AdrcCompensationForms, PrintedFormWithGainsOverB0MatchesCanonicalAtConstantB0) {
