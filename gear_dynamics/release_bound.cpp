@@ -8,10 +8,16 @@
 namespace lgsim {
 
 ReleaseBoundResult releaseBound(const ReleaseBoundInput& in, double deep_slip, double lock_slip) {
-  // The valve's delay line as it stands at the step, then the zero command issued at the step (tau = 0).
+  // The valve's delay line as it stands at the step, then the zero command issued at the step (tau = 0), or, with
+  // a reaction time, the last command held until the controller notices the step and then zero.
   CommandDelayLine line(in.wheel.brake.delay_s, in.command_at_valve_Pa);
   for (const auto& [arrives, value] : in.pending) line.issue(arrives - in.wheel.brake.delay_s, value);
-  line.issue(0.0, 0.0);
+  if (in.reaction_s > 0.0) {
+    line.issue(0.0, in.held_command_Pa);
+    line.issue(in.reaction_s, 0.0);
+  } else {
+    line.issue(0.0, 0.0);
+  }
 
   WheelSubmodelInputs u;
   u.hub_speed_mps = in.speed_mps;

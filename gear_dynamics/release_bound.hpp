@@ -5,6 +5,8 @@
 // Equations: the wheel sub-model's (wheel_spin_submodel.hpp: spin, relaxed or instantaneous slip, valve,
 // brake with stiction), with the tire load held and the hub speed v(t) = v0 + a t (the deceleration at the step
 // held: the airframe's motion over the 0.1-0.3 s of the bound barely changes).
+// With a reaction time d > 0 it is the best a controller can do that needs d to notice the step: the last command
+// before the step held for d, then zero (how much of the bound's margin a real detection delay uses up).
 #pragma once
 
 #include <utility>
@@ -30,6 +32,10 @@ struct ReleaseBoundInput {
   /// Commands issued before the step and still in the delay line: (time after the step they reach the valve [s],
   /// value [Pa]), in increasing time, all before the valve's delay has run out.
   std::vector<std::pair<double, double>> pending;
+  /// How long after the step the controller takes to notice it [s], >= 0: until then it keeps issuing its last
+  /// command before the step (held_command_Pa), then the zero command. 0: the causal bound itself.
+  double reaction_s = 0.0;
+  double held_command_Pa = 0.0;   ///< the last command issued before the step [Pa] (used when reaction_s > 0)
   double horizon_s = 0.5;         ///< how long to follow the wheel [s]
   double step_s = 5e-5;           ///< RK4 step [s]
 };

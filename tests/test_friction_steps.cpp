@@ -174,6 +174,43 @@ TEST(ReleaseBound, CommandsStillInTheDelayLineArriveAfterTheStep) {
   EXPECT_GT(bound(in).peak_slip, settled.peak_slip + 0.02);
 }
 
+TEST(ReleaseBound, EachMillisecondTheControllerNeedsToNoticeTheStepAddsToTheSkid) {
+  // The bound for a controller that keeps its settled command for a reaction time d after the step, then releases:
+  // with d = 0 it is the causal bound itself; the later the release, the deeper and longer the excursion.
+  ReleaseBoundInput in = heldOnDry(38.0, 50e3, kNominal, true);
+  const ReleaseBoundResult at_once = bound(in);
+  in.held_command_Pa = in.command_at_valve_Pa;
+  const ReleaseBoundResult zero = bound(in);  // reaction_s 0
+  EXPECT_EQ(zero.peak_slip, at_once.peak_slip);
+  EXPECT_EQ(zero.time_above_deep_s, at_once.time_above_deep_s);
+
+  // Closed-form lower bound on the peak: the settled torque Tb acts until the release reaches the valve (its delay
+  // after the reaction), while the wet tire gives at most D_wet Fz r, so J omega_dot <= D_wet Fz r - Tb (the
+  // bearing's damping only adds to the deceleration): at T = delay + d, omega <= omega0 - (Tb - D_wet Fz r) T / J,
+  // and the slip 1 - omega r / v(T) is at least that of this omega.
+  const PacejkaCoefficients wet = named("wet");
+  const double Tb = (in.pressure_Pa - kNominal.return_pressure_Pa) * kNominal.torque_gain_Nm_per_Pa;
+  const double surplus = Tb - wet.D * in.load_N * in.radius_m;
+  ASSERT_GT(surplus, 0.0);  // dry's torque at slip 0.10 is beyond what wet can hold: the wheel must slow
+  ReleaseBoundResult previous = at_once;
+  for (double d : {0.002, 0.005, 0.010, 0.020}) {
+    in.reaction_s = d;
+    const ReleaseBoundResult b = bound(in);
+    const double T = kNominal.delay_s + d;
+    const double omega_max = in.omega_radps - surplus * T / in.wheel.spin_inertia_kgm2;
+    const double slip_min = 1.0 - omega_max * in.radius_m / (in.speed_mps + in.accel_mps2 * T);
+    std::printf("reaction %4.0f ms: peak %.3f (closed-form floor %.3f), %5.1f ms above 0.3, lock %4.1f ms\n", d * 1e3,
+                b.peak_slip, slip_min, b.time_above_deep_s * 1e3, b.lock_s * 1e3);
+    EXPECT_GE(b.peak_slip, slip_min);
+    EXPECT_GT(b.peak_slip, previous.peak_slip);
+    EXPECT_GE(b.time_above_deep_s, previous.time_above_deep_s);
+    previous = b;
+  }
+  // Spec 11's "never above 0.3" at 38 m/s holds only for a release at the step: 20 ms late it is a deep skid.
+  EXPECT_EQ(at_once.time_above_deep_s, 0.0);
+  EXPECT_GT(previous.time_above_deep_s, kDeepSkidMinDuration_s);
+}
+
 // A synthetic record of the dry-to-wet step on the mixed runway at 38 m/s: the wheel held at slip 0.10 (its
 // state as heldOnDry) up to the step at t = 0.5 s (the wheel at 300 m), then a deep skid of 100 ms starting
 // 20 ms after the step, and a lock of 5 ms inside it.

@@ -47,7 +47,7 @@ void FrictionStepAccumulator::brakeApplied() {
 }
 
 ReleaseBoundResult FrictionStepAccumulator::boundAt(const ControlSample& c, const ControlSample& previous,
-                                                    const PacejkaCoefficients& tire) const {
+                                                    const PacejkaCoefficients& tire, double reaction_s) const {
   const AircraftParams& ac = sc_.setup.aircraft;
   ReleaseBoundInput in;
   in.wheel.spin_inertia_kgm2 = ac.mainWheel().spin_inertia_kgm2;
@@ -74,6 +74,8 @@ ReleaseBoundResult FrictionStepAccumulator::boundAt(const ControlSample& c, cons
   }
   for (std::size_t j = first_pending; j < delay_line_.size(); ++j)
     in.pending.emplace_back(delay_line_[j].t_s + delay - c.t_s, delay_line_[j].command_Pa);
+  in.reaction_s = reaction_s;
+  in.held_command_Pa = delay_line_.empty() ? 0.0 : delay_line_.back().command_Pa;  // previous's command
   in.horizon_s = kFrictionStepBoundHorizon_s;
   return releaseBound(in, kDeepSkidSlip, kLockedSlip);
 }
@@ -100,6 +102,9 @@ void FrictionStepAccumulator::sample(const ControlSample& c, bool counting) {
       s.bound_peak_slip = b.peak_slip;
       s.bound_time_above_0p3_s = b.time_above_deep_s;
       s.bound_lock_s = b.lock_s;
+      if (has_state)
+        for (std::size_t i = 0; i < kFrictionStepReactionTimes_s.size(); ++i)
+          s.bound_reacting[i] = boundAt(c, *previous_, after.tire, kFrictionStepReactionTimes_s[i]);
       report_.steps.push_back(s);
       skid_used_.push_back(0);
       lock_used_.push_back(0);

@@ -11,6 +11,7 @@
 // avoidable (all others).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <deque>
 #include <optional>
@@ -30,6 +31,10 @@ struct Scenario;
 inline constexpr double kFrictionStepWindow_s = 0.25;
 /// How long the bound follows the released wheel [s] (it has spun back up well before).
 inline constexpr double kFrictionStepBoundHorizon_s = 0.5;
+/// The reaction times at which the bound is also computed [s] (how much a controller's time to notice the step
+/// adds; README, "How much of the causal bound a reacting controller keeps"). The classification uses the bound
+/// itself (reaction 0), as spec 11 defines it.
+inline constexpr std::array<double, 3> kFrictionStepReactionTimes_s = {0.002, 0.005, 0.010};
 
 struct FrictionStep {
   double t_s = 0.0;    ///< the first control sample on the lower segment
@@ -39,6 +44,8 @@ struct FrictionStep {
   double bound_peak_slip = 0.0;
   double bound_time_above_0p3_s = 0.0;
   double bound_lock_s = 0.0;
+  /// The bound for a controller that keeps its last command for kFrictionStepReactionTimes_s[i], then releases.
+  std::array<ReleaseBoundResult, kFrictionStepReactionTimes_s.size()> bound_reacting{};
   double run_peak_slip = 0.0;          ///< over the window's braking samples
   double run_time_above_0p3_s = 0.0;   ///< samples above 0.3 in the window, and the rest of a stretch running past it
   double run_lock_s = 0.0;             ///< samples at or above 0.95, likewise
@@ -97,8 +104,9 @@ class FrictionStepAccumulator {
     double command_Pa = 0.0;
   };
   /// The bound from sample `c`, the first on the lower segment (`previous` the one before it).
+  /// `reaction_s` > 0: the last command before the step held that long, then zero.
   [[nodiscard]] ReleaseBoundResult boundAt(const ControlSample& c, const ControlSample& previous,
-                                           const PacejkaCoefficients& tire) const;
+                                           const PacejkaCoefficients& tire, double reaction_s = 0.0) const;
   /// A step excuses at most one deep skid and one lock: the first that starts in its window (a second one there is
   /// the controller's: it did not recover).
   [[nodiscard]] bool excused(double t_start_s, bool lock);

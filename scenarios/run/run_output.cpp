@@ -38,7 +38,13 @@ nlohmann::json makeSummary(const Scenario& sc, const RunRecord& rec, const RunMe
   j["switch_recovery_max_s"] =
       m.switch_recovery_max_s ? nlohmann::json(*m.switch_recovery_max_s) : nlohmann::json(nullptr);
   nlohmann::json steps = nlohmann::json::array();
-  for (const FrictionStep& f : m.friction_steps.steps)
+  for (const FrictionStep& f : m.friction_steps.steps) {
+    nlohmann::json reacting = nlohmann::json::array();
+    for (std::size_t i = 0; i < kFrictionStepReactionTimes_s.size(); ++i)
+      reacting.push_back({{"reaction_s", kFrictionStepReactionTimes_s[i]},
+                          {"peak_slip", f.bound_reacting[i].peak_slip},
+                          {"time_above_0p3_s", f.bound_reacting[i].time_above_deep_s},
+                          {"lock_s", f.bound_reacting[i].lock_s}});
     steps.push_back({{"t_s", f.t_s},
                      {"x_m", f.x_m},
                      {"v_mps", f.v_mps},
@@ -47,9 +53,11 @@ nlohmann::json makeSummary(const Scenario& sc, const RunRecord& rec, const RunMe
                      {"bound_peak_slip", f.bound_peak_slip},
                      {"bound_time_above_0p3_s", f.bound_time_above_0p3_s},
                      {"bound_lock_s", f.bound_lock_s},
+                     {"bound_reacting", reacting},
                      {"run_peak_slip", f.run_peak_slip},
                      {"run_time_above_0p3_s", f.run_time_above_0p3_s},
                      {"run_lock_s", f.run_lock_s}});
+  }
   j["friction_steps"] = steps;
   j["deep_skids_unavoidable"] = m.friction_steps.deep_skids_unavoidable;
   j["deep_skids_avoidable"] = m.friction_steps.deep_skids_avoidable;
