@@ -102,7 +102,7 @@ CLI::App* addTuneCommand(CLI::App& app, TuneOptions& o) {
       ->check(CLI::IsMember({"table3", "wide"}))
       ->each([&o](const std::string&) { o.bounds_given = true; });
   c->add_option("--controller", o.controller,
-                "adrc | pbm | pid | linear_adrc: the tuned vector and its log10 box (README, tuning the baselines)")
+                "adrc | pbm | pid | linear_adrc | adrc_torque: the tuned vector and its log10 box (README, tuning the baselines)")
       ->check(CLI::IsMember(tunableControllerNames()));
   c->add_option("--robust-samples", o.robust_samples,
                 "K: each candidate also on robustness samples 0..K-1 of spec 11 (the same for every candidate)")

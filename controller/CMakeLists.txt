@@ -4,6 +4,7 @@ add_subdirectory(tuning)
 add_library(lgsim_control STATIC
   adrc.cpp
   adrc_linearisation.cpp
+  adrc_torque.cpp
   adrc_laws.cpp
   anti_skid.cpp
   basic_controllers.cpp

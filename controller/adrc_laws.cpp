@@ -44,4 +44,13 @@ void ExtendedStateObserver::step(double y, double b0_times_u, const EsoGains& g,
   z3 = z3_next;
 }
 
+void FirstOrderEso::step(double y, double b0_times_u, double beta01, double beta02, double delta, double h) {
+  // Eq. 18 one order down: z1 follows y, z2 the disturbance that y' has beyond b0 u.
+  const double e = z1 - y;
+  const double z1_next = z1 + h * (z2 - beta01 * e + b0_times_u);
+  const double z2_next = z2 + h * (-beta02 * fal(e, 0.5, delta));
+  z1 = z1_next;
+  z2 = z2_next;
+}
+
 }  // namespace lgsim::adrc

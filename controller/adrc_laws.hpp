@@ -44,4 +44,14 @@ struct ExtendedStateObserver {
   void step(double y, double b0_times_u, const EsoGains& g, double h);
 };
 
+/// Second-order ESO for a first-order plant y' = f + b0 u (Han's ESO one order down; the `adrc_torque`
+/// controller, where u is the brake torque itself): z1 ~ y, z2 ~ f (the total disturbance).
+///   e = z1 - y; z1 += h (z2 - beta01 e + b0 u); z2 += h (-beta02 fal(e, 0.5, delta)).
+struct FirstOrderEso {
+  double z1 = 0.0;
+  double z2 = 0.0;
+  /// One explicit Euler sample of length h [s]: measurement y, the input that acted over the sample through b0.
+  void step(double y, double b0_times_u, double beta01, double beta02, double delta, double h);
+};
+
 }  // namespace lgsim::adrc

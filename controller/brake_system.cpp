@@ -9,7 +9,8 @@ namespace lgsim {
 
 const std::vector<std::string>& controllerTypes() {
   static const std::vector<std::string> types = {"none", "constant_pressure", "bang_bang", "oracle",
-                                                 "adrc", "ladrc",             "pbm",       "pid"};
+                                                 "adrc", "ladrc",             "pbm",       "pid",
+                                                 "adrc_torque"};
   return types;
 }
 
@@ -43,6 +44,7 @@ std::unique_ptr<Controller> makeController(const ControllerConfig& config, const
         if constexpr (std::is_same_v<P, LadrcParams>) return std::make_unique<LinearAdrcController>(p, ctx);
         if constexpr (std::is_same_v<P, PbmParams>) return std::make_unique<PbmController>(p, ctx);
         if constexpr (std::is_same_v<P, PidParams>) return std::make_unique<PidController>(p, ctx);
+        if constexpr (std::is_same_v<P, AdrcTorqueParams>) return std::make_unique<AdrcTorqueController>(p, ctx);
       },
       config.params);
 }

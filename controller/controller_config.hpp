@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "controller/adrc.hpp"
+#include "controller/adrc_torque.hpp"
 #include "controller/basic_controllers.hpp"
 #include "controller/linear_adrc.hpp"
 #include "controller/pbm.hpp"
@@ -16,10 +17,10 @@ namespace lgsim {
 
 /// One alternative per controller type, in the order of controllerTypes().
 using ControllerParams = std::variant<PilotPressureParams, ConstantPressureParams, BangBangParams, OracleParams,
-                                      AdrcParams, LadrcParams, PbmParams, PidParams>;
+                                      AdrcParams, LadrcParams, PbmParams, PidParams, AdrcTorqueParams>;
 
 /// The `controller.type` names, in the order of ControllerParams' alternatives:
-/// none, constant_pressure, bang_bang, oracle, adrc, ladrc, pbm, pid.
+/// none, constant_pressure, bang_bang, oracle, adrc, ladrc, pbm, pid, adrc_torque.
 [[nodiscard]] const std::vector<std::string>& controllerTypes();
 
 struct ControllerConfig {

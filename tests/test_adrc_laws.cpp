@@ -160,5 +160,34 @@ TEST(ExtendedStateObserver, EstimatesAConstantUnknownDisturbance) {
   EXPECT_NEAR(eso.z2, ydot, 0.01);
 }
 
+TEST(FirstOrderEso, EstimatesAConstantUnknownDisturbanceAndFollowsItsStep) {
+  // Plant y' = f + b0 u (the adrc_torque view of Eq. 16) with f unknown: z2 converges to f, and after f steps
+  // (a drop in friction) it follows within a few observer time constants. Gains for a double pole at wo = 200 rad/s
+  // in fal's linear zone (fal(e, 0.5) = 10 e for |e| <= delta): beta01 = 2 wo, 10 beta02 = wo^2.
+  const double b0 = 2.0, h = 0.001, wo = 200.0;
+  const double beta01 = 2.0 * wo, beta02 = wo * wo / 10.0, delta = 0.01;
+  FirstOrderEso eso;
+  double y = 0.0;
+  double f = -3.0;
+  auto run = [&](int samples) {
+    for (int k = 0; k < samples; ++k) {
+      const double u = (-50.0 * y + 0.2 * std::sin(3.0 * k * h)) / b0;  // f is not known to u
+      eso.step(y, b0 * u, beta01, beta02, delta, h);
+      y += h * (f + b0 * u);  // the plant, exact for a held u
+    }
+  };
+  run(2000);
+  EXPECT_NEAR(eso.z2, f, 0.01 * std::abs(f));
+  EXPECT_NEAR(eso.z1, y, 1e-4);
+  // The step: with a double pole at wo the estimate's error after a step decays as (1 + wo t) e^(-wo t), which is
+  // under 2 % by t = 6/wo (30 ms here); the discrete observer is a little slower than the continuous one, so
+  // check 8/wo.
+  f = 2.0;
+  run(static_cast<int>(8.0 / wo / h));
+  EXPECT_NEAR(eso.z2, f, 0.05 * 5.0);
+  run(2000);
+  EXPECT_NEAR(eso.z2, f, 0.01 * std::abs(f));
+}
+
 }  // namespace
 }  // namespace lgsim::adrc

@@ -60,8 +60,12 @@ void writeControllerFile(const std::string& file, const ControllerParams& params
       << "\ncontroller_bandwidth_radps: " << p->controller_bandwidth_radps
       << "\nb0_mode: " << (p->b0_scheduled ? "scheduled" : "constant") << "\nb0_speed_mps: " << p->b0_speed_mps
       << "\neso_feed: " << toString(p->eso_feed) << "\n";
+  } else if (const auto* p = std::get_if<AdrcTorqueParams>(&params)) {
+    o << "type: adrc_torque\nk1: " << p->k1 << "\nk2: " << p->k2 << "\nbeta01: " << p->beta01 << "\nbeta02: " << p->beta02
+      << "\nr0: " << p->r0 << "\nh0_s: " << p->h0_s << "\ndelta: " << p->delta << "\nalpha1: " << p->alpha1
+      << "\nalpha2: " << p->alpha2 << "\neso_feed: " << toString(p->eso_feed) << "\n";
   } else {
-    throw std::invalid_argument("writeControllerFile: only adrc, ladrc, pbm and pid");
+    throw std::invalid_argument("writeControllerFile: only adrc, adrc_torque, ladrc, pbm and pid");
   }
   const std::filesystem::path target(file);
   if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());

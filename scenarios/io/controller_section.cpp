@@ -83,6 +83,21 @@ ControllerParams readTypeKeys(YamlMap& m, const std::string& type, const Control
     p.initial_bias_fraction = m.number("initial_bias_fraction", p.initial_bias_fraction, -kAny, kAny);
     return p;
   }
+  if (type == "adrc_torque") {
+    AdrcTorqueParams p;
+    p.h0_s = shared.sample_time_s;  // spec 10: h0 = h
+    p.r0 = m.number("r0", p.r0, -kAny, kAny);
+    p.h0_s = m.number("h0_s", p.h0_s, -kAny, kAny);
+    p.delta = m.number("delta", p.delta, -kAny, kAny);
+    p.alpha1 = m.number("alpha1", p.alpha1, -kAny, kAny);
+    p.alpha2 = m.number("alpha2", p.alpha2, -kAny, kAny);
+    p.beta01 = m.number("beta01", p.beta01, -kAny, kAny);
+    p.beta02 = m.number("beta02", p.beta02, -kAny, kAny);
+    p.k1 = m.number("k1", p.k1, -kAny, kAny);
+    p.k2 = m.number("k2", p.k2, -kAny, kAny);
+    p.eso_feed = readEsoFeed(m);
+    return p;
+  }
   if (type == "pid") {
     PidParams p;
     p.kp_Pa = m.number("kp_Pa", p.kp_Pa, -kAny, kAny);

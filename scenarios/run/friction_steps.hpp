@@ -34,7 +34,7 @@ inline constexpr double kFrictionStepBoundHorizon_s = 0.5;
 /// The reaction times at which the bound is also computed [s] (how much a controller's time to notice the step
 /// adds; README, "How much of the causal bound a reacting controller keeps"). The classification uses the bound
 /// itself (reaction 0), as spec 11 defines it.
-inline constexpr std::array<double, 3> kFrictionStepReactionTimes_s = {0.002, 0.005, 0.010};
+inline constexpr std::array<double, 4> kFrictionStepReactionTimes_s = {0.002, 0.005, 0.010, 0.020};
 
 struct FrictionStep {
   double t_s = 0.0;    ///< the first control sample on the lower segment

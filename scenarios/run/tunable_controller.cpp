@@ -21,6 +21,8 @@ const std::map<std::string, std::vector<TunableParameter>>& table() {
         {"bias_creep_Pa_s", 1e5, 1e8}}},
       {"pid", {{"kp_Pa", 1e5, 1e9}, {"ki_Pa_per_s", 1e6, 1e10}, {"kd_Pa_s", 1e1, 1e6}}},
       {"ladrc", {{"observer_bandwidth_radps", 50.0, 5000.0}, {"controller_bandwidth_radps", 5.0, 500.0}}},
+      // Two decades around the first guesses (observer near 300 rad/s, loop near 30 rad/s); k2 from nearly off.
+      {"adrc_torque", {{"k1", 0.5, 500.0}, {"k2", 1e-4, 1.0}, {"beta01", 50.0, 5000.0}, {"beta02", 1e2, 1e6}}},
   };
   return t;
 }
@@ -34,14 +36,14 @@ void requireSize(const std::vector<double>& v, std::size_t n, const char* type) 
 }  // namespace
 
 const std::vector<std::string>& tunableControllerNames() {
-  static const std::vector<std::string> names = {"adrc", "pbm", "pid", "linear_adrc"};
+  static const std::vector<std::string> names = {"adrc", "pbm", "pid", "linear_adrc", "adrc_torque"};
   return names;
 }
 
 std::string tunableControllerType(const std::string& name) {
   if (name == "linear_adrc") return "ladrc";
-  if (name == "adrc" || name == "pbm" || name == "pid") return name;
-  throw std::invalid_argument("controller '" + name + "' is not one of adrc|pbm|pid|linear_adrc");
+  if (name == "adrc" || name == "pbm" || name == "pid" || name == "adrc_torque") return name;
+  throw std::invalid_argument("controller '" + name + "' is not one of adrc|pbm|pid|linear_adrc|adrc_torque");
 }
 
 bool isTunableControllerType(const std::string& type) { return table().count(type) > 0; }
@@ -66,6 +68,7 @@ std::vector<double> tunableValues(const ControllerParams& params) {
   if (const auto* p = std::get_if<PidParams>(&params)) return {p->kp_Pa, p->ki_Pa_per_s, p->kd_Pa_s};
   if (const auto* p = std::get_if<LadrcParams>(&params))
     return {p->observer_bandwidth_radps, p->controller_bandwidth_radps};
+  if (const auto* p = std::get_if<AdrcTorqueParams>(&params)) return {p->k1, p->k2, p->beta01, p->beta02};
   throw std::invalid_argument("this controller type has no tunable parameters");
 }
 
@@ -96,6 +99,15 @@ ControllerParams withTunableValues(const ControllerParams& params, const std::ve
     LadrcParams q = *p;
     q.observer_bandwidth_radps = v[0];
     q.controller_bandwidth_radps = v[1];
+    return q;
+  }
+  if (const auto* p = std::get_if<AdrcTorqueParams>(&params)) {
+    requireSize(v, 4, "adrc_torque");
+    AdrcTorqueParams q = *p;
+    q.k1 = v[0];
+    q.k2 = v[1];
+    q.beta01 = v[2];
+    q.beta02 = v[3];
     return q;
   }
   throw std::invalid_argument("this controller type has no tunable parameters");

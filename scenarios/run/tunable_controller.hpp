@@ -7,6 +7,7 @@
 //               bias_creep_Pa_s 1e5-1e8 (initial_bias_fraction kept)
 //   pid         kp_Pa 1e5-1e9, ki_Pa_per_s 1e6-1e10, kd_Pa_s 1e1-1e6
 //   linear_adrc observer_bandwidth_radps 50-5000, controller_bandwidth_radps 5-500 (type ladrc; b0 mode kept)
+//   adrc_torque k1 0.5-500, k2 1e-4-1, beta01 50-5000, beta02 1e2-1e6 (TD, fal shape and feed kept)
 // The other parameters of each controller are the scenario's.
 #pragma once
 
@@ -25,7 +26,7 @@ struct TunableParameter {
   double upper = 0.0;
 };
 
-/// The --controller names: adrc, pbm, pid, linear_adrc.
+/// The --controller names: adrc, pbm, pid, linear_adrc, adrc_torque.
 [[nodiscard]] const std::vector<std::string>& tunableControllerNames();
 /// The controller.type of a --controller name (linear_adrc -> ladrc); throws std::invalid_argument otherwise.
 [[nodiscard]] std::string tunableControllerType(const std::string& name);

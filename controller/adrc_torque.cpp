@@ -1,0 +1,74 @@
+#include "controller/adrc_torque.hpp"
+
+#include <algorithm>
+
+#include "gear_dynamics/param_check.hpp"
+#include "gear_dynamics/tire_slip.hpp"
+
+namespace lgsim {
+
+void AdrcTorqueParams::validate() const {
+  requireInRange("r0", "", r0, 0.0, 1e9, true);
+  requireInRange("h0", "s", h0_s, 0.0, 1.0, true);
+  requireInRange("delta", "", delta, 0.0, 1.0, true);
+  requireInRange("alpha1", "", alpha1, 0.0, 2.0, true);
+  requireInRange("alpha2", "", alpha2, 0.0, 2.0, true);
+  requireInRange("beta01", "", beta01, 0.0, 1e9, true);
+  requireInRange("beta02", "", beta02, 0.0, 1e12, true);
+  requireInRange("k1", "", k1, 0.0, 1e9, true);
+  requireInRange("k2", "", k2, 0.0, 1e9);
+}
+
+AdrcTorqueController::AdrcTorqueController(AdrcTorqueParams params, ControllerContext ctx)
+    : p_(params), ctx_(ctx), valve_copy_(ctx.brake) {
+  p_.validate();
+}
+
+void AdrcTorqueController::reset(const ControllerInput& first) {
+  // As the ADRC (spec 10): v1 = z1 = lambda(0), v2 = z2 = 0, no torque.
+  td_ = {};
+  td_.v1 = first.sensors.slip;
+  eso_ = {};
+  eso_.z1 = first.sensors.slip;
+  valve_copy_.reset(first.t_s);
+  fed_torque_Nm_ = p_.eso_feed == EsoFeed::MeasuredPressure
+                       ? brakeTorqueCapacity(ctx_.brake, first.sensors.brake_pressure_Pa)
+                       : 0.0;
+  torque_ceiling_Nm_ = 0.0;
+  t_s_ = first.t_s;
+}
+
+double AdrcTorqueController::update(const ControllerInput& in) {
+  const double h = ctx_.sample_time_s;
+  t_s_ = in.t_s;
+  // b0 = r/(Jw v): lambda = 1 - omega r/v gives lambda_dot = (r/(Jw v)) Tb + f (Eq. 16, first line).
+  const double b0 = ctx_.wheel_radius_m / (ctx_.wheel_inertia_kgm2 * std::max(in.sensors.ground_speed_mps, kSlipSpeedFloor_mps));
+  // Feed (c): the torque the pressure transducer reads now (it acted, through its lag, over the last sample).
+  if (p_.eso_feed == EsoFeed::MeasuredPressure) fed_torque_Nm_ = brakeTorqueCapacity(ctx_.brake, in.sensors.brake_pressure_Pa);
+  eso_.step(in.sensors.slip, b0 * fed_torque_Nm_, p_.beta01, p_.beta02, p_.delta, h);
+  td_.step(ctx_.slip_ref, p_.r0, p_.h0_s, h);
+  const double e1 = td_.v1 - eso_.z1;
+  const double e2 = td_.v2 - (eso_.z2 + b0 * fed_torque_Nm_);
+  const double u0 = p_.k1 * adrc::fal(e1, p_.alpha1, p_.delta) + p_.k2 * adrc::fal(e2, p_.alpha2, p_.delta);
+  torque_ceiling_Nm_ = brakeTorqueCapacity(ctx_.brake, std::min(in.pilot_pressure_Pa, ctx_.brake.pressure_max_Pa));
+  const double torque = std::clamp((u0 - eso_.z2) / b0, 0.0, torque_ceiling_Nm_);
+  return brakePressureForTorque(ctx_.brake, torque);
+}
+
+void AdrcTorqueController::onCommandApplied(double applied_Pa) {
+  const double h = ctx_.sample_time_s;
+  switch (p_.eso_feed) {
+    case EsoFeed::ValveModel: {
+      // (b): the copy's mean torque over the next sample (its end value less half the change).
+      const double rate = valve_copy_.applyAndAdvance(t_s_, applied_Pa, h);
+      fed_torque_Nm_ = valve_copy_.torque() - 0.5 * h * rate;
+      break;
+    }
+    case EsoFeed::SaturatedRate:  // (a): the command as applied, after the brake system's overrides
+      fed_torque_Nm_ = std::min(brakeTorqueCapacity(ctx_.brake, applied_Pa), torque_ceiling_Nm_);
+      break;
+    case EsoFeed::MeasuredPressure: break;  // read at the next sample
+  }
+}
+
+}  // namespace lgsim

@@ -1,0 +1,61 @@
+// Han's ADRC with the brake torque itself as the input: the first line of the paper's Eq. 16,
+//   lambda_dot = -((1 - lambda)/(Jw omega)) (Psi(lambda) - Tb) = b0 Tb + f,   b0 = r/(Jw v) (omega r = v (1 - lambda)),
+// taken as a first-order plant. A second-order ESO estimates f, which holds the tire's torque (-b0 Psi): a drop in
+// friction shows in z2 within the observer's time and the command drops with it, where the paper's form (adrc.hpp,
+// the torque rate as the input) can only ramp the torque down at the rate its gains allow (README, "How much of the
+// causal bound a reacting controller keeps": that form releases like a controller 10-15 ms late).
+//   TD (Eq. 17) on lambda_ref: v1, v2;
+//   ESO: e = z1 - y; z1 += h (z2 - beta01 e + b0 Tb_fed); z2 += h (-beta02 fal(e, 0.5, delta));
+//   law: e1 = v1 - z1, e2 = v2 - (z2 + b0 Tb_fed) (the estimated slip rate), u0 = k1 fal(e1, alpha1, delta)
+//        + k2 fal(e2, alpha2, delta); Tb = (u0 - z2) / b0, saturated to [0, Kb (pilot - P0)], sent as
+//        Pc = Tb/Kb + P0 (Tb > 0), else 0.
+// Tb_fed, what the ESO is told acted over the last sample (spec 10's options, for a torque): (a) the applied command,
+// (b) the torque of the internal valve copy (the default), (c) the torque of the measured pressure.
+#pragma once
+
+#include "controller/adrc_laws.hpp"
+#include "controller/controller.hpp"
+#include "controller/valve_model.hpp"
+
+namespace lgsim {
+
+/// Defaults: the TD and fal shape of spec 10; the four gains are first guesses (tune them: `lgsim tune --controller
+/// adrc_torque`): an observer near 300 rad/s and a slip loop near 30 rad/s, below the nominal valve's 1/(delay + lag).
+struct AdrcTorqueParams {
+  double r0 = 100.0;      ///< r0: TD speed factor [1/s^2], > 0
+  double h0_s = 0.001;    ///< h0: TD filter factor [s], > 0
+  double delta = 0.01;    ///< delta: linear zone of fal [-], > 0
+  double alpha1 = 0.75;   ///< alpha1: fal exponent on the slip error [-], in (0, 2]
+  double alpha2 = 1.5;    ///< alpha2: fal exponent on the slip-rate error [-], in (0, 2]
+  double beta01 = 600.0;  ///< beta01 [1/s], > 0
+  double beta02 = 9000.0; ///< beta02 [1/s^2 per fal(0.5) unit], > 0
+  double k1 = 10.0;       ///< k1: gain on fal(e1) [1/s per fal unit], > 0
+  double k2 = 0.0;        ///< k2: gain on fal(e2) [-], >= 0
+  EsoFeed eso_feed = EsoFeed::ValveModel;
+  /// Throws FieldRangeError naming the field.
+  void validate() const;
+};
+
+/// `adrc_torque`: the ADRC of the first-order plant view, output a brake torque (see the top of this file).
+class AdrcTorqueController final : public Controller {
+ public:
+  AdrcTorqueController(AdrcTorqueParams params, ControllerContext ctx);
+  [[nodiscard]] std::string type() const override { return "adrc_torque"; }
+  void reset(const ControllerInput& first) override;
+  [[nodiscard]] double update(const ControllerInput& in) override;
+  void onCommandApplied(double applied_Pa) override;
+
+  [[nodiscard]] const adrc::FirstOrderEso& observer() const { return eso_; }
+
+ private:
+  AdrcTorqueParams p_;
+  ControllerContext ctx_;
+  adrc::TrackingDifferentiator td_;
+  adrc::FirstOrderEso eso_;
+  ValveModelCopy valve_copy_;       // feed (b)
+  double fed_torque_Nm_ = 0.0;      // what the ESO is told acted over the last sample [N m]
+  double torque_ceiling_Nm_ = 0.0;  // Kb (pilot - P0) at the last sample [N m]
+  double t_s_ = 0.0;                // the last sample's time
+};
+
+}  // namespace lgsim

@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# How late a controller may notice a friction step (README, "How much of the causal bound a reacting controller
+# keeps"). Reruns the mixed-runway landings of a `lgsim robustness` output with the protection off, and from each
+# run's friction_steps (summary.json) tabulates:
+#   - per reaction time d (0 = spec 11's causal bound, 2, 5, 10, 20 ms: the last command held for d, then zero), the
+#     share of steps whose bound stays above 0.3 for more than 50 ms, and how many of the controller's skids at the
+#     steps (more than 50 ms above 0.3 after the step) such a bound excuses;
+#   - the reaction time that the controller's own time above 0.3 corresponds to (interpolated on the bound's
+#     curve), its median and quartiles: how late the controller releases, in effect.
+# Usage: scripts/study_reaction_bound.sh ROBUSTNESS_DIR [OUT_DIR] [THREADS]
+#   ROBUSTNESS_DIR: the --out of `lgsim robustness ... --protection off` (or both); OUT_DIR default
+#   ROBUSTNESS_DIR/reaction_study; THREADS default 2. Needs build/lgsim and python3.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+in_dir=${1:?usage: scripts/study_reaction_bound.sh ROBUSTNESS_DIR [OUT_DIR] [THREADS]}
+out=${2:-$in_dir/reaction_study}
+threads=${3:-2}
+csv="$in_dir/robustness.csv"
+[[ -f "$csv" ]] || { echo "study_reaction_bound: $csv: no such file (run lgsim robustness first)" >&2; exit 2; }
+[[ -x build/lgsim ]] || { echo "study_reaction_bound: build/lgsim not built (bash scripts/build.sh)" >&2; exit 2; }
+mkdir -p "$out/runs"
+
+# One line per mixed-runway landing with the protection off: "<controller>_<index>\t<command>".
+CSV="$csv" python3 - > "$out/commands.tsv" <<'PY'
+import csv, os
+for r in csv.DictReader(open(os.environ["CSV"])):
+    if r["runway"] == "mixed" and r["protection"] == "off" and r["command"].startswith("lgsim run "):
+        print(f'{r["controller"]}_{r["index"]}\t{r["command"]}')
+PY
+[[ -s "$out/commands.tsv" ]] || { echo "study_reaction_bound: $csv has no mixed-runway row with the protection off" >&2; exit 2; }
+
+run_one() {  # $1: the line of commands.tsv to run ("<tag>\t<command>", the command starting "lgsim run")
+  local line tag cmd
+  line=$(sed -n "${1}p" "$out/commands.tsv")
+  tag=${line%%$'\t'*}
+  cmd=${line#*$'\t'}
+  [[ -f "$out/runs/$tag/summary.json" ]] && return 0  # a rerun of the study reuses the runs already done
+  # The command as the robustness run recorded it (its quoting included), with this build's lgsim.
+  eval "build/${cmd} --out '$out/runs/$tag'" > "$out/runs/$tag.log" 2>&1 ||
+    echo "study_reaction_bound: $tag failed (see $out/runs/$tag.log)" >&2
+}
+export -f run_one
+export out
+seq 1 "$(wc -l < "$out/commands.tsv")" | xargs -P "$threads" -I{} bash -c 'run_one {}'
+
+OUT="$out" python3 - <<'PY' | tee "$out/reaction_study.md"
+import json, os, glob, statistics
+out = os.environ["OUT"]
+by_controller = {}
+for path in sorted(glob.glob(f"{out}/runs/*/summary.json")):
+    tag = os.path.basename(os.path.dirname(path))
+    controller = tag.rsplit("_", 1)[0]
+    by_controller.setdefault(controller, []).extend(json.load(open(path))["friction_steps"])
+deep = 0.05  # spec 8: a deep skid is more than 50 ms above 0.3
+print("| controller | steps | skids at steps | reaction d | steps whose bound is a deep skid | skids excused | skids left |")
+print("|---|---:|---:|---:|---:|---:|---:|")
+summaries = []
+for controller, steps in by_controller.items():
+    skid = [s["run_time_above_0p3_s"] > deep for s in steps]
+    curves = []
+    for s in steps:
+        pts = [(0.0, s["bound_time_above_0p3_s"])] + [(b["reaction_s"], b["time_above_0p3_s"]) for b in s["bound_reacting"]]
+        curves.append(pts)
+    for i, d in enumerate([0.0] + [b["reaction_s"] for b in steps[0]["bound_reacting"]]):
+        over = [c[i][1] > deep for c in curves]
+        excused = sum(1 for k, o in zip(skid, over) if k and o)
+        print(f"| {controller} | {len(steps)} | {sum(skid)} | {d*1e3:.0f} ms | {sum(over)} | {excused} | {sum(skid) - excused} |")
+    # The controller's effective reaction: where its own time above 0.3 meets the bound's curve.
+    eff = []
+    for s, c in zip(steps, curves):
+        t = s["run_time_above_0p3_s"]
+        if t <= c[0][1]:
+            eff.append(0.0)
+            continue
+        value = None
+        for (d0, t0), (d1, t1) in zip(c, c[1:]):
+            if t0 < t <= t1:
+                value = d0 + (d1 - d0) * (t - t0) / (t1 - t0)
+                break
+        eff.append(value if value is not None else float("inf"))
+    finite = sorted(eff)
+    q = lambda p: finite[min(len(finite) - 1, int(p * (len(finite) - 1) + 0.5))]
+    fmt = lambda x: "> 20 ms" if x == float("inf") else f"{x*1e3:.1f} ms"
+    summaries.append(f"- {controller}: effective reaction at the {len(steps)} steps: P25 {fmt(q(0.25))}, "
+                     f"median {fmt(q(0.5))}, P75 {fmt(q(0.75))} (beyond 20 ms at {sum(1 for x in eff if x == float('inf'))})")
+print()
+print("\n".join(summaries))
+PY
+echo "study_reaction_bound: $out/reaction_study.md"
