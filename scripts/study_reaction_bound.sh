@@ -43,14 +43,20 @@ export -f run_one
 export out
 seq 1 "$(wc -l < "$out/commands.tsv")" | xargs -P "$threads" -I{} bash -c 'run_one {}'
 
-OUT="$out" python3 - <<'PY' | tee "$out/reaction_study.md"
-import json, os, glob, statistics
+OUT="$out" CSV="$csv" python3 - <<'PY' | tee "$out/reaction_study.md"
+import csv, json, os, glob
 out = os.environ["OUT"]
-by_controller = {}
+landings = {}  # every landing of the Monte Carlo with the protection off, per controller
+for r in csv.DictReader(open(os.environ["CSV"])):
+    if r["protection"] == "off":
+        landings[r["controller"]] = landings.get(r["controller"], 0) + 1
+by_controller, by_landing = {}, {}
 for path in sorted(glob.glob(f"{out}/runs/*/summary.json")):
     tag = os.path.basename(os.path.dirname(path))
     controller = tag.rsplit("_", 1)[0]
-    by_controller.setdefault(controller, []).extend(json.load(open(path))["friction_steps"])
+    steps = json.load(open(path))["friction_steps"]
+    by_controller.setdefault(controller, []).extend(steps)
+    by_landing.setdefault(controller, []).append(steps)
 deep = 0.05  # spec 8: a deep skid is more than 50 ms above 0.3
 print("| controller | steps | skids at steps | reaction d | steps whose bound is a deep skid | skids excused | skids left |")
 print("|---|---:|---:|---:|---:|---:|---:|")
@@ -85,5 +91,14 @@ for controller, steps in by_controller.items():
                      f"median {fmt(q(0.5))}, P75 {fmt(q(0.75))} (beyond 20 ms at {sum(1 for x in eff if x == float('inf'))})")
 print()
 print("\n".join(summaries))
+print()
+print("Landings (of all the Monte Carlo's, protection off) with a step where a controller that releases d late must skid")
+print("although spec 11's classification (d = 0) calls a deep skid there avoidable:")
+for controller, per_landing in by_landing.items():
+    cells = []
+    for i, d in enumerate(b["reaction_s"] for b in per_landing[0][0]["bound_reacting"]):
+        n = sum(1 for steps in per_landing if any(s["bound_reacting"][i]["time_above_0p3_s"] > deep >= s["bound_time_above_0p3_s"] for s in steps))
+        cells.append(f"d = {d*1e3:.0f} ms: {n} ({n / landings.get(controller, 1):.3f})")
+    print(f"- {controller} ({landings.get(controller, 0)} landings): " + ", ".join(cells))
 PY
 echo "study_reaction_bound: $out/reaction_study.md"
