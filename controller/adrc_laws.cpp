@@ -45,12 +45,19 @@ void ExtendedStateObserver::step(double y, double b0_times_u, const EsoGains& g,
 }
 
 void FirstOrderEso::step(double y, double b0_times_u, double beta01, double beta02, double delta, double h) {
-  // Eq. 18 one order down: z1 follows y, z2 the disturbance that y' has beyond b0 u.
-  const double e = z1 - y;
-  const double z1_next = z1 + h * (z2 - beta01 * e + b0_times_u);
-  const double z2_next = z2 + h * (-beta02 * fal(e, 0.5, delta));
-  z1 = z1_next;
-  z2 = z2_next;
+  // Eq. 18 one order down: z1 follows y, z2 the disturbance that y' has beyond b0 u;
+  // z1 += h (z2 - beta01 e + b0 u), z2 += h (-beta02 fal(e, 0.5, delta)), both from the values at t_k.
+  correct(y, beta01, beta02, delta, h);
+  predict(b0_times_u, h);
 }
+
+void FirstOrderEso::correct(double y, double beta01, double beta02, double delta, double h) {
+  const double e = z1 - y;
+  z2_before_correction_ = z2;
+  z1 -= h * beta01 * e;
+  z2 -= h * beta02 * fal(e, 0.5, delta);
+}
+
+void FirstOrderEso::predict(double b0_times_u, double h) { z1 += h * (z2_before_correction_ + b0_times_u); }
 
 }  // namespace lgsim::adrc

@@ -47,11 +47,21 @@ struct ExtendedStateObserver {
 /// Second-order ESO for a first-order plant y' = f + b0 u (Han's ESO one order down; the `adrc_torque`
 /// controller, where u is the brake torque itself): z1 ~ y, z2 ~ f (the total disturbance).
 ///   e = z1 - y; z1 += h (z2 - beta01 e + b0 u); z2 += h (-beta02 fal(e, 0.5, delta)).
+/// The Euler step splits into a correction by the measurement at t_k and a prediction by the input over
+/// [t_k, t_k+1], so that a controller can use the corrected estimates for its law at t_k and predict once it knows
+/// the input it applied (correct then predict is exactly `step`).
 struct FirstOrderEso {
   double z1 = 0.0;
   double z2 = 0.0;
-  /// One explicit Euler sample of length h [s]: measurement y, the input that acted over the sample through b0.
+  /// One explicit Euler sample of length h [s]: measurement y at t_k, the input over [t_k, t_k+1] through b0.
   void step(double y, double b0_times_u, double beta01, double beta02, double delta, double h);
+  /// The measurement's part of the step: z1 -= h beta01 e, z2 -= h beta02 fal(e, 0.5, delta), e = z1 - y.
+  void correct(double y, double beta01, double beta02, double delta, double h);
+  /// The model's part, after correct(): z1 += h (z2 before the correction + b0 u).
+  void predict(double b0_times_u, double h);
+
+ private:
+  double z2_before_correction_ = 0.0;
 };
 
 }  // namespace lgsim::adrc

@@ -31,10 +31,10 @@ void AdrcTorqueController::reset(const ControllerInput& first) {
   eso_ = {};
   eso_.z1 = first.sensors.slip;
   valve_copy_.reset(first.t_s);
-  fed_torque_Nm_ = p_.eso_feed == EsoFeed::MeasuredPressure
-                       ? brakeTorqueCapacity(ctx_.brake, first.sensors.brake_pressure_Pa)
-                       : 0.0;
+  measured_torque_Nm_ = brakeTorqueCapacity(ctx_.brake, first.sensors.brake_pressure_Pa);
+  applied_torque_Nm_ = 0.0;
   torque_ceiling_Nm_ = 0.0;
+  b0_ = ctx_.wheel_radius_m / (ctx_.wheel_inertia_kgm2 * std::max(first.sensors.ground_speed_mps, kSlipSpeedFloor_mps));
   t_s_ = first.t_s;
 }
 
@@ -42,33 +42,38 @@ double AdrcTorqueController::update(const ControllerInput& in) {
   const double h = ctx_.sample_time_s;
   t_s_ = in.t_s;
   // b0 = r/(Jw v): lambda = 1 - omega r/v gives lambda_dot = (r/(Jw v)) Tb + f (Eq. 16, first line).
-  const double b0 = ctx_.wheel_radius_m / (ctx_.wheel_inertia_kgm2 * std::max(in.sensors.ground_speed_mps, kSlipSpeedFloor_mps));
-  // Feed (c): the torque the pressure transducer reads now (it acted, through its lag, over the last sample).
-  if (p_.eso_feed == EsoFeed::MeasuredPressure) fed_torque_Nm_ = brakeTorqueCapacity(ctx_.brake, in.sensors.brake_pressure_Pa);
-  eso_.step(in.sensors.slip, b0 * fed_torque_Nm_, p_.beta01, p_.beta02, p_.delta, h);
+  b0_ = ctx_.wheel_radius_m / (ctx_.wheel_inertia_kgm2 * std::max(in.sensors.ground_speed_mps, kSlipSpeedFloor_mps));
+  // The ESO's Euler step in two halves: the correction by this sample's slip now, so that the law sees it at once;
+  // the prediction in onCommandApplied, with the torque that will act over the coming sample.
+  eso_.correct(in.sensors.slip, p_.beta01, p_.beta02, p_.delta, h);
   td_.step(ctx_.slip_ref, p_.r0, p_.h0_s, h);
+  // The torque acting now, for the slip-rate estimate z2 + b0 Tb: (b) the valve copy's, (a) the last command
+  // applied, (c) the transducer's reading.
+  if (p_.eso_feed == EsoFeed::MeasuredPressure) measured_torque_Nm_ = brakeTorqueCapacity(ctx_.brake, in.sensors.brake_pressure_Pa);
+  const double torque_now = p_.eso_feed == EsoFeed::ValveModel         ? valve_copy_.torque()
+                            : p_.eso_feed == EsoFeed::MeasuredPressure ? measured_torque_Nm_
+                                                                       : applied_torque_Nm_;
   const double e1 = td_.v1 - eso_.z1;
-  const double e2 = td_.v2 - (eso_.z2 + b0 * fed_torque_Nm_);
+  const double e2 = td_.v2 - (eso_.z2 + b0_ * torque_now);
   const double u0 = p_.k1 * adrc::fal(e1, p_.alpha1, p_.delta) + p_.k2 * adrc::fal(e2, p_.alpha2, p_.delta);
   torque_ceiling_Nm_ = brakeTorqueCapacity(ctx_.brake, std::min(in.pilot_pressure_Pa, ctx_.brake.pressure_max_Pa));
-  const double torque = std::clamp((u0 - eso_.z2) / b0, 0.0, torque_ceiling_Nm_);
+  const double torque = std::clamp((u0 - eso_.z2) / b0_, 0.0, torque_ceiling_Nm_);
   return brakePressureForTorque(ctx_.brake, torque);
 }
 
 void AdrcTorqueController::onCommandApplied(double applied_Pa) {
   const double h = ctx_.sample_time_s;
-  switch (p_.eso_feed) {
-    case EsoFeed::ValveModel: {
-      // (b): the copy's mean torque over the next sample (its end value less half the change).
-      const double rate = valve_copy_.applyAndAdvance(t_s_, applied_Pa, h);
-      fed_torque_Nm_ = valve_copy_.torque() - 0.5 * h * rate;
-      break;
-    }
-    case EsoFeed::SaturatedRate:  // (a): the command as applied, after the brake system's overrides
-      fed_torque_Nm_ = std::min(brakeTorqueCapacity(ctx_.brake, applied_Pa), torque_ceiling_Nm_);
-      break;
-    case EsoFeed::MeasuredPressure: break;  // read at the next sample
+  applied_torque_Nm_ = std::min(brakeTorqueCapacity(ctx_.brake, applied_Pa), torque_ceiling_Nm_);
+  // The torque the ESO is told will act over [t_k, t_k+1].
+  double torque = applied_torque_Nm_;  // (a): the command as applied, after the brake system's overrides
+  if (p_.eso_feed == EsoFeed::ValveModel) {
+    // (b): the copy's mean torque over the sample (its end value less half the change).
+    const double rate = valve_copy_.applyAndAdvance(t_s_, applied_Pa, h);
+    torque = valve_copy_.torque() - 0.5 * h * rate;
+  } else if (p_.eso_feed == EsoFeed::MeasuredPressure) {
+    torque = measured_torque_Nm_;  // (c): the latest reading, held (the transducer cannot read ahead)
   }
+  eso_.predict(b0_ * torque, h);
 }
 
 }  // namespace lgsim

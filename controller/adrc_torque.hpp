@@ -5,12 +5,16 @@
 // the torque rate as the input) can only ramp the torque down at the rate its gains allow (README, "How much of the
 // causal bound a reacting controller keeps": that form releases like a controller 10-15 ms late).
 //   TD (Eq. 17) on lambda_ref: v1, v2;
-//   ESO: e = z1 - y; z1 += h (z2 - beta01 e + b0 Tb_fed); z2 += h (-beta02 fal(e, 0.5, delta));
-//   law: e1 = v1 - z1, e2 = v2 - (z2 + b0 Tb_fed) (the estimated slip rate), u0 = k1 fal(e1, alpha1, delta)
+//   ESO: e = z1 - y; z1 += h (z2 - beta01 e + b0 Tb_fed); z2 += h (-beta02 fal(e, 0.5, delta)), split: the
+//        correction by y at t_k before the law, the prediction with the torque over [t_k, t_k+1] after it;
+//   law: e1 = v1 - z1, e2 = v2 - (z2 + b0 Tb_now) (the estimated slip rate), u0 = k1 fal(e1, alpha1, delta)
 //        + k2 fal(e2, alpha2, delta); Tb = (u0 - z2) / b0, saturated to [0, Kb (pilot - P0)], sent as
 //        Pc = Tb/Kb + P0 (Tb > 0), else 0.
-// Tb_fed, what the ESO is told acted over the last sample (spec 10's options, for a torque): (a) the applied command,
-// (b) the torque of the internal valve copy (the default), (c) the torque of the measured pressure.
+// Tb_fed, what the ESO is told acts over the coming sample (spec 10's options, for a torque): (a) the applied command,
+// (b) the internal valve copy's mean torque over it (the default), (c) the torque of the latest measured pressure;
+// Tb_now is the same option's torque at t_k. With (a), k2 closes a loop from one command to the next (e2 holds the
+// last command) whose gain k2 fal'(e2) can pass 1 at the slip rates of a friction step; (b) and (c) see a command
+// only through the valve's delay. The tuned sets use (b) and (c).
 #pragma once
 
 #include "controller/adrc_laws.hpp"
@@ -53,7 +57,9 @@ class AdrcTorqueController final : public Controller {
   adrc::TrackingDifferentiator td_;
   adrc::FirstOrderEso eso_;
   ValveModelCopy valve_copy_;       // feed (b)
-  double fed_torque_Nm_ = 0.0;      // what the ESO is told acted over the last sample [N m]
+  double applied_torque_Nm_ = 0.0;   // the last command applied, as a torque [N m]
+  double measured_torque_Nm_ = 0.0;  // feed (c): the torque of the latest pressure reading [N m]
+  double b0_ = 0.0;                  // b0 at the last sample
   double torque_ceiling_Nm_ = 0.0;  // Kb (pilot - P0) at the last sample [N m]
   double t_s_ = 0.0;                // the last sample's time
 };

@@ -41,11 +41,6 @@ struct ControllerContext {
   int channel = kLumpedChannel;
 };
 
-/// The design context of an aircraft's anti-skid: its braked main wheel (the one source of r, Jw, Bw:
-/// AircraftParams::mainWheel) and the nominal valve, at sample time h and desired slip lambda_ref.
-[[nodiscard]] ControllerContext designContext(const AircraftParams& aircraft, const BrakeActuatorParams& nominal_valve,
-                                              double sample_time_s, double slip_ref);
-
 /// A sampled anti-skid controller. Parameters are fixed at construction (a PSO particle is one
 /// parameter set); reset() gives a fresh state, so one object can run many landings.
 class Controller {

@@ -11,10 +11,10 @@
 #   ROBUSTNESS_DIR: the --out of `lgsim robustness ... --protection off` (or both); OUT_DIR default
 #   ROBUSTNESS_DIR/reaction_study; THREADS default 2. Needs build/lgsim and python3.
 set -euo pipefail
-cd "$(dirname "$0")/.."
-in_dir=${1:?usage: scripts/study_reaction_bound.sh ROBUSTNESS_DIR [OUT_DIR] [THREADS]}
-out=${2:-$in_dir/reaction_study}
+in_dir=$(realpath -m "${1:?usage: scripts/study_reaction_bound.sh ROBUSTNESS_DIR [OUT_DIR] [THREADS]}")
+out=$(realpath -m "${2:-$in_dir/reaction_study}")
 threads=${3:-2}
+cd "$(dirname "$0")/.."
 csv="$in_dir/robustness.csv"
 [[ -f "$csv" ]] || { echo "study_reaction_bound: $csv: no such file (run lgsim robustness first)" >&2; exit 2; }
 [[ -x build/lgsim ]] || { echo "study_reaction_bound: build/lgsim not built (bash scripts/build.sh)" >&2; exit 2; }
@@ -34,16 +34,28 @@ run_one() {  # $1: the line of commands.tsv to run ("<tag>\t<command>", the comm
   line=$(sed -n "${1}p" "$out/commands.tsv")
   tag=${line%%$'\t'*}
   cmd=${line#*$'\t'}
-  [[ -f "$out/runs/$tag/summary.json" ]] && return 0  # a rerun of the study reuses the runs already done
+  # A rerun of the study reuses the runs already done (lgsim writes summary.json only for a finished run); delete
+  # OUT_DIR/runs after rebuilding lgsim.
+  [[ -f "$out/runs/$tag/summary.json" ]] && return 0
   # The command as the robustness run recorded it (its quoting included), with this build's lgsim.
-  eval "build/${cmd} --out '$out/runs/$tag'" > "$out/runs/$tag.log" 2>&1 ||
+  if ! eval "build/${cmd} --out $(printf %q "$out/runs/$tag")" > "$out/runs/$tag.log" 2>&1; then
     echo "study_reaction_bound: $tag failed (see $out/runs/$tag.log)" >&2
+    touch "$out/runs/$tag.failed"
+  fi
 }
 export -f run_one
 export out
+rm -f "$out"/runs/*.failed
 seq 1 "$(wc -l < "$out/commands.tsv")" | xargs -P "$threads" -I{} bash -c 'run_one {}'
+failed=$(find "$out/runs" -name '*.failed' | wc -l)
+if (( failed > 0 )); then
+  echo "study_reaction_bound: $failed of $(wc -l < "$out/commands.tsv") landings failed; no report written" >&2
+  rm -f "$out/reaction_study.md"
+  exit 1
+fi
 
-OUT="$out" CSV="$csv" python3 - <<'PY' | tee "$out/reaction_study.md"
+rm -f "$out/reaction_study.md"
+OUT="$out" CSV="$csv" python3 - > "$out/reaction_study.md.tmp" <<'PY'
 import csv, json, os, glob
 out = os.environ["OUT"]
 landings = {}  # every landing of the Monte Carlo with the protection off, per controller
@@ -67,6 +79,8 @@ for controller, steps in by_controller.items():
     for s in steps:
         pts = [(0.0, s["bound_time_above_0p3_s"])] + [(b["reaction_s"], b["time_above_0p3_s"]) for b in s["bound_reacting"]]
         curves.append(pts)
+    if not steps:
+        continue
     for i, d in enumerate([0.0] + [b["reaction_s"] for b in steps[0]["bound_reacting"]]):
         over = [c[i][1] > deep for c in curves]
         excused = sum(1 for k, o in zip(skid, over) if k and o)
@@ -96,9 +110,14 @@ print("Landings (of all the Monte Carlo's, protection off) with a step where a c
 print("although spec 11's classification (d = 0) calls a deep skid there avoidable:")
 for controller, per_landing in by_landing.items():
     cells = []
-    for i, d in enumerate(b["reaction_s"] for b in per_landing[0][0]["bound_reacting"]):
+    first = next((steps[0] for steps in per_landing if steps), None)
+    if first is None:
+        continue
+    for i, d in enumerate(b["reaction_s"] for b in first["bound_reacting"]):
         n = sum(1 for steps in per_landing if any(s["bound_reacting"][i]["time_above_0p3_s"] > deep >= s["bound_time_above_0p3_s"] for s in steps))
         cells.append(f"d = {d*1e3:.0f} ms: {n} ({n / landings.get(controller, 1):.3f})")
     print(f"- {controller} ({landings.get(controller, 0)} landings): " + ", ".join(cells))
 PY
+mv "$out/reaction_study.md.tmp" "$out/reaction_study.md"
+cat "$out/reaction_study.md"
 echo "study_reaction_bound: $out/reaction_study.md"

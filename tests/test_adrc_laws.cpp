@@ -180,13 +180,22 @@ TEST(FirstOrderEso, EstimatesAConstantUnknownDisturbanceAndFollowsItsStep) {
   EXPECT_NEAR(eso.z2, f, 0.01 * std::abs(f));
   EXPECT_NEAR(eso.z1, y, 1e-4);
   // The step: with a double pole at wo the estimate's error after a step decays as (1 + wo t) e^(-wo t), which is
-  // under 2 % by t = 6/wo (30 ms here); the discrete observer is a little slower than the continuous one, so
-  // check 8/wo.
+  // under 2 % by t = 6/wo (30 ms here), 0.3 % by 8/wo; the discrete observer is a little slower than the continuous
+  // one, so 2 % at 8/wo.
   f = 2.0;
   run(static_cast<int>(8.0 / wo / h));
-  EXPECT_NEAR(eso.z2, f, 0.05 * 5.0);
+  EXPECT_NEAR(eso.z2, f, 0.02 * 5.0);
   run(2000);
   EXPECT_NEAR(eso.z2, f, 0.01 * std::abs(f));
+  // correct() then predict() is the same step.
+  FirstOrderEso a, b;
+  a.z1 = b.z1 = 0.3;
+  a.z2 = b.z2 = -1.0;
+  a.step(0.25, 0.7, beta01, beta02, delta, h);
+  b.correct(0.25, beta01, beta02, delta, h);
+  b.predict(0.7, h);
+  EXPECT_EQ(a.z1, b.z1);
+  EXPECT_EQ(a.z2, b.z2);
 }
 
 }  // namespace

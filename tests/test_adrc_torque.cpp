@@ -8,8 +8,12 @@
 #include <string>
 #include <vector>
 
+#include <cmath>
+
 #include "controller/adrc_torque.hpp"
 #include "controller/basic_controllers.hpp"
+#include "gear_dynamics/brake_actuator.hpp"
+#include "gear_dynamics/pacejka.hpp"
 #include "scenarios/io/controller_file.hpp"
 #include "scenarios/io/scenario_file.hpp"
 #include "scenarios/run/friction_steps.hpp"
@@ -37,6 +41,96 @@ double oracleRatio(const Scenario& sc, const RunResult& r) {
   const RunResult o = runScenario(oracle);
   EXPECT_TRUE(r.metrics.braking_efficiency.has_value() && o.metrics.braking_efficiency.has_value());
   return *r.metrics.braking_efficiency / *o.metrics.braking_efficiency;
+}
+
+PacejkaCoefficients named(const char* c) {
+  PacejkaCoefficients p;
+  findNamedCondition(c, p);
+  return p;
+}
+
+// The controller alone on one braked wheel at a held speed (J omega_dot = mu(lambda) Fz r - Tb, no bearing
+// damping), through the plant's valve (spec 4: delay, rate-limited lag) that the valve copy of feed (b) models
+// exactly. Dry until t_step, then wet.
+struct WheelLoopResult {
+  double slip_before = 0.0, torque_before = 0.0;  // at t_step
+  double t_release_s = -1.0;  // from the step until the command's torque has fallen by 90 % of the tire's drop
+  double slip_after = 0.0, torque_after = 0.0;    // at the end
+};
+
+WheelLoopResult runWheelLoop(const AdrcTorqueParams& p, double t_step, double t_end) {
+  const AircraftParams ac = referenceAircraft();
+  const BrakeActuatorParams valve = ac.brake;
+  ControllerContext ctx;
+  ctx.wheel_radius_m = ac.mainWheel().rolling_radius_m;
+  ctx.wheel_inertia_kgm2 = ac.mainWheel().spin_inertia_kgm2;
+  ctx.wheel_bearing_damping_Nms = 0.0;
+  ctx.brake = valve;  // the designer's valve is the plant's here
+  const double v = 40.0, r = ctx.wheel_radius_m, J = ctx.wheel_inertia_kgm2, Fz = 50e3, h = ctx.sample_time_s;
+  const PacejkaCoefficients dry = named("dry"), wet = named("wet");
+  AdrcTorqueController c(p, ctx);
+  double omega = v / r, pressure = 0.0, command = 0.0;
+  CommandDelayLine line(valve.delay_s, 0.0);
+  auto input = [&](double t) {
+    ControllerInput in;
+    in.t_s = t;
+    in.sensors.wheel_omega_radps = omega;
+    in.sensors.ground_speed_mps = v;
+    in.sensors.slip = 1.0 - omega * r / v;
+    in.sensors.brake_pressure_Pa = pressure;
+    in.pilot_pressure_Pa = 10e6;
+    return in;
+  };
+  c.reset(input(0.0));
+  WheelLoopResult out;
+  const double drop = (dry.mu(0.10) - wet.mu(0.10)) * Fz * r;  // the tire torque lost at the held slip
+  const int fine = 20;
+  const long samples = std::lround(t_end / h);
+  for (long k = 0; k < samples; ++k) {
+    const double t = static_cast<double>(k) * h;
+    const ControllerInput in = input(t);
+    if (std::abs(t - t_step) < 0.5 * h) {
+      out.slip_before = in.sensors.slip;
+      out.torque_before = brakeTorqueCapacity(valve, command);
+    }
+    command = c.update(in);
+    c.onCommandApplied(command);
+    line.issue(t, command);
+    const double torque_cmd = brakeTorqueCapacity(valve, command);
+    if (t > t_step && out.t_release_s < 0.0 && torque_cmd <= out.torque_before - 0.9 * drop) out.t_release_s = t - t_step;
+    for (int i = 0; i < fine; ++i) {  // the plant over the sample
+      const double tau = t + i * h / fine, dt = h / fine;
+      pressure += dt * brakePressureRate(valve, line.delayedAt(tau + 1e-12), pressure);
+      const double slip = 1.0 - omega * r / v;
+      const double mu = (tau < t_step ? dry : wet).mu(slip);
+      omega = std::max(0.0, omega + dt * (mu * Fz * r - brakeTorqueCapacity(valve, pressure)) / J);
+    }
+  }
+  out.slip_after = 1.0 - omega * r / v;
+  out.torque_after = brakeTorqueCapacity(valve, command);
+  return out;
+}
+
+TEST(AdrcTorque, SettlesOnTheTireTorqueAtTheReferenceSlipAndFollowsAFrictionDropWithinItsObserversTime) {
+  // At a held speed the wheel is at rest in slip only where Tb = mu(lambda) Fz r, and the ESO's integral action
+  // (z2 -> f = -b0 Psi) leaves no slip error: so the command settles on the dry tire's torque at lambda_ref. After a
+  // drop to wet, z2 follows f within the observer's time: with the default gains (a double pole at wo = 300 rad/s in
+  // fal's linear zone), an error that decays as (1 + wo t) e^(-wo t) is down to 10 % at wo t = 3.89, 13 ms; the slip
+  // error the drop causes only speeds the release (k1 fal(e1) < 0). Then the command settles on the wet tire's torque.
+  const AdrcTorqueParams p;  // the first guesses
+  const double wo = 300.0;
+  ASSERT_NEAR(p.beta01, 2.0 * wo, 1e-9);
+  ASSERT_NEAR(p.beta02 * 10.0, wo * wo, 1e-6);  // fal(e, 0.5, 0.01) = 10 e in the linear zone
+  const WheelLoopResult w = runWheelLoop(p, 1.0, 2.0);
+  const PacejkaCoefficients dry = named("dry"), wet = named("wet");
+  const double Fz = 50e3, r = 0.35;
+  EXPECT_NEAR(w.slip_before, 0.10, 1e-3);
+  EXPECT_NEAR(w.torque_before, dry.mu(0.10) * Fz * r, 0.005 * dry.mu(0.10) * Fz * r);
+  ASSERT_GT(w.t_release_s, 0.0);
+  std::printf("90 %% of the drop released in %.1f ms (observer bound %.1f ms)\n", w.t_release_s * 1e3, 3.89 / wo * 1e3);
+  EXPECT_LE(w.t_release_s, 3.89 / wo + 0.002);
+  EXPECT_NEAR(w.slip_after, 0.10, 1e-3);
+  EXPECT_NEAR(w.torque_after, wet.mu(0.10) * Fz * r, 0.005 * wet.mu(0.10) * Fz * r);
 }
 
 TEST(AdrcTorque, ReleasesAtTheMixedRunwaysStepsWithinTheBoundOfAFiveMillisecondReaction) {
@@ -71,7 +165,7 @@ TEST(AdrcTorque, ReleasesAtTheMixedRunwaysStepsWithinTheBoundOfAFiveMillisecondR
 
 TEST(AdrcTorque, MeetsTheTimeLayoutsTargetsOnTheMultibodyModelWithoutTheProtection) {
   // Issue 10: at most one deep skid, no longer than 120 ms; any lock under 60 ms; in band >= 0.8; >= 0.99 of the
-  // multibody oracle's efficiency. Measured: 1 skid of 91 ms, a 32 ms lock, 0.980 in band, 0.995 of the oracle.
+  // multibody oracle's efficiency. Measured: 1 skid of 93 ms, a 35 ms lock, 0.981 in band, 0.996 of the oracle.
   const Scenario sc = withFile("paper_mixed_runway_time", "controller/gains/adrc_torque.yaml", "multibody");
   const RunResult r = runScenario(sc);
   ASSERT_TRUE(r.metrics.stopped);

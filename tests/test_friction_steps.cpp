@@ -180,9 +180,19 @@ TEST(ReleaseBound, EachMillisecondTheControllerNeedsToNoticeTheStepAddsToTheSkid
   ReleaseBoundInput in = heldOnDry(38.0, 50e3, kNominal, true);
   const ReleaseBoundResult at_once = bound(in);
   in.held_command_Pa = in.command_at_valve_Pa;
-  const ReleaseBoundResult zero = bound(in);  // reaction_s 0
-  EXPECT_EQ(zero.peak_slip, at_once.peak_slip);
-  EXPECT_EQ(zero.time_above_deep_s, at_once.time_above_deep_s);
+
+  // What is held is the command given: a controller that had already released before the step (held 0) does no
+  // worse than the bound; one that had asked for the full 10 MPa does worse than one holding the settled command.
+  {
+    ReleaseBoundInput released = in, full = in;
+    released.reaction_s = full.reaction_s = 0.005;
+    released.held_command_Pa = 0.0;
+    full.held_command_Pa = 10e6;
+    in.reaction_s = 0.005;
+    EXPECT_LE(bound(released).peak_slip, at_once.peak_slip + 1e-12);
+    EXPECT_GT(bound(full).peak_slip, bound(in).peak_slip + 0.02);
+    in.reaction_s = 0.0;
+  }
 
   // Closed-form lower bound on the peak: the settled torque Tb acts until the release reaches the valve (its delay
   // after the reaction), while the wet tire gives at most D_wet Fz r, so J omega_dot <= D_wet Fz r - Tb (the

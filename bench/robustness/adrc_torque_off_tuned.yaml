@@ -1,10 +1,10 @@
-# tuned by: lgsim tune scenarios/paper_mixed_runway.yaml --preset default --scenarios scenarios/ice_to_dry.yaml scenarios/wet.yaml scenarios/paper_mixed_runway_time.yaml --algorithm improved --particles 30 --iterations 20 --seed 1 --fitness iae --combine sum --skid-penalty 1 --lock-penalty 10 --recovery-penalty 10 --set anti_skid.off_speed_mps=4 --set end.speed_mps=4 --set anti_skid.locked_wheel_protection=false --both-tire-laws --controller adrc_torque --robust-samples 16 --robust-seed 1000 --robust-combine mean (best fitness 22.9826)
+# tuned by: lgsim tune scenarios/paper_mixed_runway.yaml --preset default --scenarios scenarios/ice_to_dry.yaml scenarios/wet.yaml scenarios/paper_mixed_runway_time.yaml --algorithm improved --particles 30 --iterations 20 --seed 1 --fitness iae --combine sum --skid-penalty 1 --lock-penalty 10 --recovery-penalty 10 --set anti_skid.off_speed_mps=4 --set end.speed_mps=4 --set anti_skid.locked_wheel_protection=false --both-tire-laws --controller adrc_torque --robust-samples 16 --robust-seed 1000 --robust-combine mean (best fitness 22.9863)
 # controller file (lgsim run --controller-file, lgsim robustness --controller-file)
 type: adrc_torque
-k1: 42.157668854417651
-k2: 0.29435355653009715
-beta01: 635.04095130823202
-beta02: 39854.365501469765
+k1: 43.523842939903538
+k2: 0.30454915622918605
+beta01: 391.38150518113508
+beta02: 27206.299056350595
 r0: 100
 h0_s: 0.001
 delta: 0.01
