@@ -76,6 +76,10 @@ struct AdrcParams {
   [[nodiscard]] AdrcParams withGains(const std::array<double, 5>& g) const;
 };
 
+/// The TD and fal shape both ADRC forms share (adrc, adrc_torque): r0 > 0, h0 in (0, 1] s, delta in (0, 1],
+/// alpha1 and alpha2 in (0, 2]. Throws FieldRangeError naming the field.
+void validateAdrcShape(double r0, double h0_s, double delta, double alpha1, double alpha2);
+
 [[nodiscard]] const char* toString(AdrcB0Mode m);
 [[nodiscard]] const char* toString(AdrcCompensation c);
 

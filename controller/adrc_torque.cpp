@@ -8,11 +8,7 @@
 namespace lgsim {
 
 void AdrcTorqueParams::validate() const {
-  requireInRange("r0", "", r0, 0.0, 1e9, true);
-  requireInRange("h0", "s", h0_s, 0.0, 1.0, true);
-  requireInRange("delta", "", delta, 0.0, 1.0, true);
-  requireInRange("alpha1", "", alpha1, 0.0, 2.0, true);
-  requireInRange("alpha2", "", alpha2, 0.0, 2.0, true);
+  validateAdrcShape(r0, h0_s, delta, alpha1, alpha2);
   requireInRange("beta01", "", beta01, 0.0, 1e9, true);
   requireInRange("beta02", "", beta02, 0.0, 1e12, true);
   requireInRange("k1", "", k1, 0.0, 1e9, true);

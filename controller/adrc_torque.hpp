@@ -17,6 +17,7 @@
 // only through the valve's delay. The tuned sets use (b) and (c).
 #pragma once
 
+#include "controller/adrc.hpp"
 #include "controller/adrc_laws.hpp"
 #include "controller/controller.hpp"
 #include "controller/valve_model.hpp"

@@ -8,14 +8,20 @@
 
 namespace lgsim {
 
+void readAdrcShapeKeys(YamlMap& m, double& r0, double& h0_s, double& delta, double& alpha1, double& alpha2) {
+  // Ranges are checked by validateAdrcShape(); here only that each value is a number.
+  constexpr double kAny = std::numeric_limits<double>::max();
+  r0 = m.number("r0", r0, -kAny, kAny);
+  h0_s = m.number("h0_s", h0_s, -kAny, kAny);
+  delta = m.number("delta", delta, -kAny, kAny);
+  alpha1 = m.number("alpha1", alpha1, -kAny, kAny);
+  alpha2 = m.number("alpha2", alpha2, -kAny, kAny);
+}
+
 AdrcParams readAdrcParams(YamlMap& m, AdrcParams p) {
   // Ranges are checked by AdrcParams::validate(); here only that each value is a number.
   constexpr double kAny = std::numeric_limits<double>::max();
-  p.r0 = m.number("r0", p.r0, -kAny, kAny);
-  p.h0_s = m.number("h0_s", p.h0_s, -kAny, kAny);
-  p.delta = m.number("delta", p.delta, -kAny, kAny);
-  p.alpha1 = m.number("alpha1", p.alpha1, -kAny, kAny);
-  p.alpha2 = m.number("alpha2", p.alpha2, -kAny, kAny);
+  readAdrcShapeKeys(m, p.r0, p.h0_s, p.delta, p.alpha1, p.alpha2);
   p.beta01 = m.number("beta01", p.beta01, -kAny, kAny);
   p.beta02 = m.number("beta02", p.beta02, -kAny, kAny);
   p.beta03 = m.number("beta03", p.beta03, -kAny, kAny);

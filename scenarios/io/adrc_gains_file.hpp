@@ -18,6 +18,8 @@ namespace lgsim {
 /// Reads the ADRC keys present in `m` over `base` (keys absent keep base's value). Does not finish() m.
 /// Throws InputError located at the key.
 [[nodiscard]] AdrcParams readAdrcParams(YamlMap& m, AdrcParams base);
+/// The TD and fal shape keys both ADRC forms take (r0, h0_s, delta, alpha1, alpha2), each kept when absent.
+void readAdrcShapeKeys(YamlMap& m, double& r0, double& h0_s, double& delta, double& alpha1, double& alpha2);
 
 /// Loads a gains file over `base`, strictly. Throws InputError naming file, line and key.
 [[nodiscard]] AdrcParams loadAdrcGainsFile(const std::string& file, const AdrcParams& base);

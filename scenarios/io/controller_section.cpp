@@ -86,11 +86,7 @@ ControllerParams readTypeKeys(YamlMap& m, const std::string& type, const Control
   if (type == "adrc_torque") {
     AdrcTorqueParams p;
     p.h0_s = shared.sample_time_s;  // spec 10: h0 = h
-    p.r0 = m.number("r0", p.r0, -kAny, kAny);
-    p.h0_s = m.number("h0_s", p.h0_s, -kAny, kAny);
-    p.delta = m.number("delta", p.delta, -kAny, kAny);
-    p.alpha1 = m.number("alpha1", p.alpha1, -kAny, kAny);
-    p.alpha2 = m.number("alpha2", p.alpha2, -kAny, kAny);
+    readAdrcShapeKeys(m, p.r0, p.h0_s, p.delta, p.alpha1, p.alpha2);
     p.beta01 = m.number("beta01", p.beta01, -kAny, kAny);
     p.beta02 = m.number("beta02", p.beta02, -kAny, kAny);
     p.k1 = m.number("k1", p.k1, -kAny, kAny);
