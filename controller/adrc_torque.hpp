@@ -24,18 +24,20 @@
 
 namespace lgsim {
 
-/// Defaults: the TD and fal shape of spec 10; the four gains are first guesses (tune them: `lgsim tune --controller
-/// adrc_torque`): an observer near 300 rad/s and a slip loop near 30 rad/s, below the nominal valve's 1/(delay + lag).
+/// Defaults: the TD and fal shape of spec 10; the four gains are those of controller/gains/adrc_torque.yaml, found by
+/// the tuning run whose command heads that file (`lgsim tune --controller adrc_torque`, the locked-wheel protection
+/// off, 16 robust plants; tests/test_adrc_torque.cpp checks that the two agree). The tuning's first guesses were an
+/// observer near 300 rad/s (beta01 600, beta02 9000) and a slip loop near 30 rad/s (k1 10, k2 0).
 struct AdrcTorqueParams {
   double r0 = 100.0;      ///< r0: TD speed factor [1/s^2], > 0
   double h0_s = 0.001;    ///< h0: TD filter factor [s], > 0
   double delta = 0.01;    ///< delta: linear zone of fal [-], > 0
   double alpha1 = 0.75;   ///< alpha1: fal exponent on the slip error [-], in (0, 2]
   double alpha2 = 1.5;    ///< alpha2: fal exponent on the slip-rate error [-], in (0, 2]
-  double beta01 = 600.0;  ///< beta01 [1/s], > 0
-  double beta02 = 9000.0; ///< beta02 [1/s^2 per fal(0.5) unit], > 0
-  double k1 = 10.0;       ///< k1: gain on fal(e1) [1/s per fal unit], > 0
-  double k2 = 0.0;        ///< k2: gain on fal(e2) [-], >= 0
+  double beta01 = 391.38150518113508;   ///< beta01 [1/s], > 0
+  double beta02 = 27206.299056350595;   ///< beta02 [1/s^2 per fal(0.5) unit], > 0
+  double k1 = 43.523842939903538;       ///< k1: gain on fal(e1) [1/s per fal unit], > 0
+  double k2 = 0.30454915622918605;      ///< k2: gain on fal(e2) [-], >= 0
   EsoFeed eso_feed = EsoFeed::ValveModel;
   /// Throws FieldRangeError naming the field.
   void validate() const;

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <variant>
 #include <vector>
 
 #include <cmath>
@@ -117,7 +118,11 @@ TEST(AdrcTorque, SettlesOnTheTireTorqueAtTheReferenceSlipAndFollowsAFrictionDrop
   // drop to wet, z2 follows f within the observer's time: with the default gains (a double pole at wo = 300 rad/s in
   // fal's linear zone), an error that decays as (1 + wo t) e^(-wo t) is down to 10 % at wo t = 3.89, 13 ms; the slip
   // error the drop causes only speeds the release (k1 fal(e1) < 0). Then the command settles on the wet tire's torque.
-  const AdrcTorqueParams p;  // the first guesses
+  AdrcTorqueParams p;  // the tuning's first guesses: a double observer pole at 300 rad/s, a slip loop near 30 rad/s
+  p.beta01 = 600.0;
+  p.beta02 = 9000.0;
+  p.k1 = 10.0;
+  p.k2 = 0.0;
   const double wo = 300.0;
   ASSERT_NEAR(p.beta01, 2.0 * wo, 1e-9);
   ASSERT_NEAR(p.beta02 * 10.0, wo * wo, 1e-6);  // fal(e, 0.5, 0.01) = 10 e in the linear zone
@@ -131,6 +136,24 @@ TEST(AdrcTorque, SettlesOnTheTireTorqueAtTheReferenceSlipAndFollowsAFrictionDrop
   EXPECT_LE(w.t_release_s, 3.89 / wo + 0.002);
   EXPECT_NEAR(w.slip_after, 0.10, 1e-3);
   EXPECT_NEAR(w.torque_after, wet.mu(0.10) * Fz * r, 0.005 * wet.mu(0.10) * Fz * r);
+}
+
+TEST(AdrcTorque, DefaultsAreTheGainsOfTheDocumentedTuningRun) {
+  // controller/gains/adrc_torque.yaml is the output of the README's tuning run; `controller.type: adrc_torque`
+  // without keys must run those gains, so that what the README measured is what a user gets.
+  const Scenario sc = withFile("dry", "controller/gains/adrc_torque.yaml", "reduced");
+  const auto* file = std::get_if<AdrcTorqueParams>(&sc.brakes.controller.params);
+  ASSERT_NE(file, nullptr);
+  const AdrcTorqueParams defaults;
+  EXPECT_DOUBLE_EQ(file->k1, defaults.k1);
+  EXPECT_DOUBLE_EQ(file->k2, defaults.k2);
+  EXPECT_DOUBLE_EQ(file->beta01, defaults.beta01);
+  EXPECT_DOUBLE_EQ(file->beta02, defaults.beta02);
+  EXPECT_EQ(file->eso_feed, defaults.eso_feed);
+  EXPECT_DOUBLE_EQ(file->r0, defaults.r0);
+  EXPECT_DOUBLE_EQ(file->delta, defaults.delta);
+  EXPECT_DOUBLE_EQ(file->alpha1, defaults.alpha1);
+  EXPECT_DOUBLE_EQ(file->alpha2, defaults.alpha2);
 }
 
 TEST(AdrcTorque, ReleasesAtTheMixedRunwaysStepsWithinTheBoundOfAFiveMillisecondReaction) {
