@@ -10,7 +10,7 @@ if(LGSIM_FUZZ)
     ${src}/gear_dynamics/oleo_strut.cpp ${src}/gear_dynamics/tire_radial.cpp ${src}/gear_dynamics/wheel_brake.cpp
     ${src}/gear_dynamics/tire_lateral.cpp ${src}/gear_dynamics/pilot_steering.cpp
     ${src}/models/aircraft.cpp ${src}/models/ground_loads.cpp ${src}/models/runway.cpp ${src}/models/model_names.cpp
-    ${src}/controller/adrc.cpp ${src}/controller/adrc_laws.cpp ${src}/controller/anti_skid.cpp
+    ${src}/controller/adrc.cpp ${src}/controller/adrc_laws.cpp ${src}/controller/adrc_torque.cpp ${src}/controller/anti_skid.cpp
     ${src}/controller/basic_controllers.cpp ${src}/controller/brake_system.cpp ${src}/controller/linear_adrc.cpp
     ${src}/controller/channel_combiner.cpp ${src}/controller/channelled_brake_system.cpp
     ${src}/controller/pbm.cpp ${src}/controller/pid.cpp ${src}/controller/sensors.cpp ${src}/controller/valve_model.cpp
