@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "gear_dynamics/tire_slip.hpp"
 
@@ -12,12 +13,9 @@ ReleaseBoundResult releaseBound(const ReleaseBoundInput& in, double deep_slip, d
   // a reaction time, the last command held until the controller notices the step and then zero.
   CommandDelayLine line(in.wheel.brake.delay_s, in.command_at_valve_Pa);
   for (const auto& [arrives, value] : in.pending) line.issue(arrives - in.wheel.brake.delay_s, value);
-  if (in.reaction_s > 0.0) {
-    line.issue(0.0, in.held_command_Pa);
-    line.issue(in.reaction_s, 0.0);
-  } else {
-    line.issue(0.0, 0.0);
-  }
+  // With reaction 0 the zero replaces the held command (a later command arriving at the same instant wins).
+  line.issue(0.0, in.held_command_Pa);
+  line.issue(std::max(in.reaction_s, 0.0), 0.0);
 
   WheelSubmodelInputs u;
   u.hub_speed_mps = in.speed_mps;
@@ -32,6 +30,7 @@ ReleaseBoundResult releaseBound(const ReleaseBoundInput& in, double deep_slip, d
   ReleaseBoundResult r;
   const double dt = in.step_s;
   const long steps = std::lround(in.horizon_s / dt);
+  double previous_slip = std::numeric_limits<double>::infinity();
   for (long i = 0; i < steps; ++i) {
     const double tau = static_cast<double>(i) * dt;
     const double v = in.speed_mps + in.accel_mps2 * tau;
@@ -42,6 +41,16 @@ ReleaseBoundResult releaseBound(const ReleaseBoundInput& in, double deep_slip, d
     if (slip > deep_slip) r.time_above_deep_s += dt;
     if (slip >= lock_slip) r.lock_s += dt;
     u.valve_command_Pa = line.delayedAt(tau + 1e-12);
+    // Nothing more can be counted once the release has reached the valve for good, the brake holds no torque and
+    // the slip is falling below the deep line with kappa in [0, 0.3]: the tire alone (its force of the sign of kappa,
+    // which lags the falling slip from above) only spins the wheel back toward rolling, so neither the peak nor the
+    // time above 0.3 nor the lock can grow. Stop there rather than run the 0.5 s horizon out (the bound is computed
+    // five times at every step: spec 11's and four reaction times).
+    if (u.valve_command_Pa == 0.0 && line.nextChangeAfter(tau) == std::numeric_limits<double>::infinity() &&
+        brakeTorqueCapacity(in.wheel.brake, x.pressure_Pa) == 0.0 && slip <= deep_slip && x.kappa <= deep_slip &&
+        slip < previous_slip && x.kappa >= 0.0)
+      break;
+    previous_slip = slip;
     // A command arriving inside a step is applied from the step's start: steps of 50 us against a 5 ms delay.
     advanceWheelSubmodel(in.wheel, u, friction, x, unused, tau, dt, 1);
   }
