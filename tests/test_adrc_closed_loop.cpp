@@ -14,6 +14,7 @@
 #include "scenarios/run/metrics.hpp"
 #include "scenarios/run/runner.hpp"
 #include "scenarios/scenario.hpp"
+#include "tests/support/issue10_targets.hpp"
 #include "tests/support/setups.hpp"
 
 namespace lgsim {
@@ -86,21 +87,11 @@ INSTANTIATE_TEST_SUITE_P(IssueFourScenarios, AdrcTargetsMultibody,
 // Measured: 1 skid of 107 ms, a 47 ms lock, 0.962 in band.
 TEST(AdrcRobustGains, MeetTheTimeLayoutsTargetsOnTheMultibodyModelWithoutTheProtection) {
   const std::string root = LGSIM_SOURCE_DIR;
-  const Scenario sc = loadScenarioFile(root + "/scenarios/paper_mixed_runway_time.yaml",
-                                       {"controller.type=adrc", "controller.gains_file=" + root + "/controller/gains/adrc_robust.yaml",
-                                        "model=multibody", "anti_skid.locked_wheel_protection=false"});
-  const RunResult r = runScenario(sc);
-  ASSERT_TRUE(r.metrics.stopped);
-  EXPECT_LE(r.metrics.deep_skid_count, 1);
-  EXPECT_LT(r.metrics.deep_skid_longest_s, 0.120);
-  EXPECT_LT(r.metrics.wheel_lock_longest_s, 0.060);
-  EXPECT_GE(r.metrics.slip_in_band_fraction, 0.8);
-  // Efficiency >= 0.99 of the multibody oracle's on the same scenario (measured 0.991).
-  Scenario oracle = sc;
-  oracle.brakes.controller = test::controller(OracleParams{});
-  const RunResult o = runScenario(oracle);
-  ASSERT_TRUE(r.metrics.braking_efficiency.has_value() && o.metrics.braking_efficiency.has_value());
-  EXPECT_GE(*r.metrics.braking_efficiency / *o.metrics.braking_efficiency, 0.99);
+  // Efficiency measured at 0.991 of the multibody oracle's on the same scenario.
+  test::expectTimeLayoutTargets(loadScenarioFile(
+      root + "/scenarios/paper_mixed_runway_time.yaml",
+      {"controller.type=adrc", "controller.gains_file=" + root + "/controller/gains/adrc_robust.yaml", "model=multibody",
+       "anti_skid.locked_wheel_protection=false"}));
 }
 
 // Issue 10 asks every controller for >= 0.99 of the oracle's efficiency on ice, and for slip in [0.08, 0.12]. A

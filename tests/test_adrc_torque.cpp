@@ -21,6 +21,7 @@
 #include "scenarios/run/metrics.hpp"
 #include "scenarios/run/runner.hpp"
 #include "scenarios/scenario.hpp"
+#include "tests/support/issue10_targets.hpp"
 #include "tests/support/setups.hpp"
 
 namespace lgsim {
@@ -34,14 +35,6 @@ Scenario withFile(const std::string& scenario, const std::string& controller_fil
   overrides.push_back("model=" + model);
   overrides.push_back("anti_skid.locked_wheel_protection=false");
   return loadScenarioFile(kRoot + "/scenarios/" + scenario + ".yaml", overrides);
-}
-
-double oracleRatio(const Scenario& sc, const RunResult& r) {
-  Scenario oracle = sc;
-  oracle.brakes.controller = test::controller(OracleParams{});
-  const RunResult o = runScenario(oracle);
-  EXPECT_TRUE(r.metrics.braking_efficiency.has_value() && o.metrics.braking_efficiency.has_value());
-  return *r.metrics.braking_efficiency / *o.metrics.braking_efficiency;
 }
 
 PacejkaCoefficients named(const char* c) {
@@ -189,14 +182,7 @@ TEST(AdrcTorque, ReleasesAtTheMixedRunwaysStepsWithinTheBoundOfAFiveMillisecondR
 TEST(AdrcTorque, MeetsTheTimeLayoutsTargetsOnTheMultibodyModelWithoutTheProtection) {
   // Issue 10: at most one deep skid, no longer than 120 ms; any lock under 60 ms; in band >= 0.8; >= 0.99 of the
   // multibody oracle's efficiency. Measured: 1 skid of 93 ms, a 35 ms lock, 0.981 in band, 0.996 of the oracle.
-  const Scenario sc = withFile("paper_mixed_runway_time", "controller/gains/adrc_torque.yaml", "multibody");
-  const RunResult r = runScenario(sc);
-  ASSERT_TRUE(r.metrics.stopped);
-  EXPECT_LE(r.metrics.deep_skid_count, 1);
-  EXPECT_LT(r.metrics.deep_skid_longest_s, 0.120);
-  EXPECT_LT(r.metrics.wheel_lock_longest_s, 0.060);
-  EXPECT_GE(r.metrics.slip_in_band_fraction, 0.8);
-  EXPECT_GE(oracleRatio(sc, r), 0.99);
+  test::expectTimeLayoutTargets(withFile("paper_mixed_runway_time", "controller/gains/adrc_torque.yaml", "multibody"));
 }
 
 class AdrcTorqueUniformRunways : public ::testing::TestWithParam<const char*> {};
@@ -213,7 +199,7 @@ TEST_P(AdrcTorqueUniformRunways, HoldsTheBandWithoutSkidOrLockOnTheMultibodyMode
   EXPECT_GE(r.metrics.slip_in_band_fraction, 0.8);
   EXPECT_LE(r.metrics.peak_slip, 0.30);
   const std::string name = GetParam();
-  if (name == "dry" || name == "ice_to_dry") EXPECT_GE(oracleRatio(sc, r), 0.99);
+  if (name == "dry" || name == "ice_to_dry") EXPECT_GE(test::oracleEfficiencyRatio(sc, r), 0.99);
 }
 
 INSTANTIATE_TEST_SUITE_P(IssueTenScenarios, AdrcTorqueUniformRunways, ::testing::Values("dry", "wet", "ice", "ice_to_dry"),
