@@ -5,6 +5,7 @@ add_library(lgsim_control STATIC
   adrc.cpp
   adrc_linearisation.cpp
   adrc_torque.cpp
+  adrc_torque_linearisation.cpp
   adrc_laws.cpp
   anti_skid.cpp
   basic_controllers.cpp

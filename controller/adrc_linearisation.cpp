@@ -8,10 +8,30 @@
 
 namespace lgsim {
 
-namespace {
-/// fal's slope in its linear zone: fal(e, alpha, delta) = e / delta^(1 - alpha) (spec 6).
 double falSlope(double alpha, double delta) { return 1.0 / std::pow(delta, 1.0 - alpha); }
-}  // namespace
+
+DiscreteWheelSlipPlant discretise(const WheelSlipPlant& plant, double h) {
+  const int np = static_cast<int>(plant.A.rows());
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(np + 1, np + 1);
+  M.topLeftCorner(np, np) = plant.A * h;
+  M.topRightCorner(np, 1) = plant.B * h;
+  const Eigen::MatrixXd E = M.exp();
+  return {E.topLeftCorner(np, np), E.topRightCorner(np, 1)};
+}
+
+LinearisedLoop loopFromMap(int n, double h, const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& step) {
+  LinearisedLoop out;
+  out.A.resize(n, n);
+  for (int j = 0; j < n; ++j) out.A.col(j) = step(Eigen::VectorXd::Unit(n, j));
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(out.A, /*computeEigenvectors=*/false);
+  for (int i = 0; i < es.eigenvalues().size(); ++i) {
+    const std::complex<double> z = es.eigenvalues()(i);
+    if (std::abs(z) <= out.spectral_radius) continue;
+    out.spectral_radius = std::abs(z);
+    out.dominant_frequency_Hz = std::abs(std::arg(z)) / (2.0 * M_PI * h);
+  }
+  return out;
+}
 
 WheelSlipPlant wheelSlipPlant(const SlipLoopPoint& p) {
   const bool relax = p.relaxation;
@@ -72,13 +92,9 @@ LinearisedLoop linearisedAdrcLoop(const AdrcParams& g, const ControllerContext& 
   const int ip = relax ? 2 : 1;
   const int im = (feed == EsoFeed::MeasuredPressure && p.transducer_lag_s > 0.0) ? ip + 1 : ip;  // Pm (or P itself)
 
-  // Exact zero-order-hold discretisation: exp([[A, B], [0, 0]] h) = [[Phi, Gamma], [0, 1]].
-  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(np + 1, np + 1);
-  M.topLeftCorner(np, np) = plant.A * h;
-  M.topRightCorner(np, 1) = plant.B * h;
-  const Eigen::MatrixXd E = M.exp();
-  const Eigen::MatrixXd Phi = E.topLeftCorner(np, np);
-  const Eigen::VectorXd Gamma = E.topRightCorner(np, 1);
+  const DiscreteWheelSlipPlant discrete = discretise(plant, h);
+  const Eigen::MatrixXd& Phi = discrete.Phi;
+  const Eigen::VectorXd& Gamma = discrete.Gamma;
 
   const int nd = static_cast<int>(std::lround(p.valve.delay_s / h));       // plant delay states
   const int nc = static_cast<int>(std::lround(ctx.brake.delay_s / h));     // the valve copy's delay states
@@ -156,17 +172,8 @@ LinearisedLoop linearisedAdrcLoop(const AdrcParams& g, const ControllerContext& 
     return y;
   };
 
-  LinearisedLoop out;
+  LinearisedLoop out = loopFromMap(n, h, step);
   out.delay_samples = nd;
-  out.A.resize(n, n);
-  for (int j = 0; j < n; ++j) out.A.col(j) = step(Eigen::VectorXd::Unit(n, j));
-  const Eigen::EigenSolver<Eigen::MatrixXd> es(out.A, /*computeEigenvectors=*/false);
-  for (int i = 0; i < es.eigenvalues().size(); ++i) {
-    const std::complex<double> z = es.eigenvalues()(i);
-    if (std::abs(z) <= out.spectral_radius) continue;
-    out.spectral_radius = std::abs(z);
-    out.dominant_frequency_Hz = std::abs(std::arg(z)) / (2.0 * M_PI * h);
-  }
   return out;
 }
 

@@ -17,6 +17,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <functional>
 
 #include "controller/adrc.hpp"
 #include "controller/controller.hpp"
@@ -48,6 +49,14 @@ struct WheelSlipPlant {
 };
 [[nodiscard]] WheelSlipPlant wheelSlipPlant(const SlipLoopPoint& point);
 
+/// The plant over one sample with the input held (zero-order hold, spec 10): x+ = Phi x + Gamma u.
+struct DiscreteWheelSlipPlant {
+  Eigen::MatrixXd Phi;
+  Eigen::VectorXd Gamma;
+};
+/// Exact: exp([[A, B], [0, 0]] h) = [[Phi, Gamma], [0, 1]].
+[[nodiscard]] DiscreteWheelSlipPlant discretise(const WheelSlipPlant& plant, double h_s);
+
 /// The discrete closed-loop matrix over one sample and its largest eigenvalue magnitude.
 struct LinearisedLoop {
   Eigen::MatrixXd A;
@@ -63,5 +72,13 @@ struct LinearisedLoop {
 
 /// Largest eigenvalue magnitude of a square matrix.
 [[nodiscard]] double spectralRadius(const Eigen::MatrixXd& A);
+
+/// The loop matrix built column by column from its one-sample linear map (applied to unit vectors), with its
+/// spectral radius and the dominant eigenvalue's frequency |arg z| / (2 pi h).
+[[nodiscard]] LinearisedLoop loopFromMap(int states, double h_s,
+                                         const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& step);
+
+/// fal's slope in its linear zone: fal(e, alpha, delta) = e / delta^(1 - alpha) (spec 6).
+[[nodiscard]] double falSlope(double alpha, double delta);
 
 }  // namespace lgsim

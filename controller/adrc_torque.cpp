@@ -15,6 +15,10 @@ void AdrcTorqueParams::validate() const {
   requireInRange("k2", "", k2, 0.0, 1e9);
 }
 
+double adrcTorqueB0(const ControllerContext& ctx, double ground_speed_mps) {
+  return ctx.wheel_radius_m / (ctx.wheel_inertia_kgm2 * std::max(ground_speed_mps, kSlipSpeedFloor_mps));
+}
+
 AdrcTorqueController::AdrcTorqueController(AdrcTorqueParams params, ControllerContext ctx)
     : p_(params), ctx_(ctx), valve_copy_(ctx.brake) {
   p_.validate();
@@ -30,15 +34,14 @@ void AdrcTorqueController::reset(const ControllerInput& first) {
   measured_torque_Nm_ = brakeTorqueCapacity(ctx_.brake, first.sensors.brake_pressure_Pa);
   applied_torque_Nm_ = 0.0;
   torque_ceiling_Nm_ = 0.0;
-  b0_ = ctx_.wheel_radius_m / (ctx_.wheel_inertia_kgm2 * std::max(first.sensors.ground_speed_mps, kSlipSpeedFloor_mps));
+  b0_ = adrcTorqueB0(ctx_, first.sensors.ground_speed_mps);
   t_s_ = first.t_s;
 }
 
 double AdrcTorqueController::update(const ControllerInput& in) {
   const double h = ctx_.sample_time_s;
   t_s_ = in.t_s;
-  // b0 = r/(Jw v): lambda = 1 - omega r/v gives lambda_dot = (r/(Jw v)) Tb + f (Eq. 16, first line).
-  b0_ = ctx_.wheel_radius_m / (ctx_.wheel_inertia_kgm2 * std::max(in.sensors.ground_speed_mps, kSlipSpeedFloor_mps));
+  b0_ = adrcTorqueB0(ctx_, in.sensors.ground_speed_mps);
   // The ESO's Euler step in two halves: the correction by this sample's slip now, so that the law sees it at once;
   // the prediction in onCommandApplied, with the torque that will act over the coming sample.
   eso_.correct(in.sensors.slip, p_.beta01, p_.beta02, p_.delta, h);

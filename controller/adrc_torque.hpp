@@ -43,6 +43,10 @@ struct AdrcTorqueParams {
   void validate() const;
 };
 
+/// b0 = r / (Jw v) at the measured ground speed v (floored at the slip speed floor): lambda = 1 - omega r / v gives
+/// lambda_dot = b0 Tb + f (Eq. 16, first line) [1 / (N m s)].
+[[nodiscard]] double adrcTorqueB0(const ControllerContext& ctx, double ground_speed_mps);
+
 /// `adrc_torque`: the ADRC of the first-order plant view, output a brake torque (see the top of this file).
 class AdrcTorqueController final : public Controller {
  public:

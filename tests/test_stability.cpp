@@ -1,12 +1,14 @@
-// The linearised ADRC closed loop (controller/adrc_linearisation.hpp) and `lgsim stability`
-// (scenarios/run/stability_grid.hpp): closed forms of the plant and the tracking differentiator, a gain set that
-// must be unstable, the shipped defaults over the grid, the command's exit codes.
+// The linearised ADRC closed loops (controller/adrc_linearisation.hpp, adrc_torque_linearisation.hpp) and
+// `lgsim stability` (scenarios/run/stability_grid.hpp): closed forms of the plant, the tracking differentiator and
+// the torque form's slip loop, gain sets that must be unstable, the shipped defaults over the grid, the command's
+// exit codes.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <complex>
 
 #include "controller/adrc_linearisation.hpp"
+#include "controller/adrc_torque_linearisation.hpp"
 #include "scenarios/io/adrc_gains_file.hpp"
 #include "scenarios/run/stability_grid.hpp"
 #include "scenarios/run/tuning_objective.hpp"
@@ -228,6 +230,138 @@ TEST(AdrcLinearisation, TheTuningStabilityTermIsTheStepAndSlopeOfTheGridRadius) 
   EXPECT_EQ(TuningObjective({sc}, s).stabilityPenalty(position(stable_gains)), 0.0);
   s.stability_margin = 0.05;
   EXPECT_GT(TuningObjective({sc}, s).stabilityPenalty(position(stable_gains)), 10.0);
+}
+
+// The torque form (adrc_torque): its loop in slip coordinates, lambda_{k+1} - lambda_k = h (b0 Tb + f), holds b0 =
+// r / (Jw v) on both sides, so the speed drops out wherever the tire's slope does.
+
+ControllerContext nominalContext() {
+  ControllerContext ctx;
+  ctx.brake = referenceAircraft().brake;
+  return ctx;
+}
+
+bool hasEigenvalue(const Eigen::MatrixXd& A, double z, double tol) {
+  for (auto e : eigenvalues(A))
+    if (std::abs(e - std::complex<double>(z, 0.0)) < tol) return true;
+  return false;
+}
+
+TEST(AdrcTorqueLinearisation, AtThePeakSlipTheScheduledB0MakesItTheSameLoopAtEverySpeed) {
+  // Instantaneous slip at lambda* (mu' = 0): d(lambda) = -r d(omega) / v obeys d(lambda)' = -(Bw/J) d(lambda) +
+  // (r / (J v)) Kb d(P), and the law sends Kb d(P) = (u0 - z2) / b0 with the same r / (J v): the loop in slip
+  // coordinates has no v in it, so every speed and runway gives the same eigenvalues. (Equal up to the eigen-solver's
+  // rounding, about 1e-5 here: the matrix mixes pressures in Pa with slips, entries from 1e-9 to 1e6.)
+  const ControllerContext ctx = nominalContext();
+  const AdrcTorqueParams g;  // the shipped defaults
+  SlipLoopPoint ref = point(40.0, 0.0, false);
+  ref.slip = ref.tire.peakSlip();
+  const double radius = linearisedAdrcTorqueLoop(g, ctx, ref).spectral_radius;
+  for (const char* runway : {"dry", "wet", "ice"}) {
+    for (double v : {4.0, 20.0, 72.0}) {
+      SlipLoopPoint p = point(v, 0.0, false);
+      findNamedCondition(runway, p.tire);
+      p.slip = p.tire.peakSlip();
+      p.load_N = 40e3;
+      EXPECT_NEAR(linearisedAdrcTorqueLoop(g, ctx, p).spectral_radius, radius, 1e-4) << runway << " " << v;
+      // With the relaxation-length tire the slip state feeds nothing back at mu' = 0: its own pole exp(-h v / L),
+      // L = sigma + tau_c v (M3c), is one of the loop's.
+      p.relaxation = true;
+      const double L = p.relaxation_length_m + p.carcass_damping_time_s * v;
+      EXPECT_TRUE(hasEigenvalue(linearisedAdrcTorqueLoop(g, ctx, p).A, std::exp(-ctx.sample_time_s * v / L), 1e-6))
+          << runway << " " << v;
+    }
+  }
+}
+
+TEST(AdrcTorqueLinearisation, WithTheValveCopyFeedThePlantAndCopyMismatchDecaysAtTheValvesOwnPole) {
+  // Feed (b): the copy is driven by the commands that drive the plant's valve, through the same delay and the same
+  // exact lag over a sample, so P - P_copy is a mode of its own that no command reaches: z = exp(-h / tau).
+  // Feed (a) has no copy, so the pole is not forced there.
+  const ControllerContext ctx = nominalContext();
+  AdrcTorqueParams g;
+  const double z_valve = std::exp(-ctx.sample_time_s / ctx.brake.lag_s);
+  EXPECT_TRUE(hasEigenvalue(linearisedAdrcTorqueLoop(g, ctx, point(30.0, 0.08, true)).A, z_valve, 1e-9));
+  g.eso_feed = EsoFeed::SaturatedRate;
+  EXPECT_FALSE(hasEigenvalue(linearisedAdrcTorqueLoop(g, ctx, point(30.0, 0.08, true)).A, z_valve, 1e-6));
+}
+
+TEST(AdrcTorqueLinearisation, TheSlipLoopTurnsUnstableAtTheContinuousLoopsPhaseCrossoverGain) {
+  // At lambda* with k2 = 0 and the observer exact, the slip loop is d(lambda)' = valve(-k1' d(lambda)), k1' = k1 /
+  // delta^(1 - alpha1): open loop L(s) = k1' e^(-s d) / (s (1 + s tau)). It loses stability where its phase is -180
+  // deg at |L| = 1: atan(w tau) + w d = pi/2, k1'_crit = w sqrt(1 + (w tau)^2). The sampled loop adds the zero-order
+  // hold's half sample to d and the observer's lag, so its critical gain lies between the closed form at d + h/2 and
+  // at d. Bisection on k1 for |z|max = 1.
+  const ControllerContext ctx = nominalContext();
+  SlipLoopPoint p = point(40.0, 0.0, false);
+  p.slip = p.tire.peakSlip();
+  AdrcTorqueParams g;
+  g.k2 = 0.0;
+  const double tau = p.valve.lag_s, h = ctx.sample_time_s;
+  const auto closed_form_k1 = [&](double d) {
+    double lo = 1.0, hi = M_PI / (2.0 * d);  // atan(w tau) + w d rises from 0 to above pi/2 over (0, pi / (2 d)]
+    for (int i = 0; i < 100; ++i) {
+      const double w = 0.5 * (lo + hi);
+      (std::atan(w * tau) + w * d < M_PI / 2 ? lo : hi) = w;
+    }
+    return lo * std::sqrt(1.0 + lo * tau * lo * tau) * std::pow(g.delta, 1.0 - g.alpha1);
+  };
+  double lo = 1.0, hi = 500.0;
+  for (int i = 0; i < 60; ++i) {
+    g.k1 = 0.5 * (lo + hi);
+    (linearisedAdrcTorqueLoop(g, ctx, p).spectral_radius < 1.0 ? lo : hi) = g.k1;
+  }
+  EXPECT_GT(lo, closed_form_k1(p.valve.delay_s + 0.5 * h));
+  EXPECT_LT(lo, closed_form_k1(p.valve.delay_s));
+  // The shipped k1 (43.5) keeps a gain margin below it: the dominant mode (14 Hz, |z| 0.991) is this loop.
+  EXPECT_LT(AdrcTorqueParams{}.k1, 0.8 * lo);
+}
+
+TEST(AdrcTorqueLinearisation, AnObserverFasterThanTheSampleRateIsUnstableAsItsOwnEulerMatrixSays) {
+  // correct() then predict() in fal's linear zone: (z1, z2) -> [[1 - h beta01, h], [-h beta02', 1]] (z1, z2) plus
+  // the measurement and the input, beta02' = beta02 / delta^0.5. With h beta01 = 5 that matrix's radius is far above
+  // 1 and it is the closed loop's dominant mode at every grid point.
+  AdrcTorqueParams bad;
+  bad.beta01 = 5000.0;
+  const double h = 1e-3, b02 = bad.beta02 / std::sqrt(bad.delta);
+  Eigen::Matrix2d E;
+  E << 1.0 - h * bad.beta01, h, -h * b02, 1.0;
+  const double observer = spectralRadius(E);
+  EXPECT_GT(observer, 3.0);
+  const Scenario sc = test::with(test::landingOn("mixed"), test::adrc());
+  const StabilityReport r = stabilityGrid(sc, bad, stabilitySpeedGrid());
+  EXPECT_FALSE(r.stable());
+  for (const StabilityPoint& pt : r.points) EXPECT_NEAR(pt.radius_relaxed, observer, 1e-3 * observer) << pt.speed_mps;
+}
+
+TEST(AdrcTorqueLinearisation, TheShippedDefaultsAreStableAtEveryGridPoint) {
+  // Issue 10 item 5 for the torque form: controller/gains/adrc_torque.yaml (= AdrcTorqueParams{}) on the scenario's
+  // plant, 72..4 m/s, dry, wet, ice, both tire laws, at lambda* and at slip_ref.
+  const Scenario sc = test::with(test::landingOn("mixed"), test::adrc());
+  for (OperatingSlip at : {OperatingSlip::Peak, OperatingSlip::Reference}) {
+    const StabilityReport r = stabilityGrid(sc, AdrcTorqueParams{}, stabilitySpeedGrid(), at);
+    EXPECT_TRUE(r.stable()) << r.worst_radius;
+    EXPECT_EQ(r.points.size(), 3 * stabilitySpeedGrid().size());
+  }
+}
+
+TEST(StabilityCommand, ReadsEitherAdrcFormAndRefusesAnotherControllerType) {
+  const std::string dir = std::string(LGSIM_SOURCE_DIR);
+  const test::CliOutcome torque = test::runLgsim("stability " + dir + "/controller/gains/adrc_torque.yaml --scenario " +
+                                                 dir + "/scenarios/paper_mixed_runway.yaml");
+  EXPECT_EQ(torque.exit_code, 0) << torque.output;
+  EXPECT_NE(torque.output.find("linearised adrc_torque loop"), std::string::npos) << torque.output;
+  EXPECT_NE(torque.output.find("verdict: stable at every point"), std::string::npos);
+  const test::CliOutcome paper = test::runLgsim("stability " + dir + "/controller/gains/adrc_default.yaml --scenario " +
+                                                dir + "/scenarios/paper_mixed_runway.yaml");
+  EXPECT_EQ(paper.exit_code, 3) << paper.output;  // TheShippedDefaultsAreUnstable... above
+  const test::TempDir tmp;
+  const std::string pid = (tmp.path() / "pid.yaml").string();
+  std::ofstream(pid) << "type: pid\nkp_Pa: 1e6\n";
+  const test::CliOutcome refused = test::runLgsim("stability " + pid + " --scenario " + dir +
+                                                  "/scenarios/paper_mixed_runway.yaml");
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find(pid + ": key 'type'"), std::string::npos) << refused.output;
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "controller/adrc_linearisation.hpp"
+#include "controller/adrc_torque_linearisation.hpp"
 #include "models/ground_loads.hpp"
 #include "scenarios/scenario.hpp"
 
@@ -15,6 +16,21 @@ std::vector<double> stabilitySpeedGrid() {
 }
 
 StabilityReport stabilityGrid(const Scenario& sc, const AdrcParams& gains, const std::vector<double>& speeds,
+                              OperatingSlip at) {
+  return stabilityGrid(
+      sc, [&gains](const ControllerContext& ctx, const SlipLoopPoint& p) { return linearisedAdrcLoop(gains, ctx, p); },
+      speeds, at);
+}
+
+StabilityReport stabilityGrid(const Scenario& sc, const AdrcTorqueParams& gains, const std::vector<double>& speeds,
+                              OperatingSlip at) {
+  return stabilityGrid(
+      sc,
+      [&gains](const ControllerContext& ctx, const SlipLoopPoint& p) { return linearisedAdrcTorqueLoop(gains, ctx, p); },
+      speeds, at);
+}
+
+StabilityReport stabilityGrid(const Scenario& sc, const LoopLinearisation& loop, const std::vector<double>& speeds,
                               OperatingSlip at) {
   const AircraftParams& ac = sc.setup.aircraft;
   const ControllerContext ctx = sc.brakes.context();
@@ -42,11 +58,11 @@ StabilityReport stabilityGrid(const Scenario& sc, const AdrcParams& gains, const
       p.transducer_lag_s = sc.brakes.sensors.pressure_lag_s;
       StabilityPoint out{name, v, p.load_N, p.slip, 0.0, 0.0, 0.0};
       p.relaxation = true;
-      const LinearisedLoop relaxed = linearisedAdrcLoop(gains, ctx, p);
+      const LinearisedLoop relaxed = loop(ctx, p);
       out.radius_relaxed = relaxed.spectral_radius;
       out.frequency_relaxed_Hz = relaxed.dominant_frequency_Hz;
       p.relaxation = false;
-      out.radius_instantaneous = linearisedAdrcLoop(gains, ctx, p).spectral_radius;
+      out.radius_instantaneous = loop(ctx, p).spectral_radius;
       report.delay_samples = relaxed.delay_samples;
       report.worst_radius = std::max({report.worst_radius, out.radius_relaxed, out.radius_instantaneous});
       report.points.push_back(out);

@@ -1,4 +1,5 @@
-// `lgsim stability`: the linearised ADRC closed loop (controller/adrc_linearisation.hpp) over a grid of speeds on
+// `lgsim stability`: the linearised ADRC closed loop (controller/adrc_linearisation.hpp; the torque form's in
+// controller/adrc_torque_linearisation.hpp) over a grid of speeds on
 // each named runway (issue 10 item 5; spec 10, last bullet). At each point: the operating slip is the runway's
 // peak slip lambda* (where the tire's slope is zero: the wheel has no stabilising tire stiffness left, the edge
 // of the stable side), the load Fz is the quasi-static main-wheel load at that speed braking at mu = D with the
@@ -6,10 +7,13 @@
 // controller's design model its nominal valve and wheel.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "controller/adrc.hpp"
+#include "controller/adrc_linearisation.hpp"
+#include "controller/adrc_torque.hpp"
 
 namespace lgsim {
 
@@ -41,8 +45,19 @@ enum class OperatingSlip {
   Reference,  ///< the controller's slip_ref, the equilibrium the loop holds (mu' > 0 there on every named runway)
 };
 
-/// The grid for these gains, with the scenario's aircraft, valves, sample time and sensors' nominal wheel.
+/// One controller's linearised loop at a point (controller/adrc_linearisation.hpp, adrc_torque_linearisation.hpp).
+using LoopLinearisation = std::function<LinearisedLoop(const ControllerContext&, const SlipLoopPoint&)>;
+
+/// The grid for this controller's loop, with the scenario's aircraft, valves, sample time and sensors' nominal wheel.
+[[nodiscard]] StabilityReport stabilityGrid(const Scenario& scenario, const LoopLinearisation& loop,
+                                            const std::vector<double>& speeds_mps,
+                                            OperatingSlip at = OperatingSlip::Peak);
+/// The paper form's ADRC (adrc) with these gains.
 [[nodiscard]] StabilityReport stabilityGrid(const Scenario& scenario, const AdrcParams& gains,
+                                            const std::vector<double>& speeds_mps,
+                                            OperatingSlip at = OperatingSlip::Peak);
+/// The ADRC with the torque as its input (adrc_torque) with these gains.
+[[nodiscard]] StabilityReport stabilityGrid(const Scenario& scenario, const AdrcTorqueParams& gains,
                                             const std::vector<double>& speeds_mps,
                                             OperatingSlip at = OperatingSlip::Peak);
 
