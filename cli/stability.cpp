@@ -7,6 +7,7 @@
 #include "gear_dynamics/errors.hpp"
 #include "scenarios/io/controller_file.hpp"
 #include "scenarios/io/scenario_file.hpp"
+#include "controller/adrc_torque_linearisation.hpp"
 #include "scenarios/run/stability_grid.hpp"
 
 namespace lgsim::cli {
@@ -26,6 +27,9 @@ CLI::App* addStabilityCommand(CLI::App& app, StabilityOptions& o) {
       ->allow_extra_args(false);
   cmd->add_flag("--at-slip-ref", o.at_slip_ref,
                 "linearise at the controller's slip_ref (the equilibrium it holds) instead of the runway's peak slip");
+  cmd->add_flag("--valve-corners", o.valve_corners,
+                "also linearise with the plant's valve at each of 12 edges of spec 11's box (delay 3/10 ms, lag "
+                "10/20/30 ms, Kb x0.8/1.2, sensor latency 2 ms); the verdict covers them all");
   return cmd;
 }
 
@@ -45,8 +49,15 @@ int runStabilityCommand(const StabilityOptions& o) {
   const OperatingSlip at = o.at_slip_ref ? OperatingSlip::Reference : OperatingSlip::Peak;
   const ControllerParams& params = sc.brakes.controller.params;
   const auto* torque_form = std::get_if<AdrcTorqueParams>(&params);
-  const StabilityReport r = torque_form ? stabilityGrid(sc, *torque_form, stabilitySpeedGrid(), at)
-                                        : stabilityGrid(sc, std::get<AdrcParams>(params), stabilitySpeedGrid(), at);
+  const LoopLinearisation loop = torque_form ? LoopLinearisation([g = *torque_form](const ControllerContext& ctx,
+                                                                                  const SlipLoopPoint& p) {
+    return linearisedAdrcTorqueLoop(g, ctx, p);
+  })
+                                             : LoopLinearisation([g = std::get<AdrcParams>(params)](
+                                                                     const ControllerContext& ctx, const SlipLoopPoint& p) {
+                                                 return linearisedAdrcLoop(g, ctx, p);
+                                               });
+  const StabilityReport r = stabilityGrid(sc, loop, stabilitySpeedGrid(), at);
   const EsoFeed feed = torque_form ? torque_form->eso_feed : std::get<AdrcParams>(params).eso_feed;
 
   std::printf("linearised %s loop (%s, h = %g ms, plant valve delay %d samples, lag %g ms; ESO feed %s)\n",
@@ -61,9 +72,23 @@ int runStabilityCommand(const StabilityOptions& o) {
                 p.load_N / 1e3, p.slip, p.radius_relaxed, 1.0 - p.radius_relaxed, p.frequency_relaxed_Hz,
                 p.radius_instantaneous, 1.0 - p.radius_instantaneous,
                 (p.radius_relaxed >= 1.0 || p.radius_instantaneous >= 1.0) ? "  UNSTABLE" : "");
-  std::printf("verdict: %s (largest |z| %.6f, margin %.6f)\n", r.stable() ? "stable at every point" : "UNSTABLE",
-              r.worst_radius, 1.0 - r.worst_radius);
-  return r.stable() ? 0 : kExitUnstable;
+  double worst = r.worst_radius;
+  if (o.valve_corners) {
+    std::vector<double> per_corner;
+    worst = stabilityOverValveCorners(sc, loop, stabilitySpeedGrid(), at, &per_corner).worst_radius;
+    const std::vector<ValveCorner> corners = robustnessValveCorners();
+    std::printf("the plant's valve at the edges of spec 11's box (the controller keeps its nominal models):\n");
+    std::printf("%9s %7s %6s %11s %10s %9s\n", "delay[ms]", "lag[ms]", "Kb[x]", "latency[ms]", "|z|max", "margin");
+    for (std::size_t i = 0; i < corners.size(); ++i)
+      std::printf("%9.1f %7.1f %6.2f %11.1f %10.6f %9.6f%s\n", corners[i].delay_s * 1e3, corners[i].lag_s * 1e3,
+                  corners[i].torque_gain_scale, corners[i].sensor_latency_s * 1e3, per_corner[i], 1.0 - per_corner[i],
+                  per_corner[i] >= 1.0 ? "  UNSTABLE" : "");
+  }
+  const bool stable = worst < 1.0;
+  std::printf("verdict: %s (largest |z| %.6f, margin %.6f)\n",
+              stable ? (o.valve_corners ? "stable at every point and corner" : "stable at every point") : "UNSTABLE",
+              worst, 1.0 - worst);
+  return stable ? 0 : kExitUnstable;
 }
 
 }  // namespace lgsim::cli

@@ -14,6 +14,7 @@ struct StabilityOptions {
   std::string scenario = "scenarios/paper_mixed_runway.yaml";
   std::vector<std::string> overrides;
   bool at_slip_ref = false;  // linearise at slip_ref instead of the runway's lambda*
+  bool valve_corners = false;  // also over spec 11's valve box (robustnessValveCorners)
 };
 
 inline constexpr int kExitUnstable = 3;

@@ -122,13 +122,15 @@ CLI::App* addTuneCommand(CLI::App& app, TuneOptions& o) {
                 "fitness added per second of recovery after a high-to-low switch beyond 0.3 s (paper preset: 0)")
       ->check(CLI::NonNegativeNumber);
   c->add_option("--stability-penalty", o.stability_penalty,
-                "adrc: fitness added, times (1 + 100 x excess), when the candidate's linearised loop (lgsim stability's "
-                "grid) has |z|max above 1 - margin; 0: off (both presets)")
+                "adrc, adrc_torque: fitness added, times (1 + 100 x excess), when the candidate's linearised loop "
+                "(lgsim stability's grid) has |z|max above 1 - margin; 0: off (both presets)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   c->add_option("--stability-margin", o.stability_margin, "required margin 1 - |z|max of the linearised loop")
       ->check(CLI::Range(0.0, 0.5))
       ->capture_default_str();
+  c->add_flag("--stability-valve-corners", o.stability_valve_corners,
+              "the stability term's |z|max also over spec 11's valve box (lgsim stability --valve-corners)");
   c->add_option("--base-gains", o.base_gains, "gains file whose other ADRC parameters are kept");
   c->add_option("--refine-around", o.refine_around,
                 "controller file (an ADRC gains file or a baseline's best_controller.yaml) to refine: the box is its "
@@ -351,6 +353,7 @@ nlohmann::json checkpointOptions(const TuneOptions& o, const std::string& compen
           {"recovery_penalty", o.recovery_penalty},
           {"stability_penalty", o.stability_penalty},
           {"stability_margin", o.stability_margin},
+          {"stability_valve_corners", o.stability_valve_corners},
           {"base_gains", o.base_gains.empty() ? std::string() : fileFingerprint(o.base_gains)},
           {"refine_around", o.refine_around.empty() ? std::string() : fileFingerprint(o.refine_around)},
           {"refine_span", o.refine_around.empty() ? 0.0 : o.refine_span},
@@ -416,8 +419,8 @@ int runTuneCommand(const TuneOptions& given_options) {
     if (o.bounds_given && o.bounds != "wide") throw InputError("--bounds " + o.bounds + ": only for --controller adrc");
     if (!o.compensation.empty()) throw InputError("--compensation: only for --controller adrc");
     if (!o.base_gains.empty()) throw InputError("--base-gains: only for --controller adrc (use --set controller.KEY=...)");
-    if (std::find(o.given.begin(), o.given.end(), "--stability-penalty") != o.given.end())
-      throw InputError("--stability-penalty: only for --controller adrc (the linearisation is the ADRC's)");
+    if (type != "adrc_torque" && std::find(o.given.begin(), o.given.end(), "--stability-penalty") != o.given.end())
+      throw InputError("--stability-penalty: only for --controller adrc or adrc_torque (the linearisations are theirs)");
   }
   if (!o.refine_around.empty()) {
     if (!o.base_gains.empty()) throw InputError("--refine-around: the refined file is the base; drop --base-gains");
@@ -445,8 +448,10 @@ int runTuneCommand(const TuneOptions& given_options) {
   ts.deep_skid_penalty = o.skid_penalty;
   ts.lock_penalty = o.lock_penalty;
   ts.recovery_penalty_per_s = o.recovery_penalty;
-  ts.stability_penalty = type == "adrc" ? o.stability_penalty : 0.0;
+  const bool linearised = type == "adrc" || type == "adrc_torque";
+  ts.stability_penalty = linearised ? o.stability_penalty : 0.0;
   ts.stability_margin = o.stability_margin;
+  ts.stability_valve_corners = o.stability_valve_corners;
   ts.log_scale = o.bounds == "wide" || type != "adrc";
   ts.robust_cases = o.robust_samples;
   ts.robust_combine = o.robust_combine == "worst" ? TuningRobustCombine::Worst : TuningRobustCombine::Mean;
@@ -658,7 +663,9 @@ int runTuneCommand(const TuneOptions& given_options) {
   if (type == "adrc") how << " --bounds " << o.bounds << " --compensation " << compensation;
   how << " --skid-penalty " << o.skid_penalty << " --lock-penalty " << o.lock_penalty;
   how << " --recovery-penalty " << o.recovery_penalty;
-  if (type == "adrc") how << " --stability-penalty " << o.stability_penalty << " --stability-margin " << o.stability_margin;
+  if (type == "adrc" || (type == "adrc_torque" && o.stability_penalty > 0.0))
+    how << " --stability-penalty " << o.stability_penalty << " --stability-margin " << o.stability_margin
+        << (o.stability_valve_corners ? " --stability-valve-corners" : "");
   if (!o.model.empty()) how << " --model " << o.model;
   for (const auto& kv : o.overrides) how << " --set " << kv;
   how << (o.both_tire_laws ? " --both-tire-laws" : " --one-tire-law");
@@ -682,9 +689,10 @@ int runTuneCommand(const TuneOptions& given_options) {
   j["best_gains"] = nlohmann::json::object();
   for (std::size_t k = 0; k < g.size(); ++k) j["best_gains"][tunableParameters(type)[k].key] = g[k];
   j["robust_samples"] = o.robust_samples;
-  if (type == "adrc") {
+  if (type == "adrc" || type == "adrc_torque") {
     j["stability_penalty"] = o.stability_penalty;
     j["stability_margin"] = o.stability_margin;
+    j["stability_valve_corners"] = o.stability_valve_corners;
     // The best gains over `lgsim stability`'s grid (the first scenario's plant), whether or not the term was on.
     j["best_stability_radius"] = objective.stabilityRadius(r.best_position);
   }

@@ -33,8 +33,9 @@ struct TuneOptions {
   double skid_penalty = 1.0;
   double lock_penalty = 10.0;
   double recovery_penalty = 10.0;
-  double stability_penalty = 0.0;  // --stability-penalty (adrc): step of the linearised-stability term, 0 = off
+  double stability_penalty = 0.0;  // --stability-penalty (adrc, adrc_torque): step of the linearised-stability term, 0 = off
   double stability_margin = 0.01;   // --stability-margin: required 1 - |z|max over the `lgsim stability` grid
+  bool stability_valve_corners = false;  // --stability-valve-corners: the grid also over spec 11's valve box
   std::string base_gains;
   std::string refine_around;  // --refine-around FILE: a controller file whose tuned values centre a narrow box
   double refine_span = 0.3;   // --refine-span: the box's half-width [decades of each tuned parameter]

@@ -105,7 +105,8 @@ LinearisedLoop linearisedAdrcLoop(const AdrcParams& g, const ControllerContext& 
   const bool filter = g.measurement_td_h0_s > 0.0;
   const int o_d = np, o_td = o_d + nd, o_z = o_td + 2, o_tc = o_z + 3, o_r = o_tc + 1, o_c = o_r + 1;
   const int o_w = o_c + (copy ? 1 + nc : 0);
-  const int n = o_w + (filter ? 2 : 0);
+  const SlipMeasurementDelay latency{o_w + (filter ? 2 : 0), static_cast<int>(std::lround(p.sensor_latency_s / h))};
+  const int n = latency.offset + latency.samples;
 
   const double r = ctx.wheel_radius_m, v = p.speed_mps;
   const double b0 = g.b0_mode == AdrcB0Mode::Scheduled ? r / (ctx.wheel_inertia_kgm2 * v)
@@ -118,8 +119,10 @@ LinearisedLoop linearisedAdrcLoop(const AdrcParams& g, const ControllerContext& 
 
   auto step = [&](const Eigen::VectorXd& x) {
     Eigen::VectorXd y = Eigen::VectorXd::Zero(n);
-    // Measurement: the kinematic slip (ideal sensors).
-    double slip = -p.radius_m / v * x(0);
+    // Measurement: the kinematic slip, as old as the sensor's latency.
+    const double slip_now = -p.radius_m / v * x(0);
+    latency.shift(x, slip_now, y);
+    double slip = latency.measured(x, slip_now);
     if (filter) {
       // The measurement TD (Eq. 17 toward the measured slip) in fhan's linear zone; the ESO sees its new v1.
       const double h0 = g.measurementFilterTime(v, h);

@@ -8,9 +8,9 @@
 //                                                                            for small deviations)
 //   tau_m d(Pm)/dt = d(P) - d(Pm)                                          (pressure transducer, feed (c))
 // discretised exactly over h with the command held (zero-order hold, spec 10), the transport delay as
-// round(delay / h) discrete delay states. Controller: the ADRC's update (controller/adrc.cpp) with fhan and fal in
+// round(delay / h) discrete delay states, the wheel-speed sensor's latency likewise on the measured slip. Controller: the ADRC's update (controller/adrc.cpp) with fhan and fal in
 // their linear zones (|e| <= delta: fal(e, alpha, delta) = e / delta^(1 - alpha); near the origin
-// fhan(x1, x2, r, h0) = -(x1 + 2 h0 x2) / h0^2), b0 = r / (Jw v), ideal sensors, the ESO fed as the parameters say
+// fhan(x1, x2, r, h0) = -(x1 + 2 h0 x2) / h0^2), b0 = r / (Jw v), sensors without noise (the latency kept), the ESO fed as the parameters say
 // and, with measurement_td_h0_s > 0, the measured slip through the measurement TD (two more states).
 // The closed-loop matrix is built column by column by applying the loop's one-sample linear map to unit vectors,
 // the map written in the same order as the controller's code.
@@ -40,6 +40,23 @@ struct SlipLoopPoint {
   double bearing_damping_Nms = 1.0; ///< Bw [N m s]
   BrakeActuatorParams valve;        ///< the plant's valve and torque gain
   double transducer_lag_s = 0.0;    ///< tau_m of the pressure transducer (feed (c)) [s]
+  double sensor_latency_s = 0.0;    ///< the wheel-speed reading's age, as round(latency / h) delay states [s]
+};
+
+/// The measured slip with the sensor's latency: a line of past slips, newest first, that the loop carries.
+struct SlipMeasurementDelay {
+  int offset = 0;   ///< the line's first state in the loop's vector
+  int samples = 0;  ///< round(latency / h); 0: the slip of this sample
+  /// What the controller reads at t_k given the loop's state x (the slip `now` from the plant's state).
+  [[nodiscard]] double measured(const Eigen::VectorXd& x, double now) const {
+    return samples == 0 ? now : x(offset + samples - 1);
+  }
+  /// Shifts the line into y: y holds the slip of t_k for the next sample.
+  void shift(const Eigen::VectorXd& x, double now, Eigen::VectorXd& y) const {
+    if (samples == 0) return;
+    y(offset) = now;
+    for (int j = 1; j < samples; ++j) y(offset + j) = x(offset + j - 1);
+  }
 };
 
 /// The continuous plant x_dot = A x + B d(Pc delayed), x = (omega, [kappa,] P, [Pm when tau_m > 0]).

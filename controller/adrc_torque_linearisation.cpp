@@ -22,9 +22,13 @@ LinearisedLoop linearisedAdrcTorqueLoop(const AdrcTorqueParams& g, const Control
   const int nd = static_cast<int>(std::lround(p.valve.delay_s / h));    // plant delay states
   const int nc = static_cast<int>(std::lround(ctx.brake.delay_s / h));  // the valve copy's delay states
   // Layout: plant | delay line (newest first) | v1 v2 | z1 z2 | (a) the last applied torque, (b) the copy's pressure
-  //         and its delay line, (c) nothing (the reading is the plant's transducer state).
+  //         and its delay line, (c) nothing (the reading is the plant's transducer state) | the measured slip's
+//         latency line.
   const int o_d = np, o_td = o_d + nd, o_z = o_td + 2, o_f = o_z + 2;
-  const int n = o_f + (feed == EsoFeed::SaturatedRate ? 1 : feed == EsoFeed::ValveModel ? 1 + nc : 0);
+  const SlipMeasurementDelay latency{
+      o_f + (feed == EsoFeed::SaturatedRate ? 1 : feed == EsoFeed::ValveModel ? 1 + nc : 0),
+      static_cast<int>(std::lround(p.sensor_latency_s / h))};
+  const int n = latency.offset + latency.samples;
 
   const double v = p.speed_mps;
   const double b0 = adrcTorqueB0(ctx, v);
@@ -36,7 +40,9 @@ LinearisedLoop linearisedAdrcTorqueLoop(const AdrcTorqueParams& g, const Control
 
   auto step = [&](const Eigen::VectorXd& x) {
     Eigen::VectorXd y = Eigen::VectorXd::Zero(n);
-    const double slip = -p.radius_m / v * x(0);  // ideal sensor: the kinematic slip
+    const double slip_now = -p.radius_m / v * x(0);  // the kinematic slip, read as old as the sensor's latency
+    latency.shift(x, slip_now, y);
+    const double slip = latency.measured(x, slip_now);
     // correct()
     const double e = x(o_z) - slip;
     const double z2_before = x(o_z + 1);

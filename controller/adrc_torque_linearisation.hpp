@@ -8,7 +8,7 @@
 //   predict: z1 += h (z2 before the correction + b0 T_fed)
 // with T_now and T_fed the feed's torques (spec 10 (a), (b), (c) for a torque: the last applied command and this
 // one; the valve copy's torque at t_k and its mean over the sample; the measured pressure's torque, held).
-// b0 = r / (Jw v) at the held speed, ideal sensors, no saturation (deviations about an interior equilibrium).
+// b0 = r / (Jw v) at the held speed, sensors without noise (their latency kept), no saturation (deviations about an interior equilibrium).
 #pragma once
 
 #include "controller/adrc_linearisation.hpp"

@@ -10,6 +10,7 @@
 #include "controller/adrc_linearisation.hpp"
 #include "controller/adrc_torque_linearisation.hpp"
 #include "scenarios/io/adrc_gains_file.hpp"
+#include "scenarios/run/robustness_set.hpp"
 #include "scenarios/run/stability_grid.hpp"
 #include "scenarios/run/tuning_objective.hpp"
 #include "tests/support/files.hpp"
@@ -291,30 +292,106 @@ TEST(AdrcTorqueLinearisation, TheSlipLoopTurnsUnstableAtTheContinuousLoopsPhaseC
   // delta^(1 - alpha1): open loop L(s) = k1' e^(-s d) / (s (1 + s tau)). It loses stability where its phase is -180
   // deg at |L| = 1: atan(w tau) + w d = pi/2, k1'_crit = w sqrt(1 + (w tau)^2). The sampled loop adds the zero-order
   // hold's half sample to d and the observer's lag, so its critical gain lies between the closed form at d + h/2 and
-  // at d. Bisection on k1 for |z|max = 1.
+  // at d. Bisection on k1 for |z|max = 1. The wheel-speed sensor's latency is more delay in the same loop, d = valve
+  // delay + latency, but it costs more than that: the observer then pairs an old slip with the torque of now, so it
+  // is no longer exact and its own error enters the loop. With 2 ms the critical k1 is 41.1, under even the closed
+  // form at d + h/2 (45.3): only the upper bound holds.
   const ControllerContext ctx = nominalContext();
-  SlipLoopPoint p = point(40.0, 0.0, false);
-  p.slip = p.tire.peakSlip();
-  AdrcTorqueParams g;
-  g.k2 = 0.0;
-  const double tau = p.valve.lag_s, h = ctx.sample_time_s;
-  const auto closed_form_k1 = [&](double d) {
-    double lo = 1.0, hi = M_PI / (2.0 * d);  // atan(w tau) + w d rises from 0 to above pi/2 over (0, pi / (2 d)]
-    for (int i = 0; i < 100; ++i) {
-      const double w = 0.5 * (lo + hi);
-      (std::atan(w * tau) + w * d < M_PI / 2 ? lo : hi) = w;
+  const double h = ctx.sample_time_s;
+  for (double latency : {0.0, 0.002}) {
+    SlipLoopPoint p = point(40.0, 0.0, false);
+    p.slip = p.tire.peakSlip();
+    p.sensor_latency_s = latency;
+    AdrcTorqueParams g;
+    g.k2 = 0.0;
+    const double tau = p.valve.lag_s, d = p.valve.delay_s + latency;
+    const auto closed_form_k1 = [&](double delay) {
+      double lo = 1.0, hi = M_PI / (2.0 * delay);  // atan(w tau) + w delay rises from 0 past pi/2 on (0, pi/(2 delay)]
+      for (int i = 0; i < 100; ++i) {
+        const double w = 0.5 * (lo + hi);
+        (std::atan(w * tau) + w * delay < M_PI / 2 ? lo : hi) = w;
+      }
+      return lo * std::sqrt(1.0 + lo * tau * lo * tau) * std::pow(g.delta, 1.0 - g.alpha1);
+    };
+    double lo = 1.0, hi = 500.0;
+    for (int i = 0; i < 60; ++i) {
+      g.k1 = 0.5 * (lo + hi);
+      (linearisedAdrcTorqueLoop(g, ctx, p).spectral_radius < 1.0 ? lo : hi) = g.k1;
     }
-    return lo * std::sqrt(1.0 + lo * tau * lo * tau) * std::pow(g.delta, 1.0 - g.alpha1);
-  };
-  double lo = 1.0, hi = 500.0;
-  for (int i = 0; i < 60; ++i) {
-    g.k1 = 0.5 * (lo + hi);
-    (linearisedAdrcTorqueLoop(g, ctx, p).spectral_radius < 1.0 ? lo : hi) = g.k1;
+    if (latency == 0.0) EXPECT_GT(lo, closed_form_k1(d + 0.5 * h));
+    EXPECT_LT(lo, closed_form_k1(d)) << latency;
+    // The shipped k1 (43.5) keeps a gain margin below it without latency: the dominant mode (14 Hz, |z| 0.991)
+    // is this loop.
+    if (latency == 0.0) EXPECT_LT(AdrcTorqueParams{}.k1, 0.8 * lo);
   }
-  EXPECT_GT(lo, closed_form_k1(p.valve.delay_s + 0.5 * h));
-  EXPECT_LT(lo, closed_form_k1(p.valve.delay_s));
-  // The shipped k1 (43.5) keeps a gain margin below it: the dominant mode (14 Hz, |z| 0.991) is this loop.
-  EXPECT_LT(AdrcTorqueParams{}.k1, 0.8 * lo);
+}
+
+TEST(AdrcTorqueLinearisation, TheSensorLatencyIsALineOfPastSlipsTheControllerReads) {
+  // round(latency / h) more states; at a latency under half a sample, none (the loop of ideal sensors exactly).
+  const ControllerContext ctx = nominalContext();
+  SlipLoopPoint p = point(40.0, 0.1, true);
+  const LinearisedLoop none = linearisedAdrcTorqueLoop(AdrcTorqueParams{}, ctx, p);
+  p.sensor_latency_s = 0.0004;
+  EXPECT_EQ((linearisedAdrcTorqueLoop(AdrcTorqueParams{}, ctx, p).A - none.A).cwiseAbs().maxCoeff(), 0.0);
+  p.sensor_latency_s = 0.002;
+  EXPECT_EQ(linearisedAdrcTorqueLoop(AdrcTorqueParams{}, ctx, p).A.rows(), none.A.rows() + 2);
+  EXPECT_EQ(linearisedAdrcLoop(AdrcParams{}, ctx, p).A.rows(), linearisedAdrcLoop(AdrcParams{}, ctx, point(40.0, 0.1, true)).A.rows() + 2);
+}
+
+TEST(AdrcTorqueLinearisation, TheValveCornersAreTheEdgesOfTheRobustnessBoxAndTheWorstCoversThemAll) {
+  const RobustnessSetBounds& b = robustnessSetBounds();
+  const std::vector<ValveCorner> corners = robustnessValveCorners();
+  ASSERT_EQ(corners.size(), 12u);
+  for (const ValveCorner& c : corners) {
+    EXPECT_TRUE(c.delay_s == b.valve_delay_s.lo || c.delay_s == b.valve_delay_s.hi);
+    EXPECT_TRUE(c.lag_s == b.valve_lag_s.lo || c.lag_s == b.valve_lag_s.hi ||
+                c.lag_s == 0.5 * (b.valve_lag_s.lo + b.valve_lag_s.hi));
+    EXPECT_TRUE(c.torque_gain_scale == b.torque_gain_scale.lo || c.torque_gain_scale == b.torque_gain_scale.hi);
+    EXPECT_EQ(c.sensor_latency_s, b.sensor_latency_s.hi);
+  }
+  const Scenario sc = test::with(test::landingOn("mixed"), test::adrc());
+  const LoopLinearisation loop = [](const ControllerContext& ctx, const SlipLoopPoint& p) {
+    return linearisedAdrcTorqueLoop(AdrcTorqueParams{}, ctx, p);
+  };
+  std::vector<double> per_corner;
+  const StabilityReport all = stabilityOverValveCorners(sc, loop, stabilitySpeedGrid(), OperatingSlip::Peak, &per_corner);
+  ASSERT_EQ(per_corner.size(), corners.size());
+  const double nominal = stabilityGrid(sc, loop, stabilitySpeedGrid()).worst_radius;
+  EXPECT_EQ(all.worst_radius, std::max(nominal, *std::max_element(per_corner.begin(), per_corner.end())));
+  // A corner is the plant alone: the same grid on a scenario whose plant valve, Kb and latency are set by hand.
+  Scenario by_hand = sc;
+  by_hand.setup.aircraft.brake.delay_s = corners[7].delay_s;
+  by_hand.setup.aircraft.brake.lag_s = corners[7].lag_s;
+  by_hand.setup.aircraft.brake.torque_gain_Nm_per_Pa *= corners[7].torque_gain_scale;
+  by_hand.brakes.sensors.ideal = false;
+  by_hand.brakes.sensors.latency_s = corners[7].sensor_latency_s;
+  EXPECT_EQ(stabilityGrid(by_hand, loop, stabilitySpeedGrid()).worst_radius, per_corner[7]);
+  // Reported, not hidden: the shipped torque gains are unstable at the 10 ms-delay corners (README, "Robust
+  // stability"); the Monte Carlo's landings that ring into tens of deep skids on uniform runways are those.
+  for (std::size_t i = 0; i < corners.size(); ++i)
+    if (corners[i].delay_s == b.valve_delay_s.hi) EXPECT_GT(per_corner[i], 1.0) << i;
+}
+
+TEST(AdrcTorqueLinearisation, TheTunersStabilityTermCoversTheTorqueFormAndTheValveCorners) {
+  const Scenario sc = test::with(test::landingOn("mixed"), test::controller(AdrcTorqueParams{}));
+  TuningObjectiveSettings s;
+  s.log_scale = true;
+  s.stability_penalty = 10.0;
+  s.stability_margin = 0.0;
+  const AdrcTorqueParams g;
+  const std::vector<double> position = {std::log10(g.k1), std::log10(g.k2), std::log10(g.beta01), std::log10(g.beta02)};
+  const LoopLinearisation loop = [](const ControllerContext& ctx, const SlipLoopPoint& p) {
+    return linearisedAdrcTorqueLoop(AdrcTorqueParams{}, ctx, p);
+  };
+  // The plant alone: stable (0.991), no term.
+  EXPECT_NEAR(TuningObjective({sc}, s).stabilityRadius(position), stabilityGrid(sc, loop, stabilitySpeedGrid()).worst_radius,
+              1e-9);
+  EXPECT_EQ(TuningObjective({sc}, s).stabilityPenalty(position), 0.0);
+  // Over the valve corners: unstable, the term's step and slope.
+  s.stability_valve_corners = true;
+  const double radius = stabilityOverValveCorners(sc, loop, stabilitySpeedGrid(), OperatingSlip::Peak).worst_radius;
+  EXPECT_NEAR(TuningObjective({sc}, s).stabilityRadius(position), radius, 1e-9);
+  EXPECT_NEAR(TuningObjective({sc}, s).stabilityPenalty(position), 10.0 * (1.0 + 100.0 * (radius - 1.0)), 1e-6);
 }
 
 TEST(AdrcTorqueLinearisation, AnObserverFasterThanTheSampleRateIsUnstableAsItsOwnEulerMatrixSays) {

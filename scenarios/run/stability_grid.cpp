@@ -5,6 +5,7 @@
 #include "controller/adrc_linearisation.hpp"
 #include "controller/adrc_torque_linearisation.hpp"
 #include "models/ground_loads.hpp"
+#include "scenarios/run/robustness_set.hpp"
 #include "scenarios/scenario.hpp"
 
 namespace lgsim {
@@ -56,6 +57,7 @@ StabilityReport stabilityGrid(const Scenario& sc, const LoopLinearisation& loop,
       p.carcass_damping_time_s = ac.mainTire().carcass_damping_time_s;
       p.valve = ac.brake;
       p.transducer_lag_s = sc.brakes.sensors.pressure_lag_s;
+      p.sensor_latency_s = sc.brakes.sensors.ideal ? 0.0 : sc.brakes.sensors.latency_s;
       StabilityPoint out{name, v, p.load_N, p.slip, 0.0, 0.0, 0.0};
       p.relaxation = true;
       const LinearisedLoop relaxed = loop(ctx, p);
@@ -67,6 +69,37 @@ StabilityReport stabilityGrid(const Scenario& sc, const LoopLinearisation& loop,
       report.worst_radius = std::max({report.worst_radius, out.radius_relaxed, out.radius_instantaneous});
       report.points.push_back(out);
     }
+  }
+  return report;
+}
+
+std::vector<ValveCorner> robustnessValveCorners() {
+  const RobustnessSetBounds& b = robustnessSetBounds();
+  const double lag_mid = 0.5 * (b.valve_lag_s.lo + b.valve_lag_s.hi);
+  std::vector<ValveCorner> corners;
+  for (double delay : {b.valve_delay_s.lo, b.valve_delay_s.hi})
+    for (double lag : {b.valve_lag_s.lo, lag_mid, b.valve_lag_s.hi})
+      for (double kb : {b.torque_gain_scale.lo, b.torque_gain_scale.hi})
+        corners.push_back({delay, lag, kb, b.sensor_latency_s.hi});
+  return corners;
+}
+
+StabilityReport stabilityOverValveCorners(const Scenario& sc, const LoopLinearisation& loop,
+                                          const std::vector<double>& speeds, OperatingSlip at,
+                                          std::vector<double>* per_corner) {
+  StabilityReport report = stabilityGrid(sc, loop, speeds, at);
+  if (per_corner != nullptr) per_corner->clear();
+  for (const ValveCorner& c : robustnessValveCorners()) {
+    Scenario plant = sc;
+    BrakeActuatorParams& valve = plant.setup.aircraft.brake;
+    valve.delay_s = c.delay_s;
+    valve.lag_s = c.lag_s;
+    valve.torque_gain_Nm_per_Pa = sc.brakes.nominal_valve.torque_gain_Nm_per_Pa * c.torque_gain_scale;
+    plant.brakes.sensors.ideal = false;  // the latency applies; the linearisation has no noise
+    plant.brakes.sensors.latency_s = c.sensor_latency_s;
+    const double radius = stabilityGrid(plant, loop, speeds, at).worst_radius;
+    if (per_corner != nullptr) per_corner->push_back(radius);
+    report.worst_radius = std::max(report.worst_radius, radius);
   }
   return report;
 }

@@ -52,6 +52,26 @@ using LoopLinearisation = std::function<LinearisedLoop(const ControllerContext&,
 [[nodiscard]] StabilityReport stabilityGrid(const Scenario& scenario, const LoopLinearisation& loop,
                                             const std::vector<double>& speeds_mps,
                                             OperatingSlip at = OperatingSlip::Peak);
+/// A plant of spec 11's valve box for the linearisation (the rate limit is inactive for small deviations).
+struct ValveCorner {
+  double delay_s = 0.0;
+  double lag_s = 0.0;
+  double torque_gain_scale = 1.0;  ///< plant Kb / nominal Kb
+  double sensor_latency_s = 0.0;   ///< the wheel-speed reading's age [s]
+};
+/// Spec 11's valve box (scenarios/run/robustness_set.hpp) at its edges: delay {3, 10} ms x lag {10, 20, 30} ms x Kb
+/// {0.8, 1.2} of nominal, each with the sensor latency at the set's largest (2 ms): 12 plants. The lag's middle is
+/// in it because the loop's radius is not monotone in the lag (a slower valve delays the tracking loop, but it also
+/// slows the mismatch the valve copy sees).
+[[nodiscard]] std::vector<ValveCorner> robustnessValveCorners();
+
+/// The grid for the scenario's plant, then again with each corner's valve, Kb and latency in the plant (the
+/// controller keeps its nominal models); `worst_radius` is the largest over all of them. `per_corner`, when given,
+/// receives each corner's own worst radius, in robustnessValveCorners()' order.
+[[nodiscard]] StabilityReport stabilityOverValveCorners(const Scenario& scenario, const LoopLinearisation& loop,
+                                                        const std::vector<double>& speeds_mps, OperatingSlip at,
+                                                        std::vector<double>* per_corner = nullptr);
+
 /// The paper form's ADRC (adrc) with these gains.
 [[nodiscard]] StabilityReport stabilityGrid(const Scenario& scenario, const AdrcParams& gains,
                                             const std::vector<double>& speeds_mps,

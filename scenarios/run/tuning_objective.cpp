@@ -10,6 +10,7 @@
 #include "controller/tuning/pso_bounds.hpp"
 #include "models/landing_model.hpp"
 #include "scenarios/run/metrics.hpp"
+#include "controller/adrc_torque_linearisation.hpp"
 #include "scenarios/run/stability_grid.hpp"
 #include "scenarios/run/tunable_controller.hpp"
 
@@ -113,12 +114,22 @@ double TuningObjective::combine(const std::vector<TuningCaseResult>& cases) cons
 }
 
 double TuningObjective::stabilityRadius(const std::vector<double>& position) const {
-  if (type() != "adrc") return 0.0;
-  return stabilityGrid(scenarios_.front(), paramsFor(position), stabilitySpeedGrid()).worst_radius;
+  const ControllerParams params = controllerAt(position);
+  LoopLinearisation loop;
+  if (const auto* g = std::get_if<AdrcParams>(&params)) {
+    loop = [g = *g](const ControllerContext& ctx, const SlipLoopPoint& p) { return linearisedAdrcLoop(g, ctx, p); };
+  } else if (const auto* g = std::get_if<AdrcTorqueParams>(&params)) {
+    loop = [g = *g](const ControllerContext& ctx, const SlipLoopPoint& p) { return linearisedAdrcTorqueLoop(g, ctx, p); };
+  } else {
+    return 0.0;
+  }
+  return settings_.stability_valve_corners
+             ? stabilityOverValveCorners(scenarios_.front(), loop, stabilitySpeedGrid(), OperatingSlip::Peak).worst_radius
+             : stabilityGrid(scenarios_.front(), loop, stabilitySpeedGrid()).worst_radius;
 }
 
 double TuningObjective::stabilityPenalty(const std::vector<double>& position) const {
-  if (settings_.stability_penalty <= 0.0 || type() != "adrc") return 0.0;
+  if (settings_.stability_penalty <= 0.0 || (type() != "adrc" && type() != "adrc_torque")) return 0.0;
   const double excess = stabilityRadius(position) - (1.0 - settings_.stability_margin);
   // A step, so that a stable candidate always beats an unstable one of similar landings, and a slope, so that the
   // swarm is led toward the stable region from wherever it starts.
@@ -182,6 +193,18 @@ void TuningBatchEvaluator::evaluate(const std::vector<std::vector<double>>& posi
     last_cost_s_[slot] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   });
 
+  // The stability term, on the pool as well (over the valve corners it is 13 grids of linearisations a candidate).
+  std::vector<double> stability(positions.size(), 0.0);
+  std::vector<std::string> stability_failure(positions.size());
+  pool_.parallelFor(candidates.size(), [&](std::size_t t) {
+    const std::size_t i = candidates[t];
+    try {
+      stability[i] = objective_.stabilityPenalty(positions[i]);
+    } catch (const std::exception& ex) {
+      stability_failure[i] = std::string("exception: ") + ex.what();
+    }
+  });
+
   for (std::size_t i : candidates) {
     PsoEvaluation& e = out[i];
     e = PsoEvaluation{};
@@ -195,9 +218,14 @@ void TuningBatchEvaluator::evaluate(const std::vector<std::vector<double>>& posi
       results.push_back(c.result);
     }
     if (e.failed) continue;
+    if (!stability_failure[i].empty()) {
+      e.failed = true;
+      e.failure = stability_failure[i];
+      continue;
+    }
     double f = 0.0;
     try {
-      f = objective_.fitness(positions[i], results);
+      f = objective_.combine(results) + stability[i];  // = fitness(position, results), the term computed above
     } catch (const std::exception& ex) {
       e.failed = true;
       e.failure = std::string("exception: ") + ex.what();

@@ -34,12 +34,15 @@ struct TuningObjectiveSettings {
   /// robust_combine and added to the combination of the others (the nominal scenarios).
   std::size_t robust_cases = 0;
   TuningRobustCombine robust_combine = TuningRobustCombine::Mean;
-  /// Stability term (issue 10 item 5, adrc only): each candidate's loop is linearised over the `lgsim stability`
-  /// grid of the first scenario (scenarios/run/stability_grid.hpp: 72-4 m/s on dry, wet and ice, at the peak slip,
-  /// both tire laws). When its |z|max exceeds 1 - stability_margin the candidate pays
+  /// Stability term (issue 10 item 5, adrc and adrc_torque): each candidate's loop is linearised over the
+  /// `lgsim stability` grid of the first scenario (scenarios/run/stability_grid.hpp: 72-4 m/s on dry, wet and ice,
+  /// at the peak slip, both tire laws). When its |z|max exceeds 1 - stability_margin the candidate pays
   /// stability_penalty * (1 + 100 * excess); 0: no stability term.
   double stability_penalty = 0.0;  ///< [fitness units], >= 0
   double stability_margin = 0.0;   ///< required 1 - |z|max [-], in [0, 1)
+  /// The |z|max of the term is the worst over the first scenario's plant and spec 11's valve box
+  /// (robustnessValveCorners: robust stability), not the first scenario's plant alone.
+  bool stability_valve_corners = false;
 };
 
 /// The fitness of one landing's metrics (without the time-limit penalty's dependence on anything else).
@@ -75,7 +78,8 @@ class TuningObjective {
   [[nodiscard]] double combine(const std::vector<TuningCaseResult>& cases) const;
   /// What operator() returns for a position whose cases are `cases`: combine(cases) plus the stability term.
   [[nodiscard]] double fitness(const std::vector<double>& position, const std::vector<TuningCaseResult>& cases) const;
-  /// |z|max of the candidate's linearised loop over the stability grid (adrc only; 0 for other controllers).
+  /// |z|max of the candidate's linearised loop over the stability grid, and over the valve corners when the
+  /// settings ask (adrc and adrc_torque; 0 for other controllers).
   [[nodiscard]] double stabilityRadius(const std::vector<double>& position) const;
   /// The stability term alone (0 when the term is off or the candidate meets the margin).
   [[nodiscard]] double stabilityPenalty(const std::vector<double>& position) const;
