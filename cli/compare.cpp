@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "cli/progress.hpp"
@@ -13,6 +14,7 @@
 #include "scenarios/run/full_precision.hpp"
 #include "scenarios/run/run_output.hpp"
 #include "scenarios/run/runner.hpp"
+#include "scenarios/io/controller_file.hpp"
 #include "scenarios/io/scenario_file.hpp"
 #include "gear_dynamics/errors.hpp"
 
@@ -35,6 +37,7 @@ struct Row {
   std::string scenario, controller;
   RunMetrics m;
   std::string error;  ///< the run failed (numerical trouble, a broken invariant): its message; the metrics are empty
+  std::optional<double> over_oracle;  ///< braking efficiency / the oracle's on the same scenario (spec 8), when run
 };
 
 std::string fixed(double v, int digits) {
@@ -45,11 +48,12 @@ std::string fixed(double v, int digits) {
 
 std::vector<std::string> cells(const Row& r) {
   const RunMetrics& m = r.m;
-  if (!r.error.empty()) return {r.scenario, r.controller, "failed (see compare.csv)", "-", "-", "-", "-", "-", "-"};
+  if (!r.error.empty()) return {r.scenario, r.controller, "failed (see compare.csv)", "-", "-", "-", "-", "-", "-", "-"};
   return {r.scenario,
           r.controller,
           fixed(m.stop_distance_m, 1) + (m.stopped ? "" : " (not stopped)"),
           m.braking_efficiency ? fixed(*m.braking_efficiency, 3) : "n/a",
+          r.over_oracle ? fixed(*r.over_oracle, 3) : "-",
           fixed(m.slip_in_band_fraction, 3),
           std::to_string(m.deep_skid_count),
           m.wheel_locked ? "yes" : "no",
@@ -57,8 +61,9 @@ std::vector<std::string> cells(const Row& r) {
           fixed(m.peak_slip, 3)};
 }
 
-const std::vector<std::string> kHeader = {"scenario", "controller", "stop distance [m]", "braking efficiency",
-                                          "slip in band", "deep skids", "wheel lock", "ITAE [s^2]", "peak slip"};
+const std::vector<std::string> kHeader = {"scenario",     "controller", "stop distance [m]", "braking efficiency",
+                                          "of oracle",    "slip in band", "deep skids", "wheel lock",
+                                          "ITAE [s^2]",   "peak slip"};
 
 /// compare.csv is for programs: snake_case names with the unit suffix, full precision, one quantity per column,
 /// flags as true/false, an empty cell where a value does not exist (efficiency of a run that did not stop).
@@ -67,7 +72,7 @@ const std::vector<std::string> kCsvHeader = {"scenario",        "controller",   
                                              "slip_in_band_fraction", "deep_skid_count", "deep_skid_longest_s",
                                              "wheel_locked",    "itae_s2",        "iae_s",
                                              "peak_slip",       "nose_load_peak_N", "main_load_peak_N",
-                                             "error"};
+                                             "efficiency_over_oracle", "wheel_lock_longest_s", "error"};
 
 std::string full(double v) { return fullPrecision(v); }
 
@@ -95,6 +100,8 @@ std::vector<std::string> csvCells(const Row& r) {
           full(m.peak_slip),
           full(m.nose_load_peak_N),
           full(m.main_load_peak_N),
+          r.over_oracle ? full(*r.over_oracle) : "",
+          full(m.wheel_lock_longest_s),
           ""};
 }
 
@@ -110,7 +117,8 @@ std::string csvField(const std::string& s) {
 
 int commandCompare(const CompareOptions& o) {
   const std::vector<std::string> controllers = splitList(o.controllers);
-  if (controllers.empty()) throw InputError("--controllers: give at least one controller type");
+  if (controllers.empty() && o.controller_files.empty())
+    throw InputError("--controllers: give at least one controller type (or --controller-file)");
   const auto& known = controllerTypes();
   for (const auto& c : controllers) {
     if (std::find(known.begin(), known.end(), c) == known.end()) {
@@ -122,6 +130,9 @@ int commandCompare(const CompareOptions& o) {
   // Load (and so check) every scenario with every controller before running anything.
   std::vector<Scenario> runs;
   std::vector<std::string> labels;
+  // A controller file's column is named after the file (its stem); its keys go before --set, as in lgsim run.
+  std::vector<std::pair<std::string, std::vector<std::string>>> files;
+  for (const auto& f : o.controller_files) files.emplace_back(std::filesystem::path(f).stem().string(), controllerFileOverrides(f));
   for (const auto& file : o.scenarios) {
     for (const auto& c : controllers) {
       std::vector<std::string> overrides = o.overrides;
@@ -129,6 +140,13 @@ int commandCompare(const CompareOptions& o) {
       if (!o.model.empty()) overrides.push_back("model=" + o.model);
       runs.push_back(loadScenarioFile(file, overrides));
       labels.push_back(c);
+    }
+    for (const auto& [label, keys] : files) {
+      std::vector<std::string> overrides = keys;
+      overrides.insert(overrides.end(), o.overrides.begin(), o.overrides.end());
+      if (!o.model.empty()) overrides.push_back("model=" + o.model);
+      runs.push_back(loadScenarioFile(file, overrides));
+      labels.push_back(label);
     }
   }
   OutputFolder folder(o.out_dir);  // checked before the runs; replaced whole when they have all succeeded
@@ -157,6 +175,17 @@ int commandCompare(const CompareOptions& o) {
     rows.push_back({runs[i].name, labels[i], r.metrics, ""});
   }
   line.update(runs.size());
+  // Spec 8: where the oracle ran on the same scenario file and model, each run's efficiency over the oracle's.
+  const std::size_t per_scenario = runs.size() / std::max<std::size_t>(o.scenarios.size(), 1);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::size_t first = i - i % per_scenario;
+    for (std::size_t k = first; k < first + per_scenario; ++k) {
+      if (labels[k] != "oracle" || !rows[k].error.empty() || !rows[k].m.braking_efficiency) continue;
+      if (rows[i].error.empty() && rows[i].m.braking_efficiency && *rows[k].m.braking_efficiency > 0.0)
+        rows[i].over_oracle = *rows[i].m.braking_efficiency / *rows[k].m.braking_efficiency;
+      break;
+    }
+  }
 
   std::ostringstream csv, md;
   for (std::size_t j = 0; j < kCsvHeader.size(); ++j) csv << (j ? "," : "") << kCsvHeader[j];

@@ -157,6 +157,9 @@ int main(int argc, char** argv) {
   compare_cmd->add_option("scenarios", compare.scenarios, "scenario files")->required();
   compare_cmd->add_option("--controllers", compare.controllers, "comma-separated controller types")
       ->capture_default_str();
+  compare_cmd->add_option("--controller-file", compare.controller_files,
+                          "one more controller, from a controller file (lgsim tune's best_controller.yaml, "
+                          "controller/gains/*.yaml), named after the file (repeatable)");
   compare_cmd->add_option("--model", compare.model, "override each scenario's model")
       ->check(CLI::IsMember(lgsim::modelNames()));
   compare_cmd->add_option("--out", compare.out_dir, "output folder for compare.csv and compare.md")
