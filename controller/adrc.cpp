@@ -92,7 +92,7 @@ double AdrcController::update(const ControllerInput& in) {
   // ESO (Eq. 18), fed the torque rate that acted over the last sample.
   eso_.step(y, b0_ * eso_input_rate_, adrc::EsoGains{p_.beta01, p_.beta02, p_.beta03, p_.delta}, h);
   // TD (Eq. 17): the arranged transient toward lambda_ref.
-  td_.step(ctx_.slip_ref, p_.r0, p_.h0_s, h);
+  td_.step(slipReferenceAt(ctx_, in.sensors.ground_speed_mps), p_.r0, p_.h0_s, h);
   // NLSEF (Eq. 19).
   const double e1 = td_.v1 - eso_.z1;
   const double e2 = td_.v2 - eso_.z2;

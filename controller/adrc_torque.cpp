@@ -45,7 +45,7 @@ double AdrcTorqueController::update(const ControllerInput& in) {
   // The ESO's Euler step in two halves: the correction by this sample's slip now, so that the law sees it at once;
   // the prediction in onCommandApplied, with the torque that will act over the coming sample.
   eso_.correct(in.sensors.slip, p_.beta01, p_.beta02, p_.delta, h);
-  td_.step(ctx_.slip_ref, p_.r0, p_.h0_s, h);
+  td_.step(slipReferenceAt(ctx_, in.sensors.ground_speed_mps), p_.r0, p_.h0_s, h);
   // The torque acting now, for the slip-rate estimate z2 + b0 Tb: (b) the valve copy's, (a) the last command
   // applied, (c) the transducer's reading.
   if (p_.eso_feed == EsoFeed::MeasuredPressure) measured_torque_Nm_ = brakeTorqueCapacity(ctx_.brake, in.sensors.brake_pressure_Pa);

@@ -17,6 +17,8 @@ const std::vector<std::string>& controllerTypes() {
 void ControllerConfig::validate() const {
   requireInRange("sample_time", "s", sample_time_s, 1e-5, 0.1);
   requireInRange("slip_ref", "", slip_ref, 0.0, 1.0, true, true);
+  requireInRange("slip_ref_taper_speed", "mps", slip_ref_taper_speed_mps, 0.0, 100.0);
+  requireInRange("wheel_radius", "m", wheel_radius_m, 0.0, 10.0);
   std::visit([](const auto& p) { p.validate(); }, params);
 }
 
@@ -24,7 +26,8 @@ ControllerContext BrakeSystemSpec::context() const {
   ControllerContext ctx;
   ctx.sample_time_s = controller.sample_time_s;
   ctx.slip_ref = controller.slip_ref;
-  ctx.wheel_radius_m = nominal_wheel.rolling_radius_m;
+  ctx.slip_ref_taper_speed_mps = controller.slip_ref_taper_speed_mps;
+  ctx.wheel_radius_m = controller.wheel_radius_m > 0.0 ? controller.wheel_radius_m : nominal_wheel.rolling_radius_m;
   ctx.wheel_inertia_kgm2 = nominal_wheel.spin_inertia_kgm2;
   ctx.wheel_bearing_damping_Nms = nominal_wheel.bearing_damping_Nms;
   ctx.brake = nominal_valve;  // controllers are designed for the nominal valve, not the plant's variation

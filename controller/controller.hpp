@@ -4,6 +4,8 @@
 // Controllers are Simbody-free: the models own the sampling (an event handler in the multibody model).
 #pragma once
 
+#include <algorithm>
+
 #include <memory>
 #include <string>
 
@@ -32,6 +34,7 @@ struct ControllerInput {
 struct ControllerContext {
   double sample_time_s = 0.001;     ///< h [s]
   double slip_ref = 0.10;           ///< lambda_ref: desired slip [-]
+  double slip_ref_taper_speed_mps = 0.0;  ///< v_t of slipReferenceAt [m/s]; 0: the reference is slip_ref at every speed
   double wheel_radius_m = 0.35;     ///< r: nominal rolling radius [m]
   double wheel_inertia_kgm2 = 3.6;  ///< Jw: braked-wheel spin inertia [kg m^2]
   double wheel_bearing_damping_Nms = 1.0;  ///< Bw [N m s]
@@ -40,6 +43,15 @@ struct ControllerContext {
   /// kRightChannel of a port that brakes wheels apart (models/brake_port.hpp; set by the assembler).
   int channel = kLumpedChannel;
 };
+
+/// The slip reference at measured ground speed v: slip_ref, and below the taper speed v_t slip_ref max(v / v_t, 1/2).
+/// Why: the measured slip's noise is sigma_omega r / v (0.014 at 5 m/s with spec 11's 0.2 rad/s), the size of the
+/// margin between slip_ref 0.10 and the peak (0.117-0.130); at low speed a reference nearer the peak lets the noise
+/// carry the wheel past it, while the distance left to brake there is short.
+[[nodiscard]] inline double slipReferenceAt(const ControllerContext& ctx, double ground_speed_mps) {
+  if (!(ctx.slip_ref_taper_speed_mps > 0.0) || ground_speed_mps >= ctx.slip_ref_taper_speed_mps) return ctx.slip_ref;
+  return ctx.slip_ref * std::max(ground_speed_mps / ctx.slip_ref_taper_speed_mps, 0.5);
+}
 
 /// A sampled anti-skid controller. Parameters are fixed at construction (a PSO particle is one
 /// parameter set); reset() gives a fresh state, so one object can run many landings.

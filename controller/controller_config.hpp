@@ -26,6 +26,11 @@ using ControllerParams = std::variant<PilotPressureParams, ConstantPressureParam
 struct ControllerConfig {
   double sample_time_s = 0.001;  ///< h [s], > 0
   double slip_ref = 0.10;        ///< lambda_ref [-], in (0, 1)
+  /// Below this measured speed the reference tapers (slipReferenceAt, controller.hpp); 0: off [m/s], in [0, 100].
+  double slip_ref_taper_speed_mps = 0.0;
+  /// The rolling radius the anti-skid converts the wheel speed with and designs for (its calibration of r) [m];
+  /// 0: the aircraft's main-wheel rolling_radius_m.
+  double wheel_radius_m = 0.0;
   ControllerParams params = OracleParams{};
 
   /// The `controller.type` name of params.

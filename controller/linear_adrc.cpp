@@ -49,7 +49,7 @@ double LinearAdrcController::update(const ControllerInput& in) {
   b0_ = ctx_.wheel_radius_m / (ctx_.wheel_inertia_kgm2 * v);
   // The law acts on z(k), the estimate from the samples before this one; the ESO then steps with this
   // sample's y and the input actually applied over the coming sample (onCommandApplied).
-  const double u0 = linearAdrcLaw(ctx_.slip_ref, eso_, p_.controller_bandwidth_radps);
+  const double u0 = linearAdrcLaw(slipReferenceAt(ctx_, in.sensors.ground_speed_mps), eso_, p_.controller_bandwidth_radps);
   const double u = (u0 - eso_.z3) / b0_;
   return output_.command(in.t_s, u, in.pilot_pressure_Pa, h);
 }

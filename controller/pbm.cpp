@@ -20,7 +20,7 @@ void PbmController::reset(const ControllerInput& first) {
   pilot_Pa_ = first.pilot_pressure_Pa;
   bias_Pa_ = p_.initial_bias_fraction * first.pilot_pressure_Pa;
   const auto& s = first.sensors;
-  previous_error_mps_ = s.ground_speed_mps - s.wheel_omega_radps * ctx_.wheel_radius_m - ctx_.slip_ref * s.ground_speed_mps;
+  previous_error_mps_ = s.ground_speed_mps - s.wheel_omega_radps * ctx_.wheel_radius_m - slipReferenceAt(ctx_, s.ground_speed_mps) * s.ground_speed_mps;
 }
 
 double PbmController::update(const ControllerInput& in) {
@@ -28,7 +28,7 @@ double PbmController::update(const ControllerInput& in) {
   const auto& s = in.sensors;
   pilot_Pa_ = in.pilot_pressure_Pa;
   const double v = s.ground_speed_mps;
-  const double error = v - s.wheel_omega_radps * ctx_.wheel_radius_m - ctx_.slip_ref * v;  // slip-velocity error
+  const double error = v - s.wheel_omega_radps * ctx_.wheel_radius_m - slipReferenceAt(ctx_, v) * v;  // slip-velocity error
   const double error_rate = (error - previous_error_mps_) / h;
   previous_error_mps_ = error;
   // The bias: pulled down in proportion to how far and how long the wheel skids, creeping up between skids.

@@ -22,7 +22,7 @@ void PidController::reset(const ControllerInput& first) {
 double PidController::update(const ControllerInput& in) {
   const double h = ctx_.sample_time_s;
   const double slip = in.sensors.slip;
-  const double error = ctx_.slip_ref - slip;
+  const double error = slipReferenceAt(ctx_, in.sensors.ground_speed_mps) - slip;
   const double slip_rate = (slip - previous_slip_) / h;
   previous_slip_ = slip;
   const double without_integral = p_.kp_Pa * error - p_.kd_Pa_s * slip_rate;

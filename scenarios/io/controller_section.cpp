@@ -112,6 +112,9 @@ ControllerConfig readControllerSection(YamlMap m, const BrakeActuatorParams& val
   c.sample_time_s = m.number("sample_time_s", 0.001, 1e-5, 0.1);
   c.slip_ref = m.number("slip_ref", 0.10, 0.0, 1.0);
   if (!(c.slip_ref > 0.0 && c.slip_ref < 1.0)) throw m.error("slip_ref", "must be in (0, 1)");
+  c.slip_ref_taper_speed_mps = m.number("slip_ref_taper_speed_mps", 0.0, 0.0, 100.0);
+  c.wheel_radius_m = m.number("wheel_radius_m", 0.0, 0.0, 10.0);
+  if (c.wheel_radius_m != 0.0 && !(c.wheel_radius_m >= 0.05)) throw m.error("wheel_radius_m", "must be 0 (the aircraft's) or at least 0.05 m");
   c.params = readTypeKeys(m, type, c, valve);
   m.finish();
   // The type's own ranges (each Params::validate names its field; the key has the same stem).
