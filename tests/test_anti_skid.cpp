@@ -9,6 +9,7 @@
 #include "scenarios/io/scenario_file.hpp"
 #include "scenarios/run/metrics.hpp"
 #include "scenarios/run/runner.hpp"
+#include "controller/brake_system.hpp"
 #include "scenarios/scenario.hpp"
 #include "tests/support/files.hpp"
 #include "tests/support/setups.hpp"
@@ -84,6 +85,84 @@ TEST(AntiSkid, LockedWheelSettingsAreChecked) {
   AntiSkidSettings bad;
   bad.locked_wheel_reapply_slip = 0.7;
   EXPECT_THROW(bad.validate(), FieldRangeError);
+}
+
+TEST(SlipReference, TapersBelowItsSpeedToHalfAtHalfThatSpeed) {
+  ControllerContext ctx;
+  ctx.slip_ref = 0.10;
+  EXPECT_EQ(slipReferenceAt(ctx, 3.0), 0.10);  // off: the same at every speed
+  ctx.slip_ref_taper_speed_mps = 10.0;
+  EXPECT_EQ(slipReferenceAt(ctx, 40.0), 0.10);
+  EXPECT_EQ(slipReferenceAt(ctx, 10.0), 0.10);
+  EXPECT_DOUBLE_EQ(slipReferenceAt(ctx, 8.0), 0.08);  // slip_ref v / v_t
+  EXPECT_DOUBLE_EQ(slipReferenceAt(ctx, 5.0), 0.05);
+  EXPECT_DOUBLE_EQ(slipReferenceAt(ctx, 2.0), 0.05);  // held at half
+}
+
+/// Keeps what it was given: the measured slip of the last sample.
+class RecordingController final : public Controller {
+ public:
+  [[nodiscard]] std::string type() const override { return "recording"; }
+  void reset(const ControllerInput&) override {}
+  [[nodiscard]] double update(const ControllerInput& in) override {
+    measured_slip = in.sensors.slip;
+    return 0.0;
+  }
+  double measured_slip = 0.0;
+};
+
+TEST(WheelRadiusCalibration, TheMeasuredSlipUsesTheCalibratedRadius) {
+  // Spec 10: a real sensor computes 1 - omega r / v with its own r, not the loaded radius R the tire rolls on. A
+  // wheel at true slip 0.10 on R = 0.36 m reads 1 - 0.9 r / R: with r = 0.35, 0.125 (so a controller holding 0.10
+  // on that reading brakes the tire at 1 - 0.9 R / r = 0.074); calibrated to r = R, 0.10.
+  PlantTruth truth;
+  truth.t_s = 0.0;
+  truth.speed_mps = 40.0;
+  truth.rolling_radius_m = 0.36;
+  truth.slip = 0.10;
+  truth.wheel_omega_radps = truth.speed_mps * (1.0 - truth.slip) / truth.rolling_radius_m;
+  SensorSettings sensors;
+  sensors.ideal = false;  // no noise, no quantum, no latency, the true ground speed: only the radius differs
+  BrakeSystemSpec spec = test::landingOn("dry").brakes;
+  spec.sensors = sensors;
+  for (double calibration : {0.0, 0.36}) {
+    spec.controller.wheel_radius_m = calibration;
+    auto recorder = std::make_unique<RecordingController>();
+    RecordingController* seen = recorder.get();
+    AntiSkidBrakeSystem brakes(std::move(recorder), spec.anti_skid, spec.context(), spec.sensors);
+    brakes.reset(truth, 10e6, true);
+    (void)brakes.sample(truth, 10e6);
+    const double r = calibration > 0.0 ? calibration : spec.nominal_wheel.rolling_radius_m;
+    EXPECT_NEAR(seen->measured_slip, 1.0 - 0.9 * r / truth.rolling_radius_m, 1e-12) << calibration;
+  }
+}
+
+TEST(WheelRadiusCalibration, OnTheMultibodyModelTheTireSlipFollowsTheRadiusRatio) {
+  // The controller holds its measured slip at slip_ref; the tire then runs at 1 - (1 - slip_ref) R / r, R the loaded
+  // radius (about 0.36 m at speed: lift and the braking load transfer unload the main tires, docs/model.md 6.2).
+  // So with the aircraft's r = 0.35 the tire brakes at about 0.075 on dry, and with r calibrated to 0.358 at about
+  // 0.095. Checked over the braking above 20 m/s against R taken from the same rows (R = v (1 - slip) / omega).
+  for (double calibration : {0.0, 0.358}) {
+    std::vector<std::string> overrides = {"model=multibody", "sensors={ideal: false}", "controller.type=adrc_torque",
+                                          "anti_skid.locked_wheel_protection=false"};
+    if (calibration > 0.0) overrides.push_back("controller.wheel_radius_m=" + std::to_string(calibration));
+    const Scenario sc = loadScenarioFile(std::string(LGSIM_SOURCE_DIR) + "/scenarios/dry.yaml", overrides);
+    const RunResult run = runScenario(sc);
+    double slip = 0.0, expected = 0.0;
+    int n = 0;
+    for (const OutputRow& row : run.record.rows) {
+      if (row.v_mps < 20.0 || row.t_s < 0.5 || row.wheel_omega_radps <= 0.0) continue;
+      const double R = row.v_mps * (1.0 - row.slip) / row.wheel_omega_radps;
+      const double r = calibration > 0.0 ? calibration : sc.setup.aircraft.mainWheel().rolling_radius_m;
+      slip += row.slip;
+      expected += 1.0 - (1.0 - sc.brakes.controller.slip_ref) * R / r;
+      ++n;
+    }
+    ASSERT_GT(n, 100);
+    EXPECT_NEAR(slip / n, expected / n, 0.003) << calibration;  // the loop's tracking error on dry
+    if (calibration == 0.0) EXPECT_LT(slip / n, 0.085);
+    if (calibration > 0.0) EXPECT_GT(slip / n, 0.09);
+  }
 }
 
 }  // namespace
