@@ -11,7 +11,7 @@ namespace lgsim::cli {
 
 struct CompareOptions {
   std::vector<std::string> scenarios;
-  std::string controllers = "adrc,ladrc,pbm,pid,bang_bang,none,oracle";  ///< comma-separated
+  std::string controllers = "adrc,adrc_torque,ladrc,pbm,pid,bang_bang,none,oracle";  ///< comma-separated
   std::vector<std::string> controller_files;  ///< --controller-file: one more column each, named after the file
   std::string model;                       ///< empty: each scenario's own
   std::string out_dir = "results/compare";
