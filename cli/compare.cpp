@@ -131,8 +131,17 @@ int commandCompare(const CompareOptions& o) {
   std::vector<Scenario> runs;
   std::vector<std::string> labels;
   // A controller file's column is named after the file (its stem); its keys go before --set, as in lgsim run.
+  // Labels are unique (they name the run folders and the figures' groups): a stem that is a type in the list, or
+  // another file's stem, gets _2, _3, ...; so a file named oracle.yaml never becomes the oracle reference.
   std::vector<std::pair<std::string, std::vector<std::string>>> files;
-  for (const auto& f : o.controller_files) files.emplace_back(std::filesystem::path(f).stem().string(), controllerFileOverrides(f));
+  std::vector<std::string> taken = controllers;
+  for (const auto& f : o.controller_files) {
+    const std::string stem = std::filesystem::path(f).stem().string();
+    std::string label = stem;
+    for (int k = 2; std::find(taken.begin(), taken.end(), label) != taken.end(); ++k) label = stem + "_" + std::to_string(k);
+    taken.push_back(label);
+    files.emplace_back(label, controllerFileOverrides(f));
+  }
   for (const auto& file : o.scenarios) {
     for (const auto& c : controllers) {
       std::vector<std::string> overrides = o.overrides;

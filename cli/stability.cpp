@@ -7,6 +7,7 @@
 #include "gear_dynamics/errors.hpp"
 #include "scenarios/io/controller_file.hpp"
 #include "scenarios/io/scenario_file.hpp"
+#include "scenarios/io/strict_yaml.hpp"
 #include "controller/adrc_torque_linearisation.hpp"
 #include "scenarios/run/stability_grid.hpp"
 
@@ -38,9 +39,10 @@ int runStabilityCommand(const StabilityOptions& o) {
   // A controller file names its type (absent: adrc, so a gains file is one); the paper form's gains file is read
   // as its gains_file (its form and compensation keys included), the torque form's keys as controller keys.
   std::vector<std::string> overrides = controllerFileOverrides(o.gains_file);
-  if (overrides.front() == "controller.type=adrc") {
+  const bool names_its_type = loadYamlFile(o.gains_file)["type"].IsDefined();
+  if (overrides.front() == "controller.type=adrc" && !names_its_type) {
     overrides = {"controller.type=adrc", "controller.gains_file=" + std::filesystem::absolute(o.gains_file).string()};
-  } else if (overrides.front() != "controller.type=adrc_torque") {
+  } else if (overrides.front() != "controller.type=adrc_torque" && overrides.front() != "controller.type=adrc") {
     throw InputError(o.gains_file + ": key 'type': lgsim stability linearises adrc and adrc_torque, not '" +
                      overrides.front().substr(std::string("controller.type=").size()) + "'");
   }

@@ -680,7 +680,8 @@ int runTuneCommand(const TuneOptions& given_options) {
   writeFileAtomically(staging / "convergence.csv", csvOfHistory(r));
   // The ADRC's result is a gains file (lgsim run --gains); a baseline's a controller file (--controller-file).
   const std::string best_file = type == "adrc" ? "best_gains.yaml" : "best_controller.yaml";
-  writeControllerFile((staging / best_file).string(), objective.controllerAt(r.best_position), how.str());
+  writeControllerFile((staging / best_file).string(), objective.controllerAt(r.best_position),
+                      objective.scenarios().front().brakes.controller, how.str());
 
   nlohmann::json j;
   j["best_fitness"] = r.best_fitness;

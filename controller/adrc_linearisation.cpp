@@ -23,9 +23,9 @@ LinearisedLoop loopFromMap(int n, double h, const std::function<Eigen::VectorXd(
   LinearisedLoop out;
   out.A.resize(n, n);
   for (int j = 0; j < n; ++j) out.A.col(j) = step(Eigen::VectorXd::Unit(n, j));
-  const Eigen::EigenSolver<Eigen::MatrixXd> es(out.A, /*computeEigenvectors=*/false);
-  for (int i = 0; i < es.eigenvalues().size(); ++i) {
-    const std::complex<double> z = es.eigenvalues()(i);
+  const Eigen::VectorXcd eigenvalues = balancedEigenvalues(out.A);
+  for (int i = 0; i < eigenvalues.size(); ++i) {
+    const std::complex<double> z = eigenvalues(i);
     if (std::abs(z) <= out.spectral_radius) continue;
     out.spectral_radius = std::abs(z);
     out.dominant_frequency_Hz = std::abs(std::arg(z)) / (2.0 * M_PI * h);
@@ -73,10 +73,38 @@ Eigen::Matrix2d linearisedTrackingDifferentiator(double h, double h0) {
   return T;
 }
 
+Eigen::VectorXcd balancedEigenvalues(const Eigen::MatrixXd& matrix) {
+  Eigen::MatrixXd A = matrix;
+  const int n = static_cast<int>(A.rows());
+  // Scale row i down and column i up by a power of 2 f until their off-diagonal norms are within a factor 2 of
+  // each other (the similarity keeps the eigenvalues; 2 keeps the scaling exact in floating point).
+  for (bool converged = false; !converged;) {
+    converged = true;
+    for (int i = 0; i < n; ++i) {
+      double c = 0.0, r = 0.0;
+      for (int j = 0; j < n; ++j) {
+        if (j == i) continue;
+        c += std::abs(A(j, i));
+        r += std::abs(A(i, j));
+      }
+      if (c == 0.0 || r == 0.0) continue;
+      const double s = c + r;
+      double f = 1.0;
+      for (double g = r / 2.0; c < g; c *= 4.0) f *= 2.0;
+      for (double g = r * 2.0; c > g; c /= 4.0) f /= 2.0;
+      if ((c + r) / f < 0.95 * s) {
+        converged = false;
+        A.row(i) /= f;
+        A.col(i) *= f;
+      }
+    }
+  }
+  return Eigen::EigenSolver<Eigen::MatrixXd>(A, /*computeEigenvectors=*/false).eigenvalues();
+}
+
 double spectralRadius(const Eigen::MatrixXd& A) {
-  const Eigen::EigenSolver<Eigen::MatrixXd> es(A, /*computeEigenvectors=*/false);
   double rho = 0.0;
-  for (int i = 0; i < es.eigenvalues().size(); ++i) rho = std::max(rho, std::abs(es.eigenvalues()(i)));
+  for (const std::complex<double>& z : balancedEigenvalues(A)) rho = std::max(rho, std::abs(z));
   return rho;
 }
 
@@ -105,22 +133,23 @@ LinearisedLoop linearisedAdrcLoop(const AdrcParams& g, const ControllerContext& 
   const bool filter = g.measurement_td_h0_s > 0.0;
   const int o_d = np, o_td = o_d + nd, o_z = o_td + 2, o_tc = o_z + 3, o_r = o_tc + 1, o_c = o_r + 1;
   const int o_w = o_c + (copy ? 1 + nc : 0);
-  const SlipMeasurementDelay latency{o_w + (filter ? 2 : 0), static_cast<int>(std::lround(p.sensor_latency_s / h))};
+  const SlipMeasurementDelay latency{o_w + (filter ? 2 : 0), latencySamples(p.sensor_latency_s, h)};
   const int n = latency.offset + latency.samples;
 
   const double r = ctx.wheel_radius_m, v = p.speed_mps;
+  const double measurement_radius = p.measurement_radius_m > 0.0 ? p.measurement_radius_m : p.radius_m;
   const double b0 = g.b0_mode == AdrcB0Mode::Scheduled ? r / (ctx.wheel_inertia_kgm2 * v)
                                                        : r / (ctx.wheel_inertia_kgm2 * g.b0_speed_mps);
   const double Kb_nominal = ctx.brake.torque_gain_Nm_per_Pa;
   const Eigen::Matrix2d TD = linearisedTrackingDifferentiator(h, g.h0_s);
   const double beta02 = g.beta02 * falSlope(0.5, g.delta), beta03 = g.beta03 * falSlope(0.25, g.delta);
   const double k1 = g.k1 * falSlope(g.alpha1, g.delta), k2 = g.k2 * falSlope(g.alpha2, g.delta);
-  const double copy_phi = std::exp(-h / ctx.brake.lag_s);  // the copy's lag over one sample
+  const double copy_phi = valveCopyLagFactor(ctx.brake, h);  // the copy's lag over one sample, as it integrates it
 
   auto step = [&](const Eigen::VectorXd& x) {
     Eigen::VectorXd y = Eigen::VectorXd::Zero(n);
     // Measurement: the kinematic slip, as old as the sensor's latency.
-    const double slip_now = -p.radius_m / v * x(0);
+    const double slip_now = -measurement_radius / v * x(0);
     latency.shift(x, slip_now, y);
     double slip = latency.measured(x, slip_now);
     if (filter) {

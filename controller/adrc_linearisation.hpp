@@ -8,7 +8,7 @@
 //                                                                            for small deviations)
 //   tau_m d(Pm)/dt = d(P) - d(Pm)                                          (pressure transducer, feed (c))
 // discretised exactly over h with the command held (zero-order hold, spec 10), the transport delay as
-// round(delay / h) discrete delay states, the wheel-speed sensor's latency likewise on the measured slip. Controller: the ADRC's update (controller/adrc.cpp) with fhan and fal in
+// round(delay / h) discrete delay states, the wheel-speed sensor's latency as ceil(latency / h) on the measured slip. Controller: the ADRC's update (controller/adrc.cpp) with fhan and fal in
 // their linear zones (|e| <= delta: fal(e, alpha, delta) = e / delta^(1 - alpha); near the origin
 // fhan(x1, x2, r, h0) = -(x1 + 2 h0 x2) / h0^2), b0 = r / (Jw v), sensors without noise (the latency kept), the ESO fed as the parameters say
 // and, with measurement_td_h0_s > 0, the measured slip through the measurement TD (two more states).
@@ -40,13 +40,22 @@ struct SlipLoopPoint {
   double bearing_damping_Nms = 1.0; ///< Bw [N m s]
   BrakeActuatorParams valve;        ///< the plant's valve and torque gain
   double transducer_lag_s = 0.0;    ///< tau_m of the pressure transducer (feed (c)) [s]
-  double sensor_latency_s = 0.0;    ///< the wheel-speed reading's age, as round(latency / h) delay states [s]
+  double sensor_latency_s = 0.0;    ///< the wheel-speed reading's age, as latencySamples() delay states [s]
+  /// The radius the sensor converts wheel speed with: 0, the plant's radius_m (ideal sensors give the tire's
+  /// slip); otherwise the controller's (a non-ideal sensor's r, spec 10) [m].
+  double measurement_radius_m = 0.0;
 };
+
+/// The samples a reading `latency` old lags by: the sensor (controller/sensors.cpp) hands over the newest reading at
+/// least that old, so ceil(latency / h) (0 for no latency).
+[[nodiscard]] inline int latencySamples(double latency_s, double h_s) {
+  return latency_s > 0.0 ? static_cast<int>(std::ceil(latency_s / h_s - 1e-9)) : 0;
+}
 
 /// The measured slip with the sensor's latency: a line of past slips, newest first, that the loop carries.
 struct SlipMeasurementDelay {
   int offset = 0;   ///< the line's first state in the loop's vector
-  int samples = 0;  ///< round(latency / h); 0: the slip of this sample
+  int samples = 0;  ///< latencySamples(); 0: the slip of this sample
   /// What the controller reads at t_k given the loop's state x (the slip `now` from the plant's state).
   [[nodiscard]] double measured(const Eigen::VectorXd& x, double now) const {
     return samples == 0 ? now : x(offset + samples - 1);
@@ -87,7 +96,12 @@ struct LinearisedLoop {
 /// The tracking differentiator's one-sample matrix in fhan's linear zone: (v1, v2) -> (v1, v2) next.
 [[nodiscard]] Eigen::Matrix2d linearisedTrackingDifferentiator(double h_s, double h0_s);
 
-/// Largest eigenvalue magnitude of a square matrix.
+/// The eigenvalues of a square matrix, computed on a diagonally balanced copy D^-1 A D (powers of 2, Parlett and
+/// Reinsch 1969): the loop matrices mix pascals with slips and radians per second, entries from 1e-9 to 1e8, on
+/// which the unbalanced QR iteration loses up to 1e-2 in |z|.
+[[nodiscard]] Eigen::VectorXcd balancedEigenvalues(const Eigen::MatrixXd& A);
+
+/// Largest eigenvalue magnitude of a square matrix (balancedEigenvalues).
 [[nodiscard]] double spectralRadius(const Eigen::MatrixXd& A);
 
 /// The loop matrix built column by column from its one-sample linear map (applied to unit vectors), with its

@@ -27,20 +27,21 @@ LinearisedLoop linearisedAdrcTorqueLoop(const AdrcTorqueParams& g, const Control
   const int o_d = np, o_td = o_d + nd, o_z = o_td + 2, o_f = o_z + 2;
   const SlipMeasurementDelay latency{
       o_f + (feed == EsoFeed::SaturatedRate ? 1 : feed == EsoFeed::ValveModel ? 1 + nc : 0),
-      static_cast<int>(std::lround(p.sensor_latency_s / h))};
+      latencySamples(p.sensor_latency_s, h)};
   const int n = latency.offset + latency.samples;
 
   const double v = p.speed_mps;
+  const double measurement_radius = p.measurement_radius_m > 0.0 ? p.measurement_radius_m : p.radius_m;
   const double b0 = adrcTorqueB0(ctx, v);
   const double Kb = ctx.brake.torque_gain_Nm_per_Pa;  // the controller's nominal gain
   const Eigen::Matrix2d TD = linearisedTrackingDifferentiator(h, g.h0_s);
   const double beta02 = g.beta02 * falSlope(0.5, g.delta);
   const double k1 = g.k1 * falSlope(g.alpha1, g.delta), k2 = g.k2 * falSlope(g.alpha2, g.delta);
-  const double copy_phi = std::exp(-h / ctx.brake.lag_s);  // the copy's lag over one sample
+  const double copy_phi = valveCopyLagFactor(ctx.brake, h);  // the copy's lag over one sample, as it integrates it
 
   auto step = [&](const Eigen::VectorXd& x) {
     Eigen::VectorXd y = Eigen::VectorXd::Zero(n);
-    const double slip_now = -p.radius_m / v * x(0);  // the kinematic slip, read as old as the sensor's latency
+    const double slip_now = -measurement_radius / v * x(0);  // the slip as read, as old as the sensor's latency
     latency.shift(x, slip_now, y);
     const double slip = latency.measured(x, slip_now);
     // correct()

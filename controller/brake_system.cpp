@@ -19,6 +19,7 @@ void ControllerConfig::validate() const {
   requireInRange("slip_ref", "", slip_ref, 0.0, 1.0, true, true);
   requireInRange("slip_ref_taper_speed", "mps", slip_ref_taper_speed_mps, 0.0, 100.0);
   requireInRange("wheel_radius", "m", wheel_radius_m, 0.0, 10.0);
+  if (wheel_radius_m != 0.0) requireInRange("wheel_radius", "m", wheel_radius_m, 0.05, 10.0);  // 0: the aircraft's
   std::visit([](const auto& p) { p.validate(); }, params);
 }
 

@@ -5,6 +5,15 @@
 
 namespace lgsim {
 
+int valveCopySubsteps(const BrakeActuatorParams& valve, double h_s) {
+  return std::max(1, static_cast<int>(std::ceil(h_s / (valve.lag_s / 20.0))));
+}
+
+double valveCopyLagFactor(const BrakeActuatorParams& valve, double h_s) {
+  const int n = valveCopySubsteps(valve, h_s);
+  return std::pow(1.0 - h_s / (n * valve.lag_s), n);
+}
+
 ValveModelCopy::ValveModelCopy(BrakeActuatorParams valve) : valve_(valve), delay_line_(valve.delay_s, 0.0) {}
 
 void ValveModelCopy::reset(double /*t_s*/) {
@@ -16,7 +25,7 @@ double ValveModelCopy::applyAndAdvance(double t_s, double command_Pa, double h_s
   delay_line_.issue(t_s, command_Pa);
   const double torque_before = torque();
   // Explicit Euler in sub-steps well below the lag (15 ms): the copy need not be exact, only close.
-  const int substeps = std::max(1, static_cast<int>(std::ceil(h_s / (valve_.lag_s / 20.0))));
+  const int substeps = valveCopySubsteps(valve_, h_s);
   const double dt = h_s / substeps;
   double t = t_s;
   for (int i = 0; i < substeps; ++i) {

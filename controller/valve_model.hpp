@@ -7,6 +7,12 @@
 
 namespace lgsim {
 
+/// The explicit-Euler sub-steps the valve copy takes over a sample of length h (well below the lag: tau / 20 each).
+[[nodiscard]] int valveCopySubsteps(const BrakeActuatorParams& valve, double h_s);
+/// The copy's pressure factor over one sample in the lag's linear range (no rate limit, no clamp):
+/// P(t + h) = f P(t) + (1 - f) Pc with f = (1 - h / (n tau))^n, n = valveCopySubsteps (a command held over the sample).
+[[nodiscard]] double valveCopyLagFactor(const BrakeActuatorParams& valve, double h_s);
+
 class ValveModelCopy {
  public:
   explicit ValveModelCopy(BrakeActuatorParams valve);

@@ -6,9 +6,12 @@
 
 #include <cmath>
 #include <complex>
+#include <deque>
 
 #include "controller/adrc_linearisation.hpp"
 #include "controller/adrc_torque_linearisation.hpp"
+#include "controller/sensors.hpp"
+#include "controller/valve_model.hpp"
 #include "scenarios/io/adrc_gains_file.hpp"
 #include "scenarios/run/robustness_set.hpp"
 #include "scenarios/run/stability_grid.hpp"
@@ -31,10 +34,8 @@ SlipLoopPoint point(double v, double slip, bool relaxation) {
 }
 
 std::vector<std::complex<double>> eigenvalues(const Eigen::MatrixXd& A) {
-  const Eigen::EigenSolver<Eigen::MatrixXd> es(A, false);
-  std::vector<std::complex<double>> z;
-  for (int i = 0; i < es.eigenvalues().size(); ++i) z.push_back(es.eigenvalues()(i));
-  return z;
+  const Eigen::VectorXcd e = balancedEigenvalues(A);
+  return {e.data(), e.data() + e.size()};
 }
 
 TEST(AdrcLinearisation, TheOpenLoopWheelSlipPoleIsTheClosedForm) {
@@ -251,8 +252,8 @@ bool hasEigenvalue(const Eigen::MatrixXd& A, double z, double tol) {
 TEST(AdrcTorqueLinearisation, AtThePeakSlipTheScheduledB0MakesItTheSameLoopAtEverySpeed) {
   // Instantaneous slip at lambda* (mu' = 0): d(lambda) = -r d(omega) / v obeys d(lambda)' = -(Bw/J) d(lambda) +
   // (r / (J v)) Kb d(P), and the law sends Kb d(P) = (u0 - z2) / b0 with the same r / (J v): the loop in slip
-  // coordinates has no v in it, so every speed and runway gives the same eigenvalues. (Equal up to the eigen-solver's
-  // rounding, about 1e-5 here: the matrix mixes pressures in Pa with slips, entries from 1e-9 to 1e6.)
+  // coordinates has no v in it, so every speed and runway gives the same eigenvalues (up to rounding, with the
+  // matrix balanced before the eigen-solver: balancedEigenvalues).
   const ControllerContext ctx = nominalContext();
   const AdrcTorqueParams g;  // the shipped defaults
   SlipLoopPoint ref = point(40.0, 0.0, false);
@@ -264,7 +265,7 @@ TEST(AdrcTorqueLinearisation, AtThePeakSlipTheScheduledB0MakesItTheSameLoopAtEve
       findNamedCondition(runway, p.tire);
       p.slip = p.tire.peakSlip();
       p.load_N = 40e3;
-      EXPECT_NEAR(linearisedAdrcTorqueLoop(g, ctx, p).spectral_radius, radius, 1e-4) << runway << " " << v;
+      EXPECT_NEAR(linearisedAdrcTorqueLoop(g, ctx, p).spectral_radius, radius, 1e-9) << runway << " " << v;
       // With the relaxation-length tire the slip state feeds nothing back at mu' = 0: its own pole exp(-h v / L),
       // L = sigma + tau_c v (M3c), is one of the loop's.
       p.relaxation = true;
@@ -275,16 +276,127 @@ TEST(AdrcTorqueLinearisation, AtThePeakSlipTheScheduledB0MakesItTheSameLoopAtEve
   }
 }
 
-TEST(AdrcTorqueLinearisation, WithTheValveCopyFeedThePlantAndCopyMismatchDecaysAtTheValvesOwnPole) {
-  // Feed (b): the copy is driven by the commands that drive the plant's valve, through the same delay and the same
-  // exact lag over a sample, so P - P_copy is a mode of its own that no command reaches: z = exp(-h / tau).
-  // Feed (a) has no copy, so the pole is not forced there.
-  const ControllerContext ctx = nominalContext();
-  AdrcTorqueParams g;
-  const double z_valve = std::exp(-ctx.sample_time_s / ctx.brake.lag_s);
-  EXPECT_TRUE(hasEigenvalue(linearisedAdrcTorqueLoop(g, ctx, point(30.0, 0.08, true)).A, z_valve, 1e-9));
-  g.eso_feed = EsoFeed::SaturatedRate;
-  EXPECT_FALSE(hasEigenvalue(linearisedAdrcTorqueLoop(g, ctx, point(30.0, 0.08, true)).A, z_valve, 1e-6));
+TEST(AdrcTorqueLinearisation, TheLinearisedCopyIsTheValveCopyTheControllerRuns) {
+  // The copy integrates the lag in explicit-Euler sub-steps (controller/valve_model.cpp); over one sample with a
+  // command held its pressure moves by (1 - f) of the gap, f = valveCopyLagFactor (not exp(-h / tau)).
+  const BrakeActuatorParams valve = referenceAircraft().brake;
+  BrakeActuatorParams no_delay = valve;
+  no_delay.delay_s = 0.0;
+  ValveModelCopy copy(no_delay);
+  copy.reset(0.0);
+  const double h = 1e-3, command = 2e6;  // within the rate limit: 2 MPa x (1 - f) / h is about 130 MPa/s
+  (void)copy.applyAndAdvance(0.0, command, h);
+  EXPECT_NEAR(copy.pressure(), (1.0 - valveCopyLagFactor(no_delay, h)) * command, 1e-9 * command);
+  EXPECT_EQ(valveCopySubsteps(valve, h), 2);  // tau / 20 = 0.75 ms
+}
+
+/// Runs the controller itself (with its sensor model, no noise) on the discretised linear plant: settles at the
+/// operating point, then returns the wheel-speed deviation over `samples` samples after a kick of d(omega) = eps.
+std::vector<double> controllerResponse(const AdrcTorqueParams& g, const ControllerContext& ctx, const SlipLoopPoint& p,
+                                       int samples, double eps) {
+  SlipLoopPoint plant_point = p;
+  plant_point.transducer_lag_s = 0.0;  // the sensor model has the transducer
+  const DiscreteWheelSlipPlant plant = discretise(wheelSlipPlant(plant_point), ctx.sample_time_s);
+  const int ip = p.relaxation ? 2 : 1;
+  const double h = ctx.sample_time_s, v = p.speed_mps;
+  const int nd = static_cast<int>(std::lround(p.valve.delay_s / h));
+  SensorSettings settings;
+  settings.ideal = false;
+  settings.latency_s = p.sensor_latency_s;
+  settings.pressure_lag_s = p.transducer_lag_s;
+  settings.pressure_noise_Pa = 0.0;
+  settings.pressure_quantum_Pa = 0.0;
+  SensorModel sensors(settings);
+  AdrcTorqueController controller(g, ctx);
+  const double P_star = 5e6, omega_star = v * (1.0 - ctx.slip_ref) / ctx.wheel_radius_m, pilot = 10e6;
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(plant.Phi.rows());
+  std::deque<double> line(static_cast<std::size_t>(nd), 0.0);  // command deviations, newest first
+  const auto truth = [&](double t) {
+    PlantTruth tr;
+    tr.t_s = t;
+    tr.speed_mps = v;
+    tr.wheel_omega_radps = omega_star + x(0);
+    tr.brake_pressure_Pa = P_star + x(ip);
+    return tr;
+  };
+  const auto input = [&](double t) {
+    ControllerInput in;
+    in.t_s = t;
+    in.pilot_pressure_Pa = pilot;
+    in.sensors = sensors.measure(truth(t), ctx.wheel_radius_m);
+    return in;
+  };
+  controller.reset(input(0.0));
+  long k = 1;
+  const auto tick = [&] {
+    const double command = std::clamp(controller.update(input(k * h)), 0.0, pilot);
+    controller.onCommandApplied(command);
+    const double at_valve = nd == 0 ? command - P_star : line.back();
+    x = plant.Phi * x + plant.Gamma * at_valve;
+    if (nd > 0) {
+      line.push_front(command - P_star);
+      line.pop_back();
+    }
+    ++k;
+  };
+  for (int i = 0; i < 40000; ++i) tick();  // 40 s: the observer's integral finds P*
+  x(0) += eps;
+  std::vector<double> out;
+  for (int i = 0; i < samples; ++i) {
+    tick();
+    out.push_back(x(0));
+  }
+  return out;
+}
+
+TEST(AdrcTorqueLinearisation, TheLinearisedLoopIsTheControllersOwnSmallSignalResponse) {
+  // The matrix is built from a transcription of the controller's update; here the controller itself, with the
+  // sensor model's latency and transducer, runs on the same discretised plant: after a kick of 1e-3 rad/s the wheel
+  // speed must follow A^k x0 over 0.4 s, for each feed, with and without latency (1.4 ms: two samples, the sensor
+  // hands over the newest reading at least that old) and with a controller radius that is not the plant's.
+  // What may differ: for (c) the sensor model's own discretisation of the transducer's lag against the exact one
+  // here (at this kick fal and fhan stay in their linear zones).
+  for (const EsoFeed feed : {EsoFeed::SaturatedRate, EsoFeed::ValveModel, EsoFeed::MeasuredPressure}) {
+    for (const double latency : {0.0, 0.0014}) {
+      AdrcTorqueParams g;
+      g.eso_feed = feed;
+      // With (a) the shipped gains are unstable here (|z| 1.12: the ESO cannot see the valve, README "The ADRC with
+      // the torque as its input"); the comparison needs a loop that settles, so (a) runs the tuning's first guesses.
+      if (feed == EsoFeed::SaturatedRate) {
+        g.k1 = 3.0;
+        g.k2 = 0.0;
+        g.beta01 = 300.0;
+        g.beta02 = 3000.0;
+      }
+      ControllerContext ctx = nominalContext();
+      ctx.slip_ref = 0.08;
+      ctx.wheel_radius_m = 0.355;
+      SlipLoopPoint p = point(40.0, 0.0, true);
+      p.load_N = 50e3;
+      p.radius_m = 0.35;
+      p.measurement_radius_m = ctx.wheel_radius_m;
+      p.sensor_latency_s = latency;
+      p.transducer_lag_s = 0.002;
+      // The plant's slip at the controller's equilibrium reading slip_ref (1 - omega r_c / v = slip_ref).
+      p.slip = 1.0 - (1.0 - ctx.slip_ref) * p.radius_m / ctx.wheel_radius_m;
+      const LinearisedLoop loop = linearisedAdrcTorqueLoop(g, ctx, p);
+      ASSERT_LT(loop.spectral_radius, 1.0) << toString(feed);
+      const double eps = 1e-3;
+      const std::vector<double> real = controllerResponse(g, ctx, p, 400, eps);
+      Eigen::VectorXd xl = Eigen::VectorXd::Zero(loop.A.rows());
+      xl(0) = eps;
+      double worst = 0.0, peak = 0.0;
+      for (const double r : real) {
+        xl = loop.A * xl;
+        worst = std::max(worst, std::abs(r - xl(0)));
+        peak = std::max(peak, std::abs(xl(0)));
+      }
+      // (a), (b): 3e-11 (rounding: the transcription is exact); (c): 3e-4, the sensor model's transducer is
+      // stepped once a sample where the linearisation integrates its lag exactly.
+      const double tol = feed == EsoFeed::MeasuredPressure ? 1e-3 : 1e-8;
+      EXPECT_LT(worst / peak, tol) << toString(feed) << " latency " << latency;
+    }
+  }
 }
 
 TEST(AdrcTorqueLinearisation, TheSlipLoopTurnsUnstableAtTheContinuousLoopsPhaseCrossoverGain) {
@@ -302,6 +414,9 @@ TEST(AdrcTorqueLinearisation, TheSlipLoopTurnsUnstableAtTheContinuousLoopsPhaseC
     SlipLoopPoint p = point(40.0, 0.0, false);
     p.slip = p.tire.peakSlip();
     p.sensor_latency_s = latency;
+    // The plant's lag such that its exact factor over a sample is the copy's (valveCopyLagFactor): the observer is
+    // then exact, as the closed form assumes.
+    p.valve.lag_s = -h / std::log(valveCopyLagFactor(ctx.brake, h));
     AdrcTorqueParams g;
     g.k2 = 0.0;
     const double tau = p.valve.lag_s, d = p.valve.delay_s + latency;
@@ -327,12 +442,15 @@ TEST(AdrcTorqueLinearisation, TheSlipLoopTurnsUnstableAtTheContinuousLoopsPhaseC
 }
 
 TEST(AdrcTorqueLinearisation, TheSensorLatencyIsALineOfPastSlipsTheControllerReads) {
-  // round(latency / h) more states; at a latency under half a sample, none (the loop of ideal sensors exactly).
+  // ceil(latency / h) more states (what the loop reads is checked against the sensor model in
+  // TheLinearisedLoopIsTheControllersOwnSmallSignalResponse).
   const ControllerContext ctx = nominalContext();
   SlipLoopPoint p = point(40.0, 0.1, true);
   const LinearisedLoop none = linearisedAdrcTorqueLoop(AdrcTorqueParams{}, ctx, p);
-  p.sensor_latency_s = 0.0004;
-  EXPECT_EQ((linearisedAdrcTorqueLoop(AdrcTorqueParams{}, ctx, p).A - none.A).cwiseAbs().maxCoeff(), 0.0);
+  p.sensor_latency_s = 0.0004;  // any latency: the reading of the sample before at least
+  EXPECT_EQ(linearisedAdrcTorqueLoop(AdrcTorqueParams{}, ctx, p).A.rows(), none.A.rows() + 1);
+  p.sensor_latency_s = 0.001;
+  EXPECT_EQ(linearisedAdrcTorqueLoop(AdrcTorqueParams{}, ctx, p).A.rows(), none.A.rows() + 1);
   p.sensor_latency_s = 0.002;
   EXPECT_EQ(linearisedAdrcTorqueLoop(AdrcTorqueParams{}, ctx, p).A.rows(), none.A.rows() + 2);
   EXPECT_EQ(linearisedAdrcLoop(AdrcParams{}, ctx, p).A.rows(), linearisedAdrcLoop(AdrcParams{}, ctx, point(40.0, 0.1, true)).A.rows() + 2);

@@ -11,3 +11,5 @@ delta: 0.01
 alpha1: 0.75
 alpha2: 1.5
 eso_feed: valve_model
+slip_ref_taper_speed_mps: 10
+wheel_radius_m: 0.358

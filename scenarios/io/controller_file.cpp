@@ -41,6 +41,11 @@ std::vector<std::string> controllerFileOverrides(const std::string& file) {
 }
 
 void writeControllerFile(const std::string& file, const ControllerParams& params, const std::string& comment) {
+  writeControllerFile(file, params, ControllerConfig{}, comment);
+}
+
+void writeControllerFile(const std::string& file, const ControllerParams& params, const ControllerConfig& config,
+                         const std::string& comment) {
   if (const auto* a = std::get_if<AdrcParams>(&params)) {
     writeAdrcGainsFile(file, *a, comment);
     return;
@@ -67,6 +72,11 @@ void writeControllerFile(const std::string& file, const ControllerParams& params
   } else {
     throw std::invalid_argument("writeControllerFile: only adrc, adrc_torque, ladrc, pbm and pid");
   }
+  const ControllerConfig defaults;
+  if (config.slip_ref != defaults.slip_ref) o << "slip_ref: " << config.slip_ref << "\n";
+  if (config.slip_ref_taper_speed_mps != defaults.slip_ref_taper_speed_mps)
+    o << "slip_ref_taper_speed_mps: " << config.slip_ref_taper_speed_mps << "\n";
+  if (config.wheel_radius_m != defaults.wheel_radius_m) o << "wheel_radius_m: " << config.wheel_radius_m << "\n";
   const std::filesystem::path target(file);
   if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
   const std::filesystem::path tmp = target.string() + ".tmp";

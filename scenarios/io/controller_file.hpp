@@ -22,5 +22,10 @@ namespace lgsim {
 /// gains-file format, writeAdrcGainsFile), numbers to round-trip precision, an optional comment line at the
 /// top. Throws std::invalid_argument for another type.
 void writeControllerFile(const std::string& file, const ControllerParams& params, const std::string& comment = "");
+/// As above, and for a type other than adrc (whose gains-file format has no such keys) also the shared keys of
+/// `config` that differ from their defaults (slip_ref, slip_ref_taper_speed_mps, wheel_radius_m), so that the
+/// file runs as it was tuned.
+void writeControllerFile(const std::string& file, const ControllerParams& params, const ControllerConfig& config,
+                         const std::string& comment);
 
 }  // namespace lgsim

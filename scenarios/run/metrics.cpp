@@ -19,6 +19,7 @@ RunMetricsAccumulator::RunMetricsAccumulator(const Scenario& sc)
     : sc_(sc),
       h_(sc.brakes.controller.sample_time_s),
       slip_ref_(sc.brakes.controller.slip_ref),
+      taper_context_(sc.brakes.context()),
       // "Longer than 50 ms" counted in samples, so that rounding of the sample times cannot decide it.
       min_skid_samples_(std::lround(kDeepSkidMinDuration_s / sc.brakes.controller.sample_time_s)),
       steps_(sc) {}
@@ -109,7 +110,9 @@ void RunMetricsAccumulator::sample(const ControlSample& c) {
   if (c.slip >= kLockedSlip) m_.wheel_locked = true;
   m_.peak_slip = std::max(m_.peak_slip, c.slip);
   m_.slip_min = braking_ == 1 ? c.slip : std::min(m_.slip_min, c.slip);
-  const double err = std::abs(slip_ref_ - c.slip);
+  // The reference the controller was asked to hold at this speed (the low-speed taper, controller.hpp), from the
+  // true ground speed: the metric judges the tracking, not the sensor.
+  const double err = std::abs(slipReferenceAt(taper_context_, c.v_mps) - c.slip);
   m_.itae += (c.t_s - t_brake_s_) * err * h_;  // Eq. 28
   m_.iae += err * h_;
 }

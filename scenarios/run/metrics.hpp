@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "controller/controller.hpp"
 #include "models/control_sink.hpp"
 #include "models/physical_limit.hpp"
 #include "models/run_record.hpp"
@@ -94,6 +95,7 @@ class RunMetricsAccumulator final : public ControlSink {
 
   const Scenario& sc_;
   double h_, slip_ref_;
+  ControllerContext taper_context_;  // slip_ref and its taper speed, for slipReferenceAt
   long min_skid_samples_;
   std::optional<ControlSample> previous_;
   std::vector<SwitchRecovery> switches_;

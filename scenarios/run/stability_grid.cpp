@@ -43,7 +43,7 @@ StabilityReport stabilityGrid(const Scenario& sc, const LoopLinearisation& loop,
       SlipLoopPoint p;
       p.speed_mps = v;
       p.tire = tire;
-      p.slip = at == OperatingSlip::Peak ? tire.peakSlip() : sc.brakes.controller.slip_ref;
+      p.slip = at == OperatingSlip::Peak ? tire.peakSlip() : slipReferenceAt(ctx, v);
       p.load_N =
           quasiStaticGearLoads(ac, airframeForces(ac, v, sc.setup.chute.enabled), tire.mu(p.slip)).main_per_wheel_N;
       p.radius_m = ac.mainWheel().rolling_radius_m;
@@ -58,6 +58,7 @@ StabilityReport stabilityGrid(const Scenario& sc, const LoopLinearisation& loop,
       p.valve = ac.brake;
       p.transducer_lag_s = sc.brakes.sensors.pressure_lag_s;
       p.sensor_latency_s = sc.brakes.sensors.ideal ? 0.0 : sc.brakes.sensors.latency_s;
+      p.measurement_radius_m = sc.brakes.sensors.ideal ? 0.0 : ctx.wheel_radius_m;
       StabilityPoint out{name, v, p.load_N, p.slip, 0.0, 0.0, 0.0};
       p.relaxation = true;
       const LinearisedLoop relaxed = loop(ctx, p);
