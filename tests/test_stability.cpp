@@ -407,7 +407,7 @@ TEST(AdrcTorqueLinearisation, TheSlipLoopTurnsUnstableAtTheContinuousLoopsPhaseC
   // at d. Bisection on k1 for |z|max = 1. The wheel-speed sensor's latency is more delay in the same loop, d = valve
   // delay + latency, but it costs more than that: the observer then pairs an old slip with the torque of now, so it
   // is no longer exact and its own error enters the loop. With 2 ms the critical k1 is 41.1, under even the closed
-  // form at d + h/2 (45.3): only the upper bound holds.
+  // form at d + h/2 (45.4): only the upper bound holds.
   const ControllerContext ctx = nominalContext();
   const double h = ctx.sample_time_s;
   for (double latency : {0.0, 0.002}) {
