@@ -449,6 +449,8 @@ int runTuneCommand(const TuneOptions& given_options) {
   ts.lock_penalty = o.lock_penalty;
   ts.recovery_penalty_per_s = o.recovery_penalty;
   const bool linearised = type == "adrc" || type == "adrc_torque";
+  if (o.stability_valve_corners && (!linearised || !(o.stability_penalty > 0.0)))
+    throw InputError("--stability-valve-corners: needs --stability-penalty P > 0 and --controller adrc or adrc_torque");
   ts.stability_penalty = linearised ? o.stability_penalty : 0.0;
   ts.stability_margin = o.stability_margin;
   ts.stability_valve_corners = o.stability_valve_corners;

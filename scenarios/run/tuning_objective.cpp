@@ -202,6 +202,8 @@ void TuningBatchEvaluator::evaluate(const std::vector<std::vector<double>>& posi
       stability[i] = objective_.stabilityPenalty(positions[i]);
     } catch (const std::exception& ex) {
       stability_failure[i] = std::string("exception: ") + ex.what();
+    } catch (...) {
+      stability_failure[i] = "exception of unknown type";
     }
   });
 
