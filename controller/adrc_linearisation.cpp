@@ -108,21 +108,27 @@ double spectralRadius(const Eigen::MatrixXd& A) {
   return rho;
 }
 
-LinearisedLoop linearisedAdrcLoop(const AdrcParams& g, const ControllerContext& ctx, const SlipLoopPoint& p) {
+LoopPlant loopPlant(const SlipLoopPoint& p, EsoFeed feed, double h) {
   if (!(p.speed_mps > 1.0)) throw InputError("stability: the linearisation needs a speed above 1 m/s");
-  const double h = ctx.sample_time_s;
-  const EsoFeed feed = g.eso_feed;
   SlipLoopPoint plant_point = p;
   if (feed != EsoFeed::MeasuredPressure) plant_point.transducer_lag_s = 0.0;
   const WheelSlipPlant plant = wheelSlipPlant(plant_point);
-  const int np = static_cast<int>(plant.A.rows());
-  const bool relax = p.relaxation;
-  const int ip = relax ? 2 : 1;
-  const int im = (feed == EsoFeed::MeasuredPressure && p.transducer_lag_s > 0.0) ? ip + 1 : ip;  // Pm (or P itself)
+  LoopPlant out;
+  out.discrete = discretise(plant, h);
+  out.states = static_cast<int>(plant.A.rows());
+  out.pressure = p.relaxation ? 2 : 1;
+  out.read_pressure = (feed == EsoFeed::MeasuredPressure && p.transducer_lag_s > 0.0) ? out.pressure + 1 : out.pressure;
+  return out;
+}
 
-  const DiscreteWheelSlipPlant discrete = discretise(plant, h);
-  const Eigen::MatrixXd& Phi = discrete.Phi;
-  const Eigen::VectorXd& Gamma = discrete.Gamma;
+LinearisedLoop linearisedAdrcLoop(const AdrcParams& g, const ControllerContext& ctx, const SlipLoopPoint& p) {
+  const double h = ctx.sample_time_s;
+  const EsoFeed feed = g.eso_feed;
+  const LoopPlant plant = loopPlant(p, feed, h);
+  const int np = plant.states;
+  const int im = plant.read_pressure;  // Pm (or P itself)
+  const Eigen::MatrixXd& Phi = plant.discrete.Phi;
+  const Eigen::VectorXd& Gamma = plant.discrete.Gamma;
 
   const int nd = static_cast<int>(std::lround(p.valve.delay_s / h));       // plant delay states
   const int nc = static_cast<int>(std::lround(ctx.brake.delay_s / h));     // the valve copy's delay states

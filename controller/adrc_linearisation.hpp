@@ -83,6 +83,17 @@ struct DiscreteWheelSlipPlant {
 /// Exact: exp([[A, B], [0, 0]] h) = [[Phi, Gamma], [0, 1]].
 [[nodiscard]] DiscreteWheelSlipPlant discretise(const WheelSlipPlant& plant, double h_s);
 
+/// The plant side of a loop linearisation: the point's plant discretised over h (with the transducer's state only for
+/// feed (c)), its size, and where the pressure and the pressure the ESO reads sit in its state.
+struct LoopPlant {
+  DiscreteWheelSlipPlant discrete;
+  int states = 0;            ///< np
+  int pressure = 0;          ///< index of P
+  int read_pressure = 0;     ///< index of the transducer's Pm under feed (c) with a lag, else of P
+};
+/// Throws InputError for a speed at or below 1 m/s.
+[[nodiscard]] LoopPlant loopPlant(const SlipLoopPoint& point, EsoFeed feed, double h_s);
+
 /// The discrete closed-loop matrix over one sample and its largest eigenvalue magnitude.
 struct LinearisedLoop {
   Eigen::MatrixXd A;

@@ -8,16 +8,12 @@ namespace lgsim {
 
 LinearisedLoop linearisedAdrcTorqueLoop(const AdrcTorqueParams& g, const ControllerContext& ctx,
                                         const SlipLoopPoint& p) {
-  if (!(p.speed_mps > 1.0)) throw InputError("stability: the linearisation needs a speed above 1 m/s");
   const double h = ctx.sample_time_s;
   const EsoFeed feed = g.eso_feed;
-  SlipLoopPoint plant_point = p;
-  if (feed != EsoFeed::MeasuredPressure) plant_point.transducer_lag_s = 0.0;
-  const WheelSlipPlant plant = wheelSlipPlant(plant_point);
-  const DiscreteWheelSlipPlant discrete = discretise(plant, h);
-  const int np = static_cast<int>(plant.A.rows());
-  const int ip = p.relaxation ? 2 : 1;
-  const int im = (feed == EsoFeed::MeasuredPressure && p.transducer_lag_s > 0.0) ? ip + 1 : ip;  // Pm (or P itself)
+  const LoopPlant plant = loopPlant(p, feed, h);
+  const DiscreteWheelSlipPlant& discrete = plant.discrete;
+  const int np = plant.states;
+  const int im = plant.read_pressure;  // Pm (or P itself)
 
   const int nd = static_cast<int>(std::lround(p.valve.delay_s / h));    // plant delay states
   const int nc = static_cast<int>(std::lround(ctx.brake.delay_s / h));  // the valve copy's delay states
