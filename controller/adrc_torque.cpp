@@ -13,6 +13,7 @@ void AdrcTorqueParams::validate() const {
   requireInRange("beta02", "", beta02, 0.0, 1e12, true);
   requireInRange("k1", "", k1, 0.0, 1e9, true);
   requireInRange("k2", "", k2, 0.0, 1e9);
+  requireInRange("release_innovation", "radps", release_innovation_radps, 0.0, 1e6);
 }
 
 double adrcTorqueB0(const ControllerContext& ctx, double ground_speed_mps) {
@@ -34,6 +35,8 @@ void AdrcTorqueController::reset(const ControllerInput& first) {
   measured_torque_Nm_ = brakeTorqueCapacity(ctx_.brake, first.sensors.brake_pressure_Pa);
   applied_torque_Nm_ = 0.0;
   torque_ceiling_Nm_ = 0.0;
+  innovation_releases_ = 0;
+  innovation_armed_ = false;
   b0_ = adrcTorqueB0(ctx_, first.sensors.ground_speed_mps);
   t_s_ = first.t_s;
 }
@@ -42,10 +45,15 @@ double AdrcTorqueController::update(const ControllerInput& in) {
   const double h = ctx_.sample_time_s;
   t_s_ = in.t_s;
   b0_ = adrcTorqueB0(ctx_, in.sensors.ground_speed_mps);
+  // The observer's surprise: how far the wheel speed is below the speed its prediction z1 (made last sample for this
+  // one) implies, omega r = v (1 - lambda).
+  const double shortfall_radps =
+      (in.sensors.slip - eso_.z1) * std::max(in.sensors.ground_speed_mps, kSlipSpeedFloor_mps) / ctx_.wheel_radius_m;
   // The ESO's Euler step in two halves: the correction by this sample's slip now, so that the law sees it at once;
   // the prediction in onCommandApplied, with the torque that will act over the coming sample.
   eso_.correct(in.sensors.slip, p_.beta01, p_.beta02, p_.delta, h);
-  td_.step(slipReferenceAt(ctx_, in.sensors.ground_speed_mps), p_.r0, p_.h0_s, h);
+  const double slip_ref = slipReferenceAt(ctx_, in.sensors.ground_speed_mps);
+  td_.step(slip_ref, p_.r0, p_.h0_s, h);
   // The torque acting now, for the slip-rate estimate z2 + b0 Tb: (b) the valve copy's, (a) the last command
   // applied, (c) the transducer's reading.
   if (p_.eso_feed == EsoFeed::MeasuredPressure) measured_torque_Nm_ = brakeTorqueCapacity(ctx_.brake, in.sensors.brake_pressure_Pa);
@@ -56,7 +64,14 @@ double AdrcTorqueController::update(const ControllerInput& in) {
   const double e2 = td_.v2 - (eso_.z2 + b0_ * torque_now);
   const double u0 = p_.k1 * adrc::fal(e1, p_.alpha1, p_.delta) + p_.k2 * adrc::fal(e2, p_.alpha2, p_.delta);
   torque_ceiling_Nm_ = brakeTorqueCapacity(ctx_.brake, std::min(in.pilot_pressure_Pa, ctx_.brake.pressure_max_Pa));
-  const double torque = std::clamp((u0 - eso_.z2) / b0_, 0.0, torque_ceiling_Nm_);
+  double torque = std::clamp((u0 - eso_.z2) / b0_, 0.0, torque_ceiling_Nm_);
+  // Armed once the slip has first reached the reference: the spin-down at brake application (the observer still
+  // catching up from rest) is no reason to let go.
+  if (in.sensors.slip >= slip_ref) innovation_armed_ = true;
+  if (p_.release_innovation_radps > 0.0 && innovation_armed_ && shortfall_radps > p_.release_innovation_radps) {
+    torque = 0.0;  // the step is under the wheel now; the law follows once z2 has it
+    ++innovation_releases_;
+  }
   return brakePressureForTorque(ctx_.brake, torque);
 }
 

@@ -39,6 +39,12 @@ struct AdrcTorqueParams {
   double k1 = 43.523842939903538;       ///< k1: gain on fal(e1) [1/s per fal unit], > 0
   double k2 = 0.30454915622918605;      ///< k2: gain on fal(e2) [-], >= 0
   EsoFeed eso_feed = EsoFeed::ValveModel;
+  /// The observer's surprise as a release (off at 0): while the measured wheel speed is below what the ESO predicted
+  /// for this sample by more than this, command a full release [rad/s], >= 0. A friction step shows there first: at
+  /// the mixed runway's dry-to-wet step the wheel falls about 2 rad/s behind the prediction within a sample (the
+  /// lost tire torque, some 7 kN m over Jw 3.6 kg m^2), ten times the wheel-speed noise of spec 11 (0.2 rad/s), while
+  /// the law itself needs the observer's few milliseconds to see the new torque in z2.
+  double release_innovation_radps = 0.0;
   /// Throws FieldRangeError naming the field.
   void validate() const;
 };
@@ -57,6 +63,8 @@ class AdrcTorqueController final : public Controller {
   void onCommandApplied(double applied_Pa) override;
 
   [[nodiscard]] const adrc::FirstOrderEso& observer() const { return eso_; }
+  /// Samples at which the innovation release commanded the release (release_innovation_radps > 0).
+  [[nodiscard]] long innovationReleases() const { return innovation_releases_; }
 
  private:
   AdrcTorqueParams p_;
@@ -69,6 +77,8 @@ class AdrcTorqueController final : public Controller {
   double b0_ = 0.0;                  // b0 at the last sample
   double torque_ceiling_Nm_ = 0.0;  // Kb (pilot - P0) at the last sample [N m]
   double t_s_ = 0.0;                // the last sample's time
+  long innovation_releases_ = 0;
+  bool innovation_armed_ = false;   // the measured slip has reached the reference since reset
 };
 
 }  // namespace lgsim

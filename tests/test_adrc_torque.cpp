@@ -5,6 +5,8 @@
 // controller 10-15 ms late (README, "How much of the causal bound a reacting controller keeps").
 #include <gtest/gtest.h>
 
+#include "gear_dynamics/errors.hpp"
+
 #include <string>
 #include <variant>
 #include <vector>
@@ -183,6 +185,29 @@ TEST(AdrcTorque, MeetsTheTimeLayoutsTargetsOnTheMultibodyModelWithoutTheProtecti
   // Issue 10: at most one deep skid, no longer than 120 ms; any lock under 60 ms; in band >= 0.8; >= 0.99 of the
   // multibody oracle's efficiency. Measured: 1 skid of 93 ms, a 35 ms lock, 0.981 in band, 0.996 of the oracle.
   test::expectTimeLayoutTargets(withFile("paper_mixed_runway_time", "controller/gains/adrc_torque.yaml", "multibody"));
+}
+
+TEST(AdrcTorqueInnovationRelease, NeverFiresWithoutAStepAndCutsTheMixedRunwaysPeakSlip) {
+  // release_innovation_radps: a full release while the wheel speed is more than the threshold below the observer's
+  // prediction. With ideal sensors on a uniform runway the prediction never falls that far behind, so the run is the
+  // same to the last digit; at the mixed runway's steps it lets go before the law does (peak slip 0.367 -> 0.340).
+  const auto run = [](const char* scenario, double threshold) {
+    Scenario sc = withFile(scenario, "controller/gains/adrc_torque.yaml", "multibody");
+    std::get<AdrcTorqueParams>(sc.brakes.controller.params).release_innovation_radps = threshold;
+    return runScenario(sc).metrics;
+  };
+  for (const char* uniform : {"dry", "wet", "ice"}) {
+    const RunMetrics off = run(uniform, 0.0), on = run(uniform, 1.5);
+    EXPECT_EQ(*on.braking_efficiency, *off.braking_efficiency) << uniform;
+    EXPECT_EQ(on.peak_slip, off.peak_slip) << uniform;
+  }
+  const RunMetrics off = run("paper_mixed_runway", 0.0), on = run("paper_mixed_runway", 1.5);
+  EXPECT_LT(on.peak_slip, off.peak_slip - 0.01);
+  EXPECT_EQ(on.deep_skid_count, 0);
+  EXPECT_GE(*on.braking_efficiency, *off.braking_efficiency - 1e-3);
+  AdrcTorqueParams bad;
+  bad.release_innovation_radps = -1.0;
+  EXPECT_THROW(bad.validate(), FieldRangeError);
 }
 
 class AdrcTorqueUniformRunways : public ::testing::TestWithParam<const char*> {};

@@ -69,6 +69,7 @@ void writeControllerFile(const std::string& file, const ControllerParams& params
     o << "type: adrc_torque\nk1: " << p->k1 << "\nk2: " << p->k2 << "\nbeta01: " << p->beta01 << "\nbeta02: " << p->beta02
       << "\nr0: " << p->r0 << "\nh0_s: " << p->h0_s << "\ndelta: " << p->delta << "\nalpha1: " << p->alpha1
       << "\nalpha2: " << p->alpha2 << "\neso_feed: " << toString(p->eso_feed) << "\n";
+    if (p->release_innovation_radps > 0.0) o << "release_innovation_radps: " << p->release_innovation_radps << "\n";
   } else {
     throw std::invalid_argument("writeControllerFile: only adrc, adrc_torque, ladrc, pbm and pid");
   }

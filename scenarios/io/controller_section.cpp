@@ -92,6 +92,7 @@ ControllerParams readTypeKeys(YamlMap& m, const std::string& type, const Control
     p.k1 = m.number("k1", p.k1, -kAny, kAny);
     p.k2 = m.number("k2", p.k2, -kAny, kAny);
     p.eso_feed = readEsoFeed(m);
+    p.release_innovation_radps = m.number("release_innovation_radps", p.release_innovation_radps, -kAny, kAny);
     return p;
   }
   if (type == "pid") {
