@@ -8,7 +8,6 @@
 #include "scenarios/io/controller_file.hpp"
 #include "scenarios/io/scenario_file.hpp"
 #include "scenarios/io/strict_yaml.hpp"
-#include "controller/adrc_torque_linearisation.hpp"
 #include "scenarios/run/stability_grid.hpp"
 
 namespace lgsim::cli {
@@ -51,14 +50,7 @@ int runStabilityCommand(const StabilityOptions& o) {
   const OperatingSlip at = o.at_slip_ref ? OperatingSlip::Reference : OperatingSlip::Peak;
   const ControllerParams& params = sc.brakes.controller.params;
   const auto* torque_form = std::get_if<AdrcTorqueParams>(&params);
-  const LoopLinearisation loop = torque_form ? LoopLinearisation([g = *torque_form](const ControllerContext& ctx,
-                                                                                  const SlipLoopPoint& p) {
-    return linearisedAdrcTorqueLoop(g, ctx, p);
-  })
-                                             : LoopLinearisation([g = std::get<AdrcParams>(params)](
-                                                                     const ControllerContext& ctx, const SlipLoopPoint& p) {
-                                                 return linearisedAdrcLoop(g, ctx, p);
-                                               });
+  const LoopLinearisation loop = loopLinearisationFor(params);
   const StabilityReport r = stabilityGrid(sc, loop, stabilitySpeedGrid(), at);
   const EsoFeed feed = torque_form ? torque_form->eso_feed : std::get<AdrcParams>(params).eso_feed;
 

@@ -16,19 +16,22 @@ std::vector<double> stabilitySpeedGrid() {
   return v;
 }
 
+LoopLinearisation loopLinearisationFor(const ControllerParams& params) {
+  if (const auto* g = std::get_if<AdrcParams>(&params))
+    return [g = *g](const ControllerContext& ctx, const SlipLoopPoint& p) { return linearisedAdrcLoop(g, ctx, p); };
+  if (const auto* g = std::get_if<AdrcTorqueParams>(&params))
+    return [g = *g](const ControllerContext& ctx, const SlipLoopPoint& p) { return linearisedAdrcTorqueLoop(g, ctx, p); };
+  return {};
+}
+
 StabilityReport stabilityGrid(const Scenario& sc, const AdrcParams& gains, const std::vector<double>& speeds,
                               OperatingSlip at) {
-  return stabilityGrid(
-      sc, [&gains](const ControllerContext& ctx, const SlipLoopPoint& p) { return linearisedAdrcLoop(gains, ctx, p); },
-      speeds, at);
+  return stabilityGrid(sc, loopLinearisationFor(gains), speeds, at);
 }
 
 StabilityReport stabilityGrid(const Scenario& sc, const AdrcTorqueParams& gains, const std::vector<double>& speeds,
                               OperatingSlip at) {
-  return stabilityGrid(
-      sc,
-      [&gains](const ControllerContext& ctx, const SlipLoopPoint& p) { return linearisedAdrcTorqueLoop(gains, ctx, p); },
-      speeds, at);
+  return stabilityGrid(sc, loopLinearisationFor(gains), speeds, at);
 }
 
 StabilityReport stabilityGrid(const Scenario& sc, const LoopLinearisation& loop, const std::vector<double>& speeds,

@@ -14,6 +14,7 @@
 #include "controller/adrc.hpp"
 #include "controller/adrc_linearisation.hpp"
 #include "controller/adrc_torque.hpp"
+#include "controller/controller_config.hpp"
 
 namespace lgsim {
 
@@ -47,6 +48,10 @@ enum class OperatingSlip {
 
 /// One controller's linearised loop at a point (controller/adrc_linearisation.hpp, adrc_torque_linearisation.hpp).
 using LoopLinearisation = std::function<LinearisedLoop(const ControllerContext&, const SlipLoopPoint&)>;
+
+/// The loop of a controller that has a linearisation (adrc, adrc_torque), holding a copy of its parameters; an empty
+/// function for any other type.
+[[nodiscard]] LoopLinearisation loopLinearisationFor(const ControllerParams& params);
 
 /// The grid for this controller's loop, with the scenario's aircraft, valves, sample time and sensors' nominal wheel.
 [[nodiscard]] StabilityReport stabilityGrid(const Scenario& scenario, const LoopLinearisation& loop,

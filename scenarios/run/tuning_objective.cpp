@@ -10,7 +10,6 @@
 #include "controller/tuning/pso_bounds.hpp"
 #include "models/landing_model.hpp"
 #include "scenarios/run/metrics.hpp"
-#include "controller/adrc_torque_linearisation.hpp"
 #include "scenarios/run/stability_grid.hpp"
 #include "scenarios/run/tunable_controller.hpp"
 
@@ -114,15 +113,8 @@ double TuningObjective::combine(const std::vector<TuningCaseResult>& cases) cons
 }
 
 double TuningObjective::stabilityRadius(const std::vector<double>& position) const {
-  const ControllerParams params = controllerAt(position);
-  LoopLinearisation loop;
-  if (const auto* g = std::get_if<AdrcParams>(&params)) {
-    loop = [g = *g](const ControllerContext& ctx, const SlipLoopPoint& p) { return linearisedAdrcLoop(g, ctx, p); };
-  } else if (const auto* g = std::get_if<AdrcTorqueParams>(&params)) {
-    loop = [g = *g](const ControllerContext& ctx, const SlipLoopPoint& p) { return linearisedAdrcTorqueLoop(g, ctx, p); };
-  } else {
-    return 0.0;
-  }
+  const LoopLinearisation loop = loopLinearisationFor(controllerAt(position));
+  if (!loop) return 0.0;
   return settings_.stability_valve_corners
              ? stabilityOverValveCorners(scenarios_.front(), loop, stabilitySpeedGrid(), OperatingSlip::Peak).worst_radius
              : stabilityGrid(scenarios_.front(), loop, stabilitySpeedGrid()).worst_radius;
