@@ -183,6 +183,10 @@ TEST(RobustnessCommand, SameRowsOnOneAndTwoThreadsTheTableIsTheCsvsAndARowsComma
       ASSERT_EQ(r.at("error"), "") << r.at("command");
       ++ran;
       efficiency.push_back(r.at("stopped") == "true" ? std::stod(r.at("braking_efficiency")) : 0.0);
+      // Spec 8: the braking efficiency is S_ideal / S, and the row carries both distances.
+      if (r.at("stopped") == "true")
+        EXPECT_NEAR(std::stod(r.at("braking_efficiency")),
+                    std::stod(r.at("ideal_stop_distance_m")) / std::stod(r.at("stop_distance_m")), 1e-12);
       peak.push_back(std::stod(r.at("peak_slip")));
       skids += std::stoi(r.at("deep_skid_count")) > 0;
       locks += r.at("wheel_locked") == "true";

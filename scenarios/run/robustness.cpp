@@ -64,6 +64,8 @@ RobustnessOutcome robustnessOutcomeOf(const nlohmann::json& summary) {
   o.stopped = summary.at("stopped").get<bool>();
   o.braking_efficiency = optionalNumber(summary, "braking_efficiency");
   o.friction_efficiency = optionalNumber(summary, "friction_efficiency");
+  o.stop_distance_m = optionalNumber(summary, "stop_distance_m");
+  o.ideal_stop_distance_m = optionalNumber(summary, "ideal_stop_distance_m");
   o.peak_slip = summary.at("peak_slip").get<double>();
   o.deep_skids = summary.at("deep_skid_count").get<int>();
   o.deep_skids_avoidable = optionalCount(summary, "deep_skids_avoidable");
@@ -154,7 +156,7 @@ std::string robustnessCsv(const std::vector<RobustnessCase>& cases, const std::v
     throw std::invalid_argument("robustnessCsv: one outcome and one command per case and sample");
   std::string s = "controller,protection,index";
   for (const auto& c : robustnessColumns()) s += "," + c;
-  s += ",stopped,braking_efficiency,friction_efficiency,peak_slip,deep_skid_count,deep_skids_avoidable,wheel_locked,"
+  s += ",stopped,braking_efficiency,stop_distance_m,ideal_stop_distance_m,friction_efficiency,peak_slip,deep_skid_count,deep_skids_avoidable,wheel_locked,"
        "wheel_locks_avoidable,protection_activations,protection_released_s,error,command\n";
   for (std::size_t c = 0; c < cases.size(); ++c) {
     for (std::size_t i = 0; i < n; ++i) {
@@ -164,12 +166,13 @@ std::string robustnessCsv(const std::vector<RobustnessCase>& cases, const std::v
       for (const auto& v : samples[i].values) s += "," + csvField(v);
       if (o.ok) {
         s += std::string(",") + (o.stopped ? "true" : "false") + "," + optionalText(o.braking_efficiency) + "," +
+             optionalText(o.stop_distance_m) + "," + optionalText(o.ideal_stop_distance_m) + "," +
              optionalText(o.friction_efficiency) + "," + sweepNumberText(o.peak_slip) + "," +
              std::to_string(o.deep_skids) + "," + optionalText(o.deep_skids_avoidable) + "," +
              (o.wheel_locked ? "true" : "false") + "," + optionalText(o.wheel_locks_avoidable) + "," +
              std::to_string(o.protection_activations) + "," + optionalText(o.protection_released_s) + ",";
       } else {
-        s += ",,,,,,,,,,," + csvField(o.error);  // the 10 figures empty, then the error
+        s += ",,,,,,,,,,,,," + csvField(o.error);  // the 12 figures empty, then the error
       }
       s += "," + csvField(commands[c * n + i]) + "\n";
     }

@@ -31,6 +31,10 @@ struct RobustnessOutcome {
   bool stopped = false;
   std::optional<double> braking_efficiency;   ///< `braking_efficiency`; none when not stopped
   std::optional<double> friction_efficiency;  ///< `friction_efficiency`, when the summary has it
+  /// `stop_distance_m` and `ideal_stop_distance_m`, when the summary has them: on a layout of segments the ratio of
+  /// the two (the braking efficiency) turns on where each stops, so a table's tail is read with both.
+  std::optional<double> stop_distance_m;
+  std::optional<double> ideal_stop_distance_m;
   double peak_slip = 0.0;
   int deep_skids = 0;                         ///< `deep_skid_count`
   std::optional<int> deep_skids_avoidable;    ///< `deep_skids_avoidable`, when the summary has it
