@@ -14,6 +14,7 @@ void AdrcTorqueParams::validate() const {
   requireInRange("k1", "", k1, 0.0, 1e9, true);
   requireInRange("k2", "", k2, 0.0, 1e9);
   requireInRange("release_innovation", "radps", release_innovation_radps, 0.0, 1e6);
+  requireInRange("release_innovation_slip", "", release_innovation_slip, 0.0, 1.0);
 }
 
 double adrcTorqueB0(const ControllerContext& ctx, double ground_speed_mps) {
@@ -47,8 +48,9 @@ double AdrcTorqueController::update(const ControllerInput& in) {
   b0_ = adrcTorqueB0(ctx_, in.sensors.ground_speed_mps);
   // The observer's surprise: how far the wheel speed is below the speed its prediction z1 (made last sample for this
   // one) implies, omega r = v (1 - lambda).
+  const double shortfall_slip = in.sensors.slip - eso_.z1;
   const double shortfall_radps =
-      (in.sensors.slip - eso_.z1) * std::max(in.sensors.ground_speed_mps, kSlipSpeedFloor_mps) / ctx_.wheel_radius_m;
+      shortfall_slip * std::max(in.sensors.ground_speed_mps, kSlipSpeedFloor_mps) / ctx_.wheel_radius_m;
   // The ESO's Euler step in two halves: the correction by this sample's slip now, so that the law sees it at once;
   // the prediction in onCommandApplied, with the torque that will act over the coming sample.
   eso_.correct(in.sensors.slip, p_.beta01, p_.beta02, p_.delta, h);
@@ -68,7 +70,9 @@ double AdrcTorqueController::update(const ControllerInput& in) {
   // Armed once the slip has first reached the reference: the spin-down at brake application (the observer still
   // catching up from rest) is no reason to let go.
   if (in.sensors.slip >= slip_ref) innovation_armed_ = true;
-  if (p_.release_innovation_radps > 0.0 && innovation_armed_ && shortfall_radps > p_.release_innovation_radps) {
+  const bool innovation_on = p_.release_innovation_radps > 0.0 || p_.release_innovation_slip > 0.0;
+  if (innovation_on && innovation_armed_ && shortfall_radps > p_.release_innovation_radps &&
+      shortfall_slip > p_.release_innovation_slip) {
     torque = 0.0;  // the step is under the wheel now; the law follows once z2 has it
     ++innovation_releases_;
   }

@@ -45,6 +45,12 @@ struct AdrcTorqueParams {
   /// lost tire torque, some 7 kN m over Jw 3.6 kg m^2), ten times the wheel-speed noise of spec 11 (0.2 rad/s), while
   /// the law itself needs the observer's few milliseconds to see the new torque in z2.
   double release_innovation_radps = 0.0;
+  /// The same surprise in slip (off at 0): release only while the measured slip is also more than this above the
+  /// ESO's prediction z1 [-], >= 0. A threshold in rad/s is a slip threshold r X / v that shrinks as the speed rises
+  /// (1.5 rad/s is 0.008 slip at 63 m/s), where re-application against a valve that differs from the copy makes the
+  /// prediction lag; in slip the threshold stays the size of a friction step's signature at every speed, while the
+  /// rad/s one keeps it above the wheel-speed noise at low speed. With both set, both must be exceeded.
+  double release_innovation_slip = 0.0;
   /// Throws FieldRangeError naming the field.
   void validate() const;
 };
@@ -63,7 +69,7 @@ class AdrcTorqueController final : public Controller {
   void onCommandApplied(double applied_Pa) override;
 
   [[nodiscard]] const adrc::FirstOrderEso& observer() const { return eso_; }
-  /// Samples at which the innovation release commanded the release (release_innovation_radps > 0).
+  /// Samples at which the innovation release commanded the release (release_innovation_radps or _slip > 0).
   [[nodiscard]] long innovationReleases() const { return innovation_releases_; }
 
  private:

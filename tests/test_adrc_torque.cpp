@@ -208,6 +208,28 @@ TEST(AdrcTorqueInnovationRelease, NeverFiresWithoutAStepAndCutsTheMixedRunwaysPe
   AdrcTorqueParams bad;
   bad.release_innovation_radps = -1.0;
   EXPECT_THROW(bad.validate(), FieldRangeError);
+  bad.release_innovation_radps = 0.0;
+  bad.release_innovation_slip = 1.5;
+  EXPECT_THROW(bad.validate(), FieldRangeError);
+}
+
+TEST(AdrcTorqueInnovationRelease, TheSlipThresholdGatesTheRadPerSecondOne) {
+  // release_innovation_slip: both thresholds must be exceeded. The shortfall in slip is (lambda - z1), the rad/s one
+  // that times v / r; at the dry-to-wet step (38 m/s) 1.5 rad/s is 0.014 slip. A slip threshold no surprise can pass
+  // (the whole slip range) leaves the run as with the release off; a small one (0.005) keeps the release that cuts
+  // the peak slip.
+  const auto run = [](double radps, double slip) {
+    Scenario sc = withFile("paper_mixed_runway", "controller/gains/adrc_torque.yaml", "multibody");
+    auto& p = std::get<AdrcTorqueParams>(sc.brakes.controller.params);
+    p.release_innovation_radps = radps;
+    p.release_innovation_slip = slip;
+    return runScenario(sc).metrics;
+  };
+  const RunMetrics off = run(0.0, 0.0), gated = run(1.5, 1.0), open = run(1.5, 0.005), slip_only = run(0.0, 0.005);
+  EXPECT_EQ(*gated.braking_efficiency, *off.braking_efficiency);
+  EXPECT_EQ(gated.peak_slip, off.peak_slip);
+  EXPECT_LT(open.peak_slip, off.peak_slip - 0.01);
+  EXPECT_LT(slip_only.peak_slip, off.peak_slip - 0.01);
 }
 
 class AdrcTorqueUniformRunways : public ::testing::TestWithParam<const char*> {};

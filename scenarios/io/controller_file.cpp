@@ -70,6 +70,7 @@ void writeControllerFile(const std::string& file, const ControllerParams& params
       << "\nr0: " << p->r0 << "\nh0_s: " << p->h0_s << "\ndelta: " << p->delta << "\nalpha1: " << p->alpha1
       << "\nalpha2: " << p->alpha2 << "\neso_feed: " << toString(p->eso_feed) << "\n";
     if (p->release_innovation_radps > 0.0) o << "release_innovation_radps: " << p->release_innovation_radps << "\n";
+    if (p->release_innovation_slip > 0.0) o << "release_innovation_slip: " << p->release_innovation_slip << "\n";
   } else {
     throw std::invalid_argument("writeControllerFile: only adrc, adrc_torque, ladrc, pbm and pid");
   }

@@ -93,6 +93,7 @@ ControllerParams readTypeKeys(YamlMap& m, const std::string& type, const Control
     p.k2 = m.number("k2", p.k2, -kAny, kAny);
     p.eso_feed = readEsoFeed(m);
     p.release_innovation_radps = m.number("release_innovation_radps", p.release_innovation_radps, -kAny, kAny);
+    p.release_innovation_slip = m.number("release_innovation_slip", p.release_innovation_slip, -kAny, kAny);
     return p;
   }
   if (type == "pid") {
