@@ -9,6 +9,7 @@
 
 #include <string>
 #include <variant>
+#include <tuple>
 #include <vector>
 
 #include <cmath>
@@ -232,25 +233,58 @@ TEST(AdrcTorqueInnovationRelease, TheSlipThresholdGatesTheRadPerSecondOne) {
   EXPECT_LT(slip_only.peak_slip, off.peak_slip - 0.01);
 }
 
-class AdrcTorqueUniformRunways : public ::testing::TestWithParam<const char*> {};
+// The two shipped files: the tuned set of feed (b), and the transducer's set for spec 11's robustness set (feed (c),
+// the sensor's radius, the taper and the release in slip).
+constexpr const char* kShippedTorqueFiles[] = {"controller/gains/adrc_torque.yaml",
+                                               "controller/gains/adrc_torque_transducer.yaml"};
+
+class AdrcTorqueUniformRunways : public ::testing::TestWithParam<std::tuple<const char*, const char*>> {};
 
 TEST_P(AdrcTorqueUniformRunways, HoldsTheBandWithoutSkidOrLockOnTheMultibodyModel) {
   // Issue 10's per-scenario targets that a slip reference of 0.10 allows: no lock, no deep skid, in band >= 0.8,
   // peak slip <= 0.30. (Efficiency >= 0.99 of the oracle holds on dry and ice_to_dry; on wet and ice the 0.10
   // reference itself costs more than 1 %: SlipReference in test_adrc_closed_loop.cpp.)
-  const Scenario sc = withFile(GetParam(), "controller/gains/adrc_torque.yaml", "multibody");
+  const auto [scenario, file] = GetParam();
+  const Scenario sc = withFile(scenario, file, "multibody");
   const RunResult r = runScenario(sc);
   ASSERT_TRUE(r.metrics.stopped);
   EXPECT_EQ(r.metrics.deep_skid_count, 0);
   EXPECT_FALSE(r.metrics.wheel_locked);
   EXPECT_GE(r.metrics.slip_in_band_fraction, 0.8);
   EXPECT_LE(r.metrics.peak_slip, 0.30);
-  const std::string name = GetParam();
+  const std::string name = scenario;
   if (name == "dry" || name == "ice_to_dry") EXPECT_GE(test::oracleEfficiencyRatio(sc, r), 0.99);
 }
 
-INSTANTIATE_TEST_SUITE_P(IssueTenScenarios, AdrcTorqueUniformRunways, ::testing::Values("dry", "wet", "ice", "ice_to_dry"),
-                         [](const auto& info) { return std::string(info.param); });
+INSTANTIATE_TEST_SUITE_P(IssueTenScenarios, AdrcTorqueUniformRunways,
+                         ::testing::Combine(::testing::Values("dry", "wet", "ice", "ice_to_dry"),
+                                            ::testing::ValuesIn(kShippedTorqueFiles)),
+                         [](const auto& info) {
+                           const std::string file = std::get<1>(info.param);
+                           return std::string(std::get<0>(info.param)) +
+                                  (file.find("transducer") != std::string::npos ? "_transducer" : "_valve_copy");
+                         });
+
+TEST(AdrcTorqueTransducerSet, MeetsTheTimeLayoutsTargetsAndItsReleaseNeverFiresOnAUniformRunway) {
+  // The transducer's set on the nominal plant (ideal sensors, so its radius only sets b0): the time layout's targets
+  // (measured: one skid of 90 ms, a 28 ms lock, 0.957 in band, 0.996 of the oracle) and no deep skid on the mixed
+  // runway. Its release is for the robustness set's plants: on a uniform runway the observer's prediction never
+  // falls 1 rad/s and 0.01 slip behind, so the runs with and without it are the same to the last digit.
+  const char* file = "controller/gains/adrc_torque_transducer.yaml";
+  test::expectTimeLayoutTargets(withFile("paper_mixed_runway_time", file, "multibody"));
+  EXPECT_EQ(runScenario(withFile("paper_mixed_runway", file, "multibody")).metrics.deep_skid_count, 0);
+  for (const char* uniform : {"dry", "wet", "ice"}) {
+    const RunMetrics with_release = runScenario(withFile(uniform, file, "multibody")).metrics;
+    Scenario sc = withFile(uniform, file, "multibody");
+    auto& p = std::get<AdrcTorqueParams>(sc.brakes.controller.params);
+    ASSERT_GT(p.release_innovation_slip, 0.0);
+    p.release_innovation_radps = 0.0;
+    p.release_innovation_slip = 0.0;
+    const RunMetrics without = runScenario(sc).metrics;
+    EXPECT_EQ(*with_release.braking_efficiency, *without.braking_efficiency) << uniform;
+    EXPECT_EQ(with_release.peak_slip, without.peak_slip) << uniform;
+  }
+}
 
 }  // namespace
 }  // namespace lgsim

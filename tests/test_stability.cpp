@@ -547,6 +547,13 @@ TEST(StabilityCommand, ReadsEitherAdrcFormAndRefusesAnotherControllerType) {
   EXPECT_EQ(torque.exit_code, 0) << torque.output;
   EXPECT_NE(torque.output.find("linearised adrc_torque loop"), std::string::npos) << torque.output;
   EXPECT_NE(torque.output.find("verdict: stable at every point"), std::string::npos);
+  // The transducer's set (feed (c), its own radius and taper): stable too, at the peak and at its tapered reference.
+  for (const char* at : {"", " --at-slip-ref"}) {
+    const test::CliOutcome transducer = test::runLgsim("stability " + dir + "/controller/gains/adrc_torque_transducer.yaml" +
+                                                       at + " --scenario " + dir + "/scenarios/paper_mixed_runway.yaml");
+    EXPECT_EQ(transducer.exit_code, 0) << transducer.output;
+    EXPECT_NE(transducer.output.find("verdict: stable at every point"), std::string::npos) << at;
+  }
   const test::CliOutcome paper = test::runLgsim("stability " + dir + "/controller/gains/adrc_default.yaml --scenario " +
                                                 dir + "/scenarios/paper_mixed_runway.yaml");
   EXPECT_EQ(paper.exit_code, 3) << paper.output;  // TheShippedDefaultsAreUnstable... above
