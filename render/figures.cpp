@@ -84,8 +84,12 @@ void runwaySwitches(const CsvTable& ts, std::string& times, std::string& labels)
     const auto& a = ts.rows[i - 1];
     const auto& b = ts.rows[i];
     if (*rc >= a.size() || *rc >= b.size() || a[*rc] == b[*rc]) continue;
-    times += (times.empty() ? "" : " ") + b[*tc];
-    labels += (labels.empty() ? "" : " ") + noQuotes(a[*rc] + ">" + b[*rc], "runway condition");
+    // Space-separated lists built by appending: g++ 12 falsely flags `" " + std::string&&` with -Wrestrict
+    // (GCC PR 105329).
+    if (!times.empty()) times += ' ';
+    times += b[*tc];
+    if (!labels.empty()) labels += ' ';
+    labels += noQuotes(a[*rc] + ">" + b[*rc], "runway condition");
   }
 }
 
@@ -162,8 +166,12 @@ std::vector<std::string> drawFigures(const fs::path& dir, const FigureOptions& o
           if (g.folders.empty()) continue;
           std::string runs, labels;
           for (std::size_t i = 0; i < g.folders.size(); ++i) {
-            runs += (i ? " " : "") + g.folders[i];
-            labels += (i ? " " : "") + noQuotes(g.controllers[i], "controller");
+            if (i > 0) {  // appended, not `" " + ...`: see runwaySwitches
+              runs += ' ';
+              labels += ' ';
+            }
+            runs += g.folders[i];
+            labels += noQuotes(g.controllers[i], "controller");
           }
           const std::string scen = fileSafeName(g.scenario);
           runGnuplot("figures_compare.gp", gpString("dir", fs::absolute(dir).string()) + gpString("out", out) +

@@ -343,7 +343,10 @@ std::string applyOverride(YAML::Node& root, const std::string& assignment, const
                          above + "' (" + std::to_string(cur.size()) + " elements; [" + std::to_string(cur.size()) +
                          "] appends one)");
       if (p.index == static_cast<int>(cur.size())) cur.push_back(YAML::Node(YAML::NodeType::Map));
-      above += "[" + std::to_string(p.index) + "]";
+      // Appended piece by piece: g++ 12 falsely flags `"[" + std::string&&` with -Wrestrict (GCC PR 105329).
+      above += '[';
+      above += std::to_string(p.index);
+      above += ']';
       if (last) {
         cur[p.index] = value;
       } else {
@@ -371,7 +374,16 @@ std::string applyOverride(YAML::Node& root, const std::string& assignment, const
     }
   }
   std::string normal;
-  for (const auto& p : parts) normal += p.index >= 0 ? "[" + std::to_string(p.index) + "]" : (normal.empty() ? "" : ".") + p.key;
+  for (const auto& p : parts) {  // piece by piece, as `above` above
+    if (p.index >= 0) {
+      normal += '[';
+      normal += std::to_string(p.index);
+      normal += ']';
+    } else {
+      if (!normal.empty()) normal += '.';
+      normal += p.key;
+    }
+  }
   return normal;
 }
 

@@ -59,7 +59,12 @@ OutputFolder::OutputFolder(fs::path target) : target_(std::move(target)) {
   const fs::path parent = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
   fs::create_directories(parent, ec);
   if (ec) throw InputError(target_.string() + ": cannot create the output folder (" + ec.message() + ")");
-  staging_ = parent / ("." + target_.filename().string() + ".partial-" + std::to_string(::getpid()));
+  // Built by appending: g++ 12 falsely flags `"." + std::string&&` with -Wrestrict (GCC PR 105329).
+  std::string staging_name = ".";
+  staging_name += target_.filename().string();
+  staging_name += ".partial-";
+  staging_name += std::to_string(::getpid());
+  staging_ = parent / staging_name;
   fs::remove_all(staging_, ec);
   if (!fs::create_directory(staging_, ec) || ec)
     throw InputError(target_.string() + ": cannot write the output folder (" + ec.message() + ")");

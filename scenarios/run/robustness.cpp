@@ -161,7 +161,11 @@ std::string robustnessCsv(const std::vector<RobustnessCase>& cases, const std::v
       const RobustnessOutcome& o = outcomes[c * n + i];
       s += csvField(cases[c].controller) + "," + protectionText(cases[c].protection) + "," +
            std::to_string(samples[i].index);
-      for (const auto& v : samples[i].values) s += "," + csvField(v);
+      // Field by field: g++ 12 falsely flags `"," + std::string&&` with -Wrestrict (GCC PR 105329).
+      for (const auto& v : samples[i].values) {
+        s += ',';
+        s += csvField(v);
+      }
       if (o.ok) {
         s += std::string(",") + (o.stopped ? "true" : "false") + "," + optionalText(o.braking_efficiency) + "," +
              optionalText(o.friction_efficiency) + "," + sweepNumberText(o.peak_slip) + "," +
@@ -169,9 +173,12 @@ std::string robustnessCsv(const std::vector<RobustnessCase>& cases, const std::v
              (o.wheel_locked ? "true" : "false") + "," + optionalText(o.wheel_locks_avoidable) + "," +
              std::to_string(o.protection_activations) + "," + optionalText(o.protection_released_s) + ",";
       } else {
-        s += ",,,,,,,,,,," + csvField(o.error);  // the 10 figures empty, then the error
+        s += ",,,,,,,,,,,";  // the 10 figures empty, then the error
+        s += csvField(o.error);
       }
-      s += "," + csvField(commands[c * n + i]) + "\n";
+      s += ',';
+      s += csvField(commands[c * n + i]);
+      s += '\n';
     }
   }
   return s;

@@ -329,13 +329,20 @@ nlohmann::json toJson(const SweepProbability& p) {
 std::string sweepSamplesCsv(const SweepPlan& plan, const std::vector<SweepOutcome>& outcomes) {
   if (outcomes.size() != plan.samples.size()) throw std::invalid_argument("sweepSamplesCsv: one outcome per sample");
   std::string s = "index";
-  for (const auto& c : plan.columns) s += "," + csvField(c);
+  // Field by field: g++ 12 falsely flags `"," + std::string&&` with -Wrestrict (GCC PR 105329).
+  for (const auto& c : plan.columns) {
+    s += ',';
+    s += csvField(c);
+  }
   s += ",stopped,stop_distance_m,braking_efficiency,slip_in_band_fraction,peak_slip,deep_skid_count,wheel_locked,"
        "nose_load_peak_N,main_load_peak_N,protection_activations,error\n";
   for (std::size_t i = 0; i < outcomes.size(); ++i) {
     const SweepOutcome& o = outcomes[i];
     s += std::to_string(plan.samples[i].index);
-    for (const auto& v : plan.samples[i].values) s += "," + csvField(v);
+    for (const auto& v : plan.samples[i].values) {
+      s += ',';
+      s += csvField(v);
+    }
     if (o.ok) {
       s += std::string(",") + (o.stopped ? "true" : "false") + "," + sweepNumberText(o.stop_distance_m) + "," +
            (o.braking_efficiency ? sweepNumberText(*o.braking_efficiency) : "") + "," +
