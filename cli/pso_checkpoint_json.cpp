@@ -15,6 +15,9 @@ nlohmann::json psoCheckpointToJson(const PsoCheckpoint& c) {
                        {"swarm_worst", h.swarm_worst}, {"global_best", h.global_best}, {"wall_time_s", h.wall_time_s},
                        {"failed_evaluations", h.failed_evaluations}});
   const PsoResult& r = c.result;
+  nlohmann::json seeded = nlohmann::json::array();
+  for (const PsoEvaluation& e : r.seeded_evaluations)
+    seeded.push_back({{"fitness", e.fitness}, {"failed", e.failed}, {"failure", e.failure}});
   return {{"next_iteration", c.next_iteration},
           {"swarm", swarm},
           {"random_state", c.random_state},
@@ -24,6 +27,7 @@ nlohmann::json psoCheckpointToJson(const PsoCheckpoint& c) {
           {"evaluations", r.evaluations},
           {"failed_evaluations", r.failed_evaluations},
           {"first_failure", r.first_failure},
+          {"seeded_evaluations", seeded},
           {"history", history}};
 }
 
@@ -44,6 +48,13 @@ PsoCheckpoint psoCheckpointFromJson(const nlohmann::json& j, const std::string& 
     r.evaluations = j.at("evaluations").get<std::size_t>();
     r.failed_evaluations = j.at("failed_evaluations").get<std::size_t>();
     r.first_failure = j.at("first_failure").get<std::string>();
+    // Absent from a checkpoint written before the swarm kept its seeds' evaluations: then none are known (and
+    // lgsim tune evaluates a refinement's start for its summary itself).
+    if (j.contains("seeded_evaluations")) {
+      for (const auto& e : j.at("seeded_evaluations"))
+        r.seeded_evaluations.push_back(PsoEvaluation{e.at("fitness").get<double>(), e.at("failed").get<bool>(),
+                                                     e.at("failure").get<std::string>()});
+    }
     for (const auto& h : j.at("history")) {
       PsoIterationRecord rec;
       rec.iteration = h.at("iteration").get<int>();

@@ -700,16 +700,27 @@ int runTuneCommand(const TuneOptions& given_options) {
     j["best_stability_radius"] = objective.stabilityRadius(r.best_position);
   }
   if (!o.refine_around.empty()) {
-    // Where the refinement started: the refined file's own fitness on this objective (particle 0's first
-    // evaluation, evaluated again here), so the summary says what the refinement gained.
+    // Where the refinement started: the refined file's own fitness on this objective, particle 0's first
+    // evaluation as the swarm kept it (not run again), so the summary says what the refinement gained.
     j["refine_around"] = std::filesystem::absolute(o.refine_around).lexically_normal().string();
     j["refine_span_decades"] = o.refine_span;
-    try {
-      const double start = objective(refine_centre);
-      j["refine_start_fitness"] = std::isfinite(start) ? nlohmann::json(start) : nlohmann::json();
-    } catch (const std::exception& e) {  // the swarm gave it the failure penalty; the summary says why
-      j["refine_start_fitness"] = nlohmann::json();
-      j["refine_start_failure"] = e.what();
+    if (!r.seeded_evaluations.empty()) {
+      const PsoEvaluation& start = r.seeded_evaluations.front();
+      j["refine_start_fitness"] = start.failed ? nlohmann::json() : nlohmann::json(start.fitness);
+      // The swarm words a throw "exception: WHAT" and a NaN or infinity "non-finite fitness ..."; the summary
+      // gives WHAT for a throw, and for a non-finite value only the null fitness.
+      const std::string thrown = "exception: ";
+      if (start.failed && start.failure.rfind("non-finite fitness", 0) != 0)
+        j["refine_start_failure"] =
+            start.failure.rfind(thrown, 0) == 0 ? start.failure.substr(thrown.size()) : start.failure;
+    } else {  // resumed from a checkpoint that predates PsoResult::seeded_evaluations: evaluated here
+      try {
+        const double start = objective(refine_centre);
+        j["refine_start_fitness"] = std::isfinite(start) ? nlohmann::json(start) : nlohmann::json();
+      } catch (const std::exception& e) {  // the swarm gave it the failure penalty; the summary says why
+        j["refine_start_fitness"] = nlohmann::json();
+        j["refine_start_failure"] = e.what();
+      }
     }
   }
   j["best_position"] = r.best_position;

@@ -369,6 +369,21 @@ TEST(PsoRun, ASeededPositionIsEvaluatedFirstAndLeavesTheOtherDrawsAlone) {
   for (std::size_t i = 1; i < 8; ++i) EXPECT_EQ(seen_seeded[i], seen_plain[i]) << "particle " << i;
   EXPECT_EQ(b.best_fitness, 0.0);
   EXPECT_GT(a.best_fitness, 0.0);
+  // The seed's first evaluation is kept in the result (a refinement reports it without running it again).
+  EXPECT_TRUE(a.seeded_evaluations.empty());
+  ASSERT_EQ(b.seeded_evaluations.size(), 1u);
+  EXPECT_EQ(b.seeded_evaluations[0].fitness, 0.0);
+  EXPECT_FALSE(b.seeded_evaluations[0].failed);
+  // A seed whose evaluation throws is kept as that failure, with the penalty as its fitness.
+  const PsoObjective throws_at_origin = [&origin](const std::vector<double>& x) {
+    if (x == origin) throw std::runtime_error("no fitness at the origin");
+    return rastrigin(x);
+  };
+  const PsoResult c = runPso(throws_at_origin, bounds, seeded);
+  ASSERT_EQ(c.seeded_evaluations.size(), 1u);
+  EXPECT_TRUE(c.seeded_evaluations[0].failed);
+  EXPECT_EQ(c.seeded_evaluations[0].fitness, seeded.failure_penalty);
+  EXPECT_EQ(c.seeded_evaluations[0].failure, "exception: no fitness at the origin");
   // The seed replaces a draw without skipping or adding one: after the first move both streams are in the same
   // state (the seeded particle's velocity was drawn as usual).
   std::string state_plain, state_seeded;

@@ -18,6 +18,8 @@
 #include <thread>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "support/files.hpp"
 #include "support/outputs.hpp"
 
@@ -105,6 +107,37 @@ TEST(Resume, AnInterruptedTuneResumesToTheUninterruptedResult) {
   const std::string conv = readText(dir / "a" / "convergence.csv");
   EXPECT_EQ(std::count(conv.begin(), conv.end(), '\n'), 9) << conv;  // header and eight iterations
   EXPECT_EQ(withoutLastColumn(conv), withoutLastColumn(readText(b / "convergence.csv")));
+  const std::vector<std::string> keys = {"wall_time_s", "threads"};
+  EXPECT_EQ(withoutKeys(readText(dir / "a" / "summary.json"), keys), withoutKeys(readText(b / "summary.json"), keys));
+}
+
+// A refinement's start (particle 0's first evaluation, the summary's refine_start_fitness) is evaluated once, at the
+// first iteration: an interrupted refinement's checkpoint carries it, and the resumed run reports the uninterrupted
+// run's figure from there.
+TEST(Resume, AnInterruptedRefinementKeepsItsStartInTheCheckpoint) {
+  TempDir dir("resume_refine");
+  const std::string file =
+      dir.write("tune.yaml", scenarioYaml("resume_refine", "runway: {segments: [{from_m: 0, condition: wet}]}\n"
+                                                           "controller: {type: adrc}\n"));
+  const std::string args = "tune " + file + " --particles 4 --iterations 8 --seed 3 --model reduced --one-tire-law "
+                           "--threads 1 --refine-around " + std::string(LGSIM_SOURCE_DIR) +
+                           "/controller/gains/adrc_default.yaml --refine-span 0.1";
+  const auto whole = runLgsim(args + " --out " + (dir / "a").string());
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+  const nlohmann::json a = nlohmann::json::parse(readText(dir / "a" / "summary.json"));
+  const double start = a.at("refine_start_fitness").get<double>();
+
+  const fs::path b = dir / "b";
+  const fs::path checkpoint = dir / "b.partial" / "checkpoint.json";
+  const Interrupted stopped = interruptOnceCheckpointed(args + " --out " + b.string(), checkpoint, SIGINT, dir / "b.log");
+  ASSERT_EQ(stopped.exit_code, 130) << stopped.output;
+  const nlohmann::json saved = nlohmann::json::parse(readText(checkpoint)).at("state").at("seeded_evaluations");
+  ASSERT_EQ(saved.size(), 1u) << saved;
+  EXPECT_EQ(saved[0].at("fitness").get<double>(), start);
+  EXPECT_FALSE(saved[0].at("failed").get<bool>());
+
+  const auto resumed = runLgsim(args + " --resume " + b.string());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   const std::vector<std::string> keys = {"wall_time_s", "threads"};
   EXPECT_EQ(withoutKeys(readText(dir / "a" / "summary.json"), keys), withoutKeys(readText(b / "summary.json"), keys));
 }

@@ -73,6 +73,11 @@ bool PsoIterationRecord::sameOutcome(const PsoIterationRecord& o) const {
 bool PsoResult::sameOutcome(const PsoResult& o) const {
   return best_position == o.best_position && best_fitness == o.best_fitness && evaluations == o.evaluations &&
          failed_evaluations == o.failed_evaluations && first_failure == o.first_failure &&
+         std::equal(seeded_evaluations.begin(), seeded_evaluations.end(), o.seeded_evaluations.begin(),
+                    o.seeded_evaluations.end(),
+                    [](const PsoEvaluation& a, const PsoEvaluation& b) {
+                      return a.fitness == b.fitness && a.failed == b.failed && a.failure == b.failure;
+                    }) &&
          history.size() == o.history.size() &&
          std::equal(history.begin(), history.end(), o.history.begin(),
                     [](const PsoIterationRecord& a, const PsoIterationRecord& b) { return a.sameOutcome(b); });
@@ -253,6 +258,9 @@ PsoResult runPsoFrom(const PsoObjective& objective, const PsoBounds& bounds, con
 
   for (int t = first_iteration; t < n_iterations; ++t) {
     evaluateSwarm();
+    if (t == 0)  // only a fresh run evaluates the seeds; a resumed one has them from its checkpoint's result
+      result.seeded_evaluations.assign(evaluations.begin(),
+                                       evaluations.begin() + static_cast<std::ptrdiff_t>(settings.seeded_positions.size()));
 
     // Serial reduction in particle order.
     PsoIterationRecord record;

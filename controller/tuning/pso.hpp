@@ -124,6 +124,9 @@ struct PsoResult {
   std::size_t evaluations = 0;         ///< objective calls, N T
   std::size_t failed_evaluations = 0;  ///< calls that threw or returned a non-finite value (penalised)
   std::string first_failure;           ///< message of the first failure (lowest iteration, then particle); "" if none
+  /// The first evaluation of each of PsoSettings::seeded_positions, in their order: where a refinement started,
+  /// kept so that no caller has to run the objective there again. A failure has the penalty as its fitness.
+  std::vector<PsoEvaluation> seeded_evaluations;
   double wall_time_s = 0.0;            ///< duration of the run [s]
   std::size_t threads_used = 1;        ///< threads that evaluated the objective
   std::vector<PsoIterationRecord> history;  ///< one row per iteration
