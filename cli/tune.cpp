@@ -335,7 +335,7 @@ nlohmann::json checkpointOptions(const TuneOptions& o, const std::string& compen
     files.push_back({{"path", std::filesystem::absolute(f).lexically_normal().string()}, {"fingerprint", fileFingerprint(f)}});
   std::vector<std::string> set = o.preset_overrides;
   set.insert(set.end(), o.overrides.begin(), o.overrides.end());
-  return {{"scenarios", files},
+  nlohmann::json options = {{"scenarios", files},
           {"algorithm", o.algorithm},
           {"particles", o.particles},
           {"iterations", o.iterations},
@@ -363,6 +363,18 @@ nlohmann::json checkpointOptions(const TuneOptions& o, const std::string& compen
           {"robust_combine", o.robust_combine},
           {"compare_algorithms", o.compare_algorithms},
           {"seeds", o.compare_algorithms ? o.seeds : 0}};
+  // A refined controller file may name a gains file (controllerFileOverrides makes its path absolute), read under
+  // the file's own keys: editing it moves the start and the box just as editing the refined file does. Recorded
+  // only when there is one, so that the checkpoints of other runs read as before.
+  if (!o.refine_around.empty()) {
+    const std::string nested = "controller.gains_file=";
+    for (const std::string& kv : controllerFileOverrides(o.refine_around)) {
+      if (kv.rfind(nested, 0) != 0) continue;
+      const std::string gains = kv.substr(nested.size());
+      options["refine_around_gains_file"] = {{"path", gains}, {"fingerprint", fileFingerprint(gains)}};
+    }
+  }
+  return options;
 }
 
 /// The runs of `--compare-algorithms` a checkpoint holds: the global-best curve of each finished run (all that the

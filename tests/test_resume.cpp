@@ -142,6 +142,47 @@ TEST(Resume, AnInterruptedRefinementKeepsItsStartInTheCheckpoint) {
   EXPECT_EQ(withoutKeys(readText(dir / "a" / "summary.json"), keys), withoutKeys(readText(b / "summary.json"), keys));
 }
 
+// The checkpoint fingerprints the input files: an edited file is not resumed as if it were the one the run started
+// with (its start and box would differ). That holds for the refined controller file and for the gains file it names
+// (read under the controller file's keys); the same files, restored byte for byte, resume.
+TEST(Resume, AnEditedRefinedFileOrTheGainsFileItNamesIsNotResumed) {
+  TempDir dir("resume_edited");
+  const std::string file =
+      dir.write("tune.yaml", scenarioYaml("resume_edited", "runway: {segments: [{from_m: 0, condition: wet}]}\n"
+                                                           "controller: {type: adrc}\n"));
+  const std::string gains_text = "k1: 1470\nk2: 33\nbeta01: 402\nbeta02: 4.99e4\nbeta03: 3.21e5\n";
+  const std::string refined_text = "type: adrc\ngains_file: nested_gains.yaml\nk2: 35\n";
+  const std::string gains = dir.write("nested_gains.yaml", gains_text);
+  const std::string refined = dir.write("refined.yaml", refined_text);
+  const std::string args = "tune " + file + " --particles 4 --iterations 8 --seed 3 --model reduced --one-tire-law "
+                           "--threads 1 --refine-around " + refined + " --refine-span 0.1";
+  const fs::path b = dir / "b";
+  const fs::path checkpoint = dir / "b.partial" / "checkpoint.json";
+  const Interrupted stopped = interruptOnceCheckpointed(args + " --out " + b.string(), checkpoint, SIGINT, dir / "b.log");
+  ASSERT_EQ(stopped.exit_code, 130) << stopped.output;
+
+  // The nested gains file edited (another k1): refused, naming it.
+  dir.write("nested_gains.yaml", "k1: 1500\nk2: 33\nbeta01: 402\nbeta02: 4.99e4\nbeta03: 3.21e5\n");
+  const auto nested_edited = runLgsim(args + " --resume " + b.string());
+  EXPECT_EQ(nested_edited.exit_code, 2) << nested_edited.output;
+  EXPECT_NE(nested_edited.output.find("refine_around_gains_file"), std::string::npos) << nested_edited.output;
+  EXPECT_NE(nested_edited.output.find(gains), std::string::npos) << nested_edited.output;
+  EXPECT_TRUE(fs::exists(checkpoint)) << "a refused resume lost the checkpoint";
+  EXPECT_FALSE(fs::exists(b));
+  dir.write("nested_gains.yaml", gains_text);
+
+  // The refined file itself edited: refused as well.
+  dir.write("refined.yaml", "type: adrc\ngains_file: nested_gains.yaml\nk2: 36\n");
+  const auto refined_edited = runLgsim(args + " --resume " + b.string());
+  EXPECT_EQ(refined_edited.exit_code, 2) << refined_edited.output;
+  EXPECT_NE(refined_edited.output.find("refine_around"), std::string::npos) << refined_edited.output;
+  dir.write("refined.yaml", refined_text);
+
+  const auto resumed = runLgsim(args + " --resume " + b.string());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_TRUE(fs::exists(b / "summary.json"));
+}
+
 // --compare-algorithms (both algorithms over several seeds, run after run): the checkpoint holds the finished runs'
 // curves and the running swarm; interrupted in its first run and again later, it resumes to the same comparison.
 TEST(Resume, AnInterruptedAlgorithmComparisonResumesToTheUninterruptedResult) {
