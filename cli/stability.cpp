@@ -37,8 +37,10 @@ int runStabilityCommand(const StabilityOptions& o) {
   if (!std::filesystem::exists(o.gains_file)) throw InputError(o.gains_file + ": cannot open file");
   // A controller file names its type (absent: adrc, so a gains file is one); the paper form's gains file is read
   // as its gains_file (its form and compensation keys included), the torque form's keys as controller keys.
-  std::vector<std::string> overrides = controllerFileOverrides(o.gains_file);
-  const bool names_its_type = loadYamlFile(o.gains_file)["type"].IsDefined();
+  // Read once: the overrides and whether the file names its type come from the same text.
+  const YAML::Node file = loadYamlFile(o.gains_file);
+  std::vector<std::string> overrides = controllerFileOverrides(file, o.gains_file);
+  const bool names_its_type = file["type"].IsDefined();
   if (overrides.front() == "controller.type=adrc" && !names_its_type) {
     overrides = {"controller.type=adrc", "controller.gains_file=" + std::filesystem::absolute(o.gains_file).string()};
   } else if (overrides.front() != "controller.type=adrc_torque" && overrides.front() != "controller.type=adrc") {

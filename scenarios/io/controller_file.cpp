@@ -14,7 +14,10 @@
 namespace lgsim {
 
 std::vector<std::string> controllerFileOverrides(const std::string& file) {
-  const YAML::Node root = loadYamlFile(file);
+  return controllerFileOverrides(loadYamlFile(file), file);
+}
+
+std::vector<std::string> controllerFileOverrides(const YAML::Node& root, const std::string& file) {
   if (!root.IsMap()) throw InputError(file + ": a controller file is a mapping of controller keys (type: ..., ...)");
   std::string type = "adrc";
   std::vector<std::string> keys;

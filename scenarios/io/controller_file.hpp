@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
 #include "controller/controller_config.hpp"
 
 namespace lgsim {
@@ -17,6 +19,9 @@ namespace lgsim {
 /// relative gains_file made absolute from the file's folder). Throws InputError naming the file, line and key
 /// for a missing file, a non-mapping, or a value that is not a scalar.
 [[nodiscard]] std::vector<std::string> controllerFileOverrides(const std::string& file);
+/// As above, of the file already loaded as `root` (loadYamlFile(file)): for a caller that also reads the file's
+/// keys itself, so that the file is read once.
+[[nodiscard]] std::vector<std::string> controllerFileOverrides(const YAML::Node& root, const std::string& file);
 
 /// Writes a controller file (atomically) of every parameter of a pbm, pid, ladrc or adrc controller (adrc: the
 /// gains-file format, writeAdrcGainsFile), numbers to round-trip precision, an optional comment line at the
