@@ -5,6 +5,7 @@
 // Loading a file is the scenarios layer's job (scenarios/io/aircraft_file.hpp).
 #pragma once
 
+#include <cmath>
 #include <string>
 
 #include "gear_dynamics/brake_actuator.hpp"
@@ -45,6 +46,9 @@ struct GeometryParams {
   double thrust_line_above_cg_m = 0.1;  ///< ht: thrust line above the CG [m]
   double main_gear_track_m = 2.4;       ///< t: lateral distance between the two main legs (3D model only) [m], > 0
   void validate() const;
+  /// The tip-back angle atan(a / hc) [rad]: nose up past it the CG is behind the main contact, so the aircraft sits
+  /// back onto its tail; the models have no tail or fuselage contact with the runway and cannot go on from there.
+  [[nodiscard]] double tipBackPitchRad() const { return std::atan(main_gear_aft_m / cg_height_m); }
 };
 
 /// One gear leg (file section `gear.main` / `gear.nose`): its strut, tire and wheel laws' parameters and its

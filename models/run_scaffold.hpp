@@ -4,6 +4,8 @@
 #pragma once
 
 #include <cstddef>
+#include <numbers>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -27,6 +29,21 @@ struct EndCrossing {
                                                         double v_end) {
   const double frac = (v0 - v_end) / (v0 - v1);
   return {t0 + frac * (t1 - t0), x0 + frac * (x1 - x0)};
+}
+
+/// The failure of a run whose aircraft pitched nose up past its tip-back angle (GeometryParams::tipBackPitchRad) at
+/// t_s. Neither multibody model has tail or fuselage contact with the runway, so it cannot go on, and what happened
+/// next is not a landing it could report; braking pitches the nose down, so the cause is the set-up, which the
+/// message names.
+[[nodiscard]] inline SimulationError pitchedOverError(const AircraftParams& aircraft, double t_s, double pitch_rad) {
+  constexpr double kDeg = 180.0 / std::numbers::pi;
+  std::ostringstream m;
+  m << "the aircraft pitched nose up past its tip-back angle at t = " << t_s << " s: pitch " << pitch_rad * kDeg
+    << " deg > atan(a / hc) = " << aircraft.geometry.tipBackPitchRad() * kDeg
+    << " deg (geometry.main_gear_aft_m, cg_height_m), the CG behind the main wheels, and the model has no tail "
+       "contact; likely a chute out while the aircraft is airborne (chute.deploy_time_s) or touchdown lift that holds "
+       "it off the runway (initial.lift_fraction, sink_rate_mps)";
+  return SimulationError(m.str());
 }
 
 /// Fills a RunRecord as a model runs.

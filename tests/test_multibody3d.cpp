@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <numbers>
 
 #include "controller/brake_system.hpp"
 #include "models/landing_model.hpp"
@@ -14,6 +16,7 @@
 #include "scenarios/run/metrics.hpp"
 #include "scenarios/run/runner.hpp"
 #include "scenarios/run/validation_3d.hpp"
+#include "tests/support/files.hpp"
 #include "tests/support/setups.hpp"
 
 namespace lgsim {
@@ -230,6 +233,32 @@ TEST(Multibody3d, ATouchdownReproducesThePlanarModelsAndStaysSymmetric) {
   EXPECT_LT(maxAbs(column(t.record, "lateral_m")), 1e-9);
   EXPECT_LT(maxAbs(column(t.record, "heading_deg")), 1e-8);
   EXPECT_LT(maxAbs(column(t.record, "roll_deg")), 1e-8);
+}
+
+// Nose up past the tip-back angle atan(a / hc) = 20.56 deg the CG is behind the main wheels and the tail would strike;
+// the model has no tail contact. touchdown_dry with no sink rate: the lift holds the aircraft just off the runway and
+// the chute, out from t = 0 on a line 0.4 m above the CG, pitches it up. Before the check the run went on, climbing
+// and looping (the CG 400 m up) until, at 90 deg of pitch, the Z-Y-X roll angle jumped by 180 deg and the run
+// reported a roll-over with exit 0 (roll_peak_deg 2e-17). Now it fails with exit 1 at the angle (t = 2.46 s) and
+// leaves no output; without the chute the same float settles onto the runway and stops, its pitch below the angle.
+TEST(Multibody3d, PitchingPastTheTipBackAngleIsARunFailureNotARollOver) {
+  test::TempDir dir("tip_back");
+  const std::string floating = "run " + std::string(LGSIM_SOURCE_DIR) +
+                               "/scenarios/touchdown_dry.yaml --set model=multibody3d --set initial.sink_rate_mps=0";
+  const test::CliOutcome failed = test::runLgsim(floating + " --out " + (dir / "chute").string());
+  EXPECT_EQ(failed.exit_code, 1) << failed.output;
+  EXPECT_NE(failed.output.find("tip-back angle"), std::string::npos) << failed.output;
+  EXPECT_NE(failed.output.find("chute.deploy_time_s"), std::string::npos) << failed.output;
+  for (const auto& e : std::filesystem::directory_iterator(dir.path()))  // no result, no staging folder
+    ADD_FAILURE() << "a failed run left " << e.path();
+
+  const test::CliOutcome landed = test::runLgsim(floating + " --set chute.enabled=false --out " + (dir / "no_chute").string());
+  ASSERT_EQ(landed.exit_code, 0) << landed.output;
+  const nlohmann::json s = nlohmann::json::parse(test::readText(dir / "no_chute" / "summary.json"));
+  EXPECT_TRUE(s.at("stopped").get<bool>());
+  const double pitch_peak = s.at("pitch_peak_deg").get<double>();
+  EXPECT_GE(pitch_peak, 6.0 - 1e-6);  // it started at 6 deg nose up
+  EXPECT_LT(pitch_peak, std::atan(0.6 / 1.6) * 180.0 / std::numbers::pi);  // a = 0.6 m, hc = 1.6 m
 }
 
 TEST(Multibody3d, EveryShippedSymmetricScenarioReproducesThePlanarModel) {

@@ -79,5 +79,26 @@ TEST(RunInvariants, AircraftDataThatLiftAGearOffTheGroundAreBadInputAtLoadTime) 
   EXPECT_NE(o.output.find("main-gear load"), std::string::npos) << o.output;
 }
 
+// A touchdown nose up past the tip-back angle atan(a / hc) has the CG behind the main wheels from the start (the tail
+// would strike): known at load time, so bad input naming initial.pitch_deg, on both multibody models. A CG 2 m high
+// makes the angle 16.7 deg: 18 deg is refused, 16 deg runs.
+TEST(RunInvariants, ATouchdownPastTheTipBackAngleIsBadInputAtLoadTime) {
+  test::TempDir dir;
+  const std::string touchdown = "run " + std::string(LGSIM_SOURCE_DIR) + "/scenarios/touchdown_dry.yaml " +
+                                "--set aircraft.geometry.cg_height_m=2 --set end.time_max_s=3";
+  for (const char* model : {"multibody", "multibody3d"}) {
+    const std::string out = (dir.path() / model).string();
+    const test::CliOutcome past =
+        test::runLgsim(touchdown + " --set model=" + model + " --set initial.pitch_deg=18 --out " + out);
+    EXPECT_EQ(past.exit_code, 2) << past.output;
+    EXPECT_NE(past.output.find("key 'initial.pitch_deg'"), std::string::npos) << past.output;
+    EXPECT_NE(past.output.find("tip-back angle"), std::string::npos) << past.output;
+    EXPECT_FALSE(std::filesystem::exists(out));
+    const test::CliOutcome below =
+        test::runLgsim(touchdown + " --set model=" + model + " --set initial.pitch_deg=16 --out " + out);
+    EXPECT_EQ(below.exit_code, 0) << model << "\n" << below.output;
+  }
+}
+
 }  // namespace
 }  // namespace lgsim

@@ -152,6 +152,11 @@ struct RunContext {
       recordRow(s, end_t, end_x, v_end);
       return;
     }
+    // Nose up past the tip-back angle the aircraft sits back onto its tail, which the model cannot represent, and
+    // no braking law gets it there (braking pitches the nose down): it is the set-up (a chute out while airborne,
+    // lift near the weight at touchdown), so the run fails rather than reporting a landing. Checked before the roll:
+    // the roll angle (Z-Y-X) is meaningless near 90 deg of pitch, where it jumps by 180 deg.
+    if (sys.getPitch(s) > sc.aircraft.geometry.tipBackPitchRad()) throw pitchedOverError(sc.aircraft, t, sys.getPitch(s));
     // Past the tipping point (the CG above the outer main contact: |roll| > atan((t / 2) / hc)) the aircraft rolls
     // over; the model has no wing or fuselage contact with the runway, so the run ends there (end_reason rolled_over).
     if (std::abs(sys.getRoll(s)) > std::atan(0.5 * sys.track() / sc.aircraft.geometry.cg_height_m)) {
