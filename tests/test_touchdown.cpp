@@ -10,6 +10,7 @@
 #include <numbers>
 #include <string>
 
+#include "gear_dynamics/errors.hpp"
 #include "models/ground_loads.hpp"
 #include "scenarios/run/runner.hpp"
 #include "scenarios/scenario.hpp"
@@ -151,6 +152,32 @@ TEST(Touchdown, NoseLoadAfterDerotationIsTheBrakingLoadTransferOfEqs2And3) {
   // The braking load transfer itself: well above the static nose load W a / (a + b) less the lift share.
   const AircraftParams& ac = td.sc.setup.aircraft;
   EXPECT_GT(model_sum / n, 1.5 * ac.weight_N() * ac.staticNoseShare());
+}
+
+// With no sink rate the lift holds the aircraft just off the runway and the chute, out from t = 0 on its line 0.4 m
+// above the CG, pitches it up: past the tip-back angle atan(a / hc) = 20.56 deg the CG is behind the main wheels and
+// the tail would strike, which the model does not represent. The run fails there (2.46 s), on either coupling; before
+// the check it climbed and looped (over 40 s: pitch 123 deg, the CG 24 km up) and reported a stop distance, exit 0.
+// Without the chute the same float settles onto the runway and stops, its pitch below the angle.
+TEST(Touchdown, PitchingPastTheTipBackAngleIsARunFailure) {
+  const double tip_back_deg = std::atan(0.6 / 1.6) * 180.0 / std::numbers::pi;  // a = 0.6 m, hc = 1.6 m
+  for (const char* coupling : {"multirate", "monolithic"}) {
+    Scenario sc = test::touchdown(test::uniformRunway("dry"), "floating");
+    sc.setup.initial.sink_rate_mps = 0.0;
+    sc.setup.multibody.coupling = coupling;
+    try {
+      (void)runScenario(sc);
+      ADD_FAILURE() << coupling << ": no error";
+    } catch (const SimulationError& e) {
+      EXPECT_NE(std::string(e.what()).find("tip-back angle at t = 2.4"), std::string::npos) << coupling << ": " << e.what();
+    }
+    sc.setup.chute.enabled = false;
+    const RunResult r = runScenario(sc);
+    EXPECT_TRUE(r.metrics.stopped) << coupling;
+    const double pitch_peak = r.record.extra_summary.at("pitch_peak_deg").get<double>();
+    EXPECT_GE(pitch_peak, 6.0 - 1e-6) << coupling;  // it started at 6 deg nose up
+    EXPECT_LT(pitch_peak, tip_back_deg) << coupling;
+  }
 }
 
 }  // namespace

@@ -158,6 +158,9 @@ struct RunContext {
       recordRow(s, end_t, end_x, v_end);
       return;
     }
+    // Nose up past the tip-back angle the aircraft sits back onto its tail, which the model cannot represent (the
+    // set-up's doing: braking pitches the nose down); the run fails rather than reporting a landing.
+    if (sys.getPitch(s) > sc.aircraft.geometry.tipBackPitchRad()) throw pitchedOverError(sc.aircraft, t, sys.getPitch(s));
     const mb::LegReadout main = sys.readLeg(s, Leg::Main);
     const PlantTruth truth = truthAt(s, main);
     if (last_tick_t < 0.0) recorder.resetPort(brakes, truth, sc, /*wheels_rolling=*/!sc.initial.touchdown);
@@ -327,6 +330,9 @@ class MultirateRun {
         sys_.system().realize(s0, SimTK::Stage::Acceleration);
         checkFinite(s0);
         const Snapshot A = snapshot(s0);
+        // As the monolithic coupling's tick, at each macro step's start (one controller period apart while a tire is
+        // off the ground, as it is for an aircraft pitching up off the runway).
+        if (A.pitch > sc_.aircraft.geometry.tipBackPitchRad()) throw pitchedOverError(sc_.aircraft, A.t, A.pitch);
         const double t0 = A.t;
         if (t0 >= sc_.end.time_max_s - tol) break;
         const int ticks_left = int(std::floor((sc_.end.time_max_s - t0) / h_ + 1e-6));
