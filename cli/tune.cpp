@@ -335,7 +335,7 @@ nlohmann::json checkpointOptions(const TuneOptions& o, const std::string& compen
     files.push_back({{"path", std::filesystem::absolute(f).lexically_normal().string()}, {"fingerprint", fileFingerprint(f)}});
   std::vector<std::string> set = o.preset_overrides;
   set.insert(set.end(), o.overrides.begin(), o.overrides.end());
-  return {{"scenarios", files},
+  nlohmann::json options = {{"scenarios", files},
           {"algorithm", o.algorithm},
           {"particles", o.particles},
           {"iterations", o.iterations},
@@ -363,6 +363,18 @@ nlohmann::json checkpointOptions(const TuneOptions& o, const std::string& compen
           {"robust_combine", o.robust_combine},
           {"compare_algorithms", o.compare_algorithms},
           {"seeds", o.compare_algorithms ? o.seeds : 0}};
+  // A refined controller file may name a gains file (controllerFileOverrides makes its path absolute), read under
+  // the file's own keys: editing it moves the start and the box just as editing the refined file does. Recorded
+  // only when there is one, so that the checkpoints of other runs read as before.
+  if (!o.refine_around.empty()) {
+    const std::string nested = "controller.gains_file=";
+    for (const std::string& kv : controllerFileOverrides(o.refine_around)) {
+      if (kv.rfind(nested, 0) != 0) continue;
+      const std::string gains = kv.substr(nested.size());
+      options["refine_around_gains_file"] = {{"path", gains}, {"fingerprint", fileFingerprint(gains)}};
+    }
+  }
+  return options;
 }
 
 /// The runs of `--compare-algorithms` a checkpoint holds: the global-best curve of each finished run (all that the
@@ -700,16 +712,27 @@ int runTuneCommand(const TuneOptions& given_options) {
     j["best_stability_radius"] = objective.stabilityRadius(r.best_position);
   }
   if (!o.refine_around.empty()) {
-    // Where the refinement started: the refined file's own fitness on this objective (particle 0's first
-    // evaluation, evaluated again here), so the summary says what the refinement gained.
+    // Where the refinement started: the refined file's own fitness on this objective, particle 0's first
+    // evaluation as the swarm kept it (not run again), so the summary says what the refinement gained.
     j["refine_around"] = std::filesystem::absolute(o.refine_around).lexically_normal().string();
     j["refine_span_decades"] = o.refine_span;
-    try {
-      const double start = objective(refine_centre);
-      j["refine_start_fitness"] = std::isfinite(start) ? nlohmann::json(start) : nlohmann::json();
-    } catch (const std::exception& e) {  // the swarm gave it the failure penalty; the summary says why
-      j["refine_start_fitness"] = nlohmann::json();
-      j["refine_start_failure"] = e.what();
+    if (!r.seeded_evaluations.empty()) {
+      const PsoEvaluation& start = r.seeded_evaluations.front();
+      j["refine_start_fitness"] = start.failed ? nlohmann::json() : nlohmann::json(start.fitness);
+      // The swarm words a throw "exception: WHAT" and a NaN or infinity "non-finite fitness ..."; the summary
+      // gives WHAT for a throw, and for a non-finite value only the null fitness.
+      const std::string thrown = "exception: ";
+      if (start.failed && start.failure.rfind("non-finite fitness", 0) != 0)
+        j["refine_start_failure"] =
+            start.failure.rfind(thrown, 0) == 0 ? start.failure.substr(thrown.size()) : start.failure;
+    } else {  // resumed from a checkpoint that predates PsoResult::seeded_evaluations: evaluated here
+      try {
+        const double start = objective(refine_centre);
+        j["refine_start_fitness"] = std::isfinite(start) ? nlohmann::json(start) : nlohmann::json();
+      } catch (const std::exception& e) {  // the swarm gave it the failure penalty; the summary says why
+        j["refine_start_fitness"] = nlohmann::json();
+        j["refine_start_failure"] = e.what();
+      }
     }
   }
   j["best_position"] = r.best_position;

@@ -163,7 +163,11 @@ std::string robustnessCsv(const std::vector<RobustnessCase>& cases, const std::v
       const RobustnessOutcome& o = outcomes[c * n + i];
       s += csvField(cases[c].controller) + "," + protectionText(cases[c].protection) + "," +
            std::to_string(samples[i].index);
-      for (const auto& v : samples[i].values) s += "," + csvField(v);
+      // Field by field: g++ 12 falsely flags `"," + std::string&&` with -Wrestrict (GCC PR 105329).
+      for (const auto& v : samples[i].values) {
+        s += ',';
+        s += csvField(v);
+      }
       if (o.ok) {
         s += std::string(",") + (o.stopped ? "true" : "false") + "," + optionalText(o.braking_efficiency) + "," +
              optionalText(o.stop_distance_m) + "," + optionalText(o.ideal_stop_distance_m) + "," +
@@ -172,9 +176,12 @@ std::string robustnessCsv(const std::vector<RobustnessCase>& cases, const std::v
              (o.wheel_locked ? "true" : "false") + "," + optionalText(o.wheel_locks_avoidable) + "," +
              std::to_string(o.protection_activations) + "," + optionalText(o.protection_released_s) + ",";
       } else {
-        s += ",,,,,,,,,,,,," + csvField(o.error);  // the 12 figures empty, then the error
+        s += ",,,,,,,,,,,,,";  // the 12 figures empty, then the error
+        s += csvField(o.error);
       }
-      s += "," + csvField(commands[c * n + i]) + "\n";
+      s += ',';
+      s += csvField(commands[c * n + i]);
+      s += '\n';
     }
   }
   return s;
