@@ -177,11 +177,11 @@ int commandCompare(const CompareOptions& o) {
       std::filesystem::remove_all(sub);
       if (ProgressLine::wanted(o.progress)) std::cerr << "\n";  // below the progress line
       std::cerr << "lgsim: run failed: " << runs[i].name << " with " << labels[i] << ": " << e.what() << "\n";
-      rows.push_back({runs[i].name, labels[i], RunMetrics{}, e.what()});
+      rows.push_back({runs[i].name, labels[i], RunMetrics{}, e.what(), std::nullopt});
       ++failed;
       continue;
     }
-    rows.push_back({runs[i].name, labels[i], r.metrics, ""});
+    rows.push_back({runs[i].name, labels[i], r.metrics, "", std::nullopt});  // over_oracle: set below
   }
   line.update(runs.size());
   // Spec 8: where the oracle ran on the same scenario file and model, each run's efficiency over the oracle's.
