@@ -71,6 +71,10 @@ class AdrcTorqueController final : public Controller {
   [[nodiscard]] const adrc::FirstOrderEso& observer() const { return eso_; }
   /// Samples at which the innovation release commanded the release (release_innovation_radps or _slip > 0).
   [[nodiscard]] long innovationReleases() const { return innovation_releases_; }
+  /// `innovation_releases` in the run's summary: the count above (0 with the release off).
+  [[nodiscard]] std::vector<BrakePortCounter> counters() const override {
+    return {{"innovation_releases", innovation_releases_}};
+  }
 
  private:
   AdrcTorqueParams p_;

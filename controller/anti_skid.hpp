@@ -6,6 +6,8 @@
 #pragma once
 
 #include <memory>
+#include <utility>
+#include <vector>
 
 #include "controller/controller.hpp"
 #include "controller/sensors.hpp"
@@ -45,9 +47,12 @@ class AntiSkidBrakeSystem final : public BrakePort {
     return armed_ && ground_speed_mps > settings_.off_speed_mps;
   }
   [[nodiscard]] bool isArmed() const override { return armed_; }
-  /// `protection_activations`: how many times the locked-wheel protection latched a release since reset().
+  /// `protection_activations`: how many times the locked-wheel protection latched a release since reset(); then the
+  /// controller's own counts.
   [[nodiscard]] std::vector<BrakePortCounter> counters() const override {
-    return {{"protection_activations", protection_activations_}};
+    std::vector<BrakePortCounter> all = {{"protection_activations", protection_activations_}};
+    for (BrakePortCounter& c : controller_->counters()) all.push_back(std::move(c));
+    return all;
   }
   /// `protection_released_s`: total time the locked-wheel protection held a release (samples held times h).
   [[nodiscard]] std::vector<BrakePortDuration> durations() const override {

@@ -8,6 +8,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "gear_dynamics/brake_actuator.hpp"
 #include "models/aircraft.hpp"
@@ -70,6 +71,9 @@ class Controller {
   /// False for the open-loop commands (none, constant_pressure): the anti-skid system then does not apply
   /// its locked-wheel protection to them.
   [[nodiscard]] virtual bool isAntiSkid() const { return true; }
+  /// The controller's own event counts since reset(), for the run's summary beside the anti-skid system's (the
+  /// torque form's `innovation_releases`); none by default.
+  [[nodiscard]] virtual std::vector<BrakePortCounter> counters() const { return {}; }
 };
 
 /// A controller that reads the plant's true state besides its sensors: only the oracle, which by design

@@ -204,6 +204,15 @@ TEST(AdrcTorqueInnovationRelease, NeverFiresWithoutAStepAndCutsTheMixedRunwaysPe
   }
   const RunMetrics off = run("paper_mixed_runway", 0.0), on = run("paper_mixed_runway", 1.5);
   EXPECT_LT(on.peak_slip, off.peak_slip - 0.01);
+  // The summary counts the samples it released at: none on a uniform runway, some at the mixed runway's steps.
+  const auto releases = [](const char* scenario, double threshold) {
+    Scenario sc = withFile(scenario, "controller/gains/adrc_torque.yaml", "multibody");
+    std::get<AdrcTorqueParams>(sc.brakes.controller.params).release_innovation_radps = threshold;
+    return runScenario(sc).summary.at("innovation_releases").get<long>();
+  };
+  EXPECT_EQ(releases("dry", 1.5), 0);
+  EXPECT_GT(releases("paper_mixed_runway", 1.5), 0);
+  EXPECT_EQ(releases("paper_mixed_runway", 0.0), 0);
   EXPECT_EQ(on.deep_skid_count, 0);
   EXPECT_GE(*on.braking_efficiency, *off.braking_efficiency - 1e-3);
   AdrcTorqueParams bad;
