@@ -290,7 +290,9 @@ TEST(RobustnessOutcome, ReadsTheAvoidableKeysWhenPresentAndFallsBackWithout) {
   j["deep_skids_avoidable"] = 1;
   j["wheel_locks_avoidable"] = false;
   j["friction_efficiency"] = 0.8;
+  j["innovation_releases"] = 7;
   o = robustnessOutcomeOf(j);
+  EXPECT_EQ(o.innovation_releases.value(), 7);
   EXPECT_EQ(o.deep_skids_avoidable.value(), 1);
   EXPECT_EQ(o.wheel_locks_avoidable.value(), 0);
   EXPECT_EQ(o.friction_efficiency.value(), 0.8);

@@ -73,6 +73,7 @@ RobustnessOutcome robustnessOutcomeOf(const nlohmann::json& summary) {
   o.wheel_locks_avoidable = optionalCount(summary, "wheel_locks_avoidable");
   o.protection_activations = summary.value("protection_activations", 0L);
   o.protection_released_s = optionalNumber(summary, "protection_released_s");
+  o.innovation_releases = optionalCount(summary, "innovation_releases");
   return o;
 }
 
@@ -157,7 +158,7 @@ std::string robustnessCsv(const std::vector<RobustnessCase>& cases, const std::v
   std::string s = "controller,protection,index";
   for (const auto& c : robustnessColumns()) s += "," + c;
   s += ",stopped,braking_efficiency,stop_distance_m,ideal_stop_distance_m,friction_efficiency,peak_slip,deep_skid_count,deep_skids_avoidable,wheel_locked,"
-       "wheel_locks_avoidable,protection_activations,protection_released_s,error,command\n";
+       "wheel_locks_avoidable,protection_activations,protection_released_s,innovation_releases,error,command\n";
   for (std::size_t c = 0; c < cases.size(); ++c) {
     for (std::size_t i = 0; i < n; ++i) {
       const RobustnessOutcome& o = outcomes[c * n + i];
@@ -174,9 +175,10 @@ std::string robustnessCsv(const std::vector<RobustnessCase>& cases, const std::v
              optionalText(o.friction_efficiency) + "," + sweepNumberText(o.peak_slip) + "," +
              std::to_string(o.deep_skids) + "," + optionalText(o.deep_skids_avoidable) + "," +
              (o.wheel_locked ? "true" : "false") + "," + optionalText(o.wheel_locks_avoidable) + "," +
-             std::to_string(o.protection_activations) + "," + optionalText(o.protection_released_s) + ",";
+             std::to_string(o.protection_activations) + "," + optionalText(o.protection_released_s) + "," +
+             optionalText(o.innovation_releases) + ",";
       } else {
-        s += ",,,,,,,,,,,,,";  // the 12 figures empty, then the error
+        s += ",,,,,,,,,,,,,,";  // the 13 figures empty, then the error
         s += csvField(o.error);
       }
       s += ',';

@@ -42,6 +42,7 @@ struct RobustnessOutcome {
   std::optional<int> wheel_locks_avoidable;   ///< `wheel_locks_avoidable`, when the summary has it
   long protection_activations = 0;            ///< `protection_activations`
   std::optional<double> protection_released_s;  ///< `protection_released_s`, when the summary has it
+  std::optional<int> innovation_releases;      ///< `innovation_releases` (adrc_torque's release), when the summary has it
 };
 
 /// The figures of a finished run's summary (keys named above; the optional ones may be absent).
