@@ -81,6 +81,51 @@ std::string fileFingerprint(const fs::path& file) {
   return s.str();
 }
 
+nlohmann::json inputFilesRecord(const std::vector<std::string>& files) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const std::string& f : files) out.push_back({{"path", f}, {"fingerprint", fileFingerprint(f)}});
+  return out;
+}
+
+void requireRecordedInputFiles(const nlohmann::json& saved, const std::string& checkpoint) {
+  if (!saved.contains("input_files"))
+    throw InputError("--resume: " + checkpoint + " predates the fingerprints of the files a scenario reads (its "
+                     "aircraft file, gains files): whether they have changed since cannot be told, so it is not "
+                     "resumed; delete the checkpoint folder to start afresh");
+}
+
+void requireSameInputFiles(const nlohmann::json& saved, const nlohmann::json& current, const std::string& checkpoint) {
+  requireRecordedInputFiles(saved, checkpoint);
+  const nlohmann::json& recorded = saved.at("input_files");
+  const auto find = [](const nlohmann::json& list, const std::string& path) -> const nlohmann::json* {
+    for (const auto& f : list)
+      if (f.at("path").get<std::string>() == path) return &f;
+    return nullptr;
+  };
+  try {
+    for (const auto& f : current) {
+      const std::string path = f.at("path").get<std::string>();
+      const nlohmann::json* r = find(recorded, path);
+      if (r == nullptr)
+        throw InputError("--resume: this command reads " + path + ", which the run of " + checkpoint +
+                         " did not; give the interrupted run's options and files (or delete the checkpoint folder to "
+                         "start afresh)");
+      if (r->at("fingerprint") != f.at("fingerprint"))
+        throw InputError("--resume: " + path + " has been edited since " + checkpoint +
+                         " was made (its run read it); restore it (or delete the checkpoint folder to start afresh)");
+    }
+    for (const auto& r : recorded) {
+      const std::string path = r.at("path").get<std::string>();
+      if (find(current, path) == nullptr)
+        throw InputError("--resume: the run of " + checkpoint + " read " + path +
+                         ", which this command does not; give the interrupted run's options and files (or delete the "
+                         "checkpoint folder to start afresh)");
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(checkpoint + ": not an lgsim checkpoint (input_files: " + e.what() + ")");
+  }
+}
+
 std::string shellCommandLine(int argc, const char* const* argv) {
   std::string out;
   for (int k = 0; k < argc; ++k) {

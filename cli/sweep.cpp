@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iomanip>
@@ -135,12 +136,15 @@ int runSweepCommand(const SweepOptions& given_options) {
   };
 
   // Bad input before anything runs: the scenario with the first sample's draws, then each --vary key at the
-  // ends of its support (each value of a list).
+  // ends of its support (each value of a list). The files these loads read are every file a sample can read (only
+  // a list's values can name one, and each is loaded here): the checkpoint fingerprints them.
+  std::vector<std::string> input_files;
   const auto check = [&](const std::vector<std::string>& extra, const std::string& what) {
     std::vector<std::string> overrides = o.overrides;
     overrides.insert(overrides.end(), extra.begin(), extra.end());
     try {
-      (void)loadScenarioFile(o.scenario, overrides);
+      for (const std::string& f : loadScenarioFile(o.scenario, overrides).input_files)
+        if (std::find(input_files.begin(), input_files.end(), f) == input_files.end()) input_files.push_back(f);
     } catch (const InputError& e) {
       throw InputError(what + ": " + e.what());
     }
@@ -175,6 +179,7 @@ int runSweepCommand(const SweepOptions& given_options) {
       {"robustness", o.robustness},
       {"samples", o.samples},
       {"seed", o.seed}};
+  const nlohmann::json recorded_files = inputFilesRecord(input_files);
   const int threads = group.threadsPerProcess(o.threads);
   // Under mpirun a signal may reach any rank (mpirun passes SIGINT and SIGTERM on to all of them): each records it
   // and goes on serving, and the sweep stops after the batch in which any rank had one, once rank 0 has saved it.
@@ -190,7 +195,9 @@ int runSweepCommand(const SweepOptions& given_options) {
     const nlohmann::json j = checkpoint.read(CheckpointFolder::kMainFile);
     const std::string file = (checkpoint.path() / CheckpointFolder::kMainFile).string();
     if (j.value("command", "") != "sweep") throw InputError(file + ": not the checkpoint of an lgsim sweep");
+    requireRecordedInputFiles(j, file);
     requireSameOptions(j.at("options"), recorded_options, file);
+    requireSameInputFiles(j, recorded_files, file);
     try {
       batches_written = j.at("batches").get<std::size_t>();
       elapsed_before = j.at("elapsed_s").get<double>();
@@ -267,7 +274,7 @@ int runSweepCommand(const SweepOptions& given_options) {
     ++batches_written;
     checkpoint.write(CheckpointFolder::kMainFile,
                      nlohmann::json{{"command", "sweep"}, {"version", 1}, {"options", recorded_options},
-                                    {"batches", batches_written}, {"elapsed_s", elapsed()}}
+                                    {"input_files", recorded_files}, {"batches", batches_written}, {"elapsed_s", elapsed()}}
                              .dump(2) +
                          "\n");
     if (stop_signal == 0) stop_signal = stopRequested();  // one that came while rank 0 wrote

@@ -335,7 +335,9 @@ nlohmann::json checkpointOptions(const TuneOptions& o, const std::string& compen
     files.push_back({{"path", std::filesystem::absolute(f).lexically_normal().string()}, {"fingerprint", fileFingerprint(f)}});
   std::vector<std::string> set = o.preset_overrides;
   set.insert(set.end(), o.overrides.begin(), o.overrides.end());
-  nlohmann::json options = {{"scenarios", files},
+  // The files the scenarios name (aircraft, gains: a --base-gains file, the one a refined file names) are not
+  // options: the checkpoint records them beside these (tunedInputFiles).
+  return {{"scenarios", files},
           {"algorithm", o.algorithm},
           {"particles", o.particles},
           {"iterations", o.iterations},
@@ -363,18 +365,16 @@ nlohmann::json checkpointOptions(const TuneOptions& o, const std::string& compen
           {"robust_combine", o.robust_combine},
           {"compare_algorithms", o.compare_algorithms},
           {"seeds", o.compare_algorithms ? o.seeds : 0}};
-  // A refined controller file may name a gains file (controllerFileOverrides makes its path absolute), read under
-  // the file's own keys: editing it moves the start and the box just as editing the refined file does. Recorded
-  // only when there is one, so that the checkpoints of other runs read as before.
-  if (!o.refine_around.empty()) {
-    const std::string nested = "controller.gains_file=";
-    for (const std::string& kv : controllerFileOverrides(o.refine_around)) {
-      if (kv.rfind(nested, 0) != 0) continue;
-      const std::string gains = kv.substr(nested.size());
-      options["refine_around_gains_file"] = {{"path", gains}, {"fingerprint", fileFingerprint(gains)}};
-    }
-  }
-  return options;
+}
+
+/// Every file the tuned scenarios read, each once, in order (the robustness set's and the tire-law copies' are the
+/// scenario's own): what the checkpoint fingerprints beside the options.
+std::vector<std::string> tunedInputFiles(const std::vector<Scenario>& scenarios) {
+  std::vector<std::string> out;
+  for (const Scenario& sc : scenarios)
+    for (const std::string& f : sc.input_files)
+      if (std::find(out.begin(), out.end(), f) == out.end()) out.push_back(f);
+  return out;
 }
 
 /// The runs of `--compare-algorithms` a checkpoint holds: the global-best curve of each finished run (all that the
@@ -504,13 +504,16 @@ int runTuneCommand(const TuneOptions& given_options) {
   const bool checkpointing = group.isRoot();
   const CheckpointFolder checkpoint(o.out_dir);
   const nlohmann::json recorded_options = checkpointOptions(o, compensation);
+  const nlohmann::json recorded_files = inputFilesRecord(tunedInputFiles(scenarios));
   std::optional<PsoCheckpoint> resume_from;
   std::vector<PsoResult> finished_runs;  // --compare-algorithms: the runs a checkpoint holds
   if (!o.resume_dir.empty() && group.isRoot()) {
     const nlohmann::json j = checkpoint.read(CheckpointFolder::kMainFile);
     const std::string file = (checkpoint.path() / CheckpointFolder::kMainFile).string();
     if (j.value("command", "") != "tune") throw InputError(file + ": not the checkpoint of an lgsim tune run");
+    requireRecordedInputFiles(j, file);
     requireSameOptions(j.at("options"), recorded_options, file);
+    requireSameInputFiles(j, recorded_files, file);
     if (o.compare_algorithms) {
       finished_runs = finishedRunsFromJson(j.at("finished_runs"), o.iterations, file);
       if (!j.at("state").is_null()) resume_from = psoCheckpointFromJson(j.at("state"), file);
@@ -572,7 +575,7 @@ int runTuneCommand(const TuneOptions& given_options) {
     const auto started = std::chrono::steady_clock::now();
     const auto saveCheckpoint = [&](const std::optional<PsoCheckpoint>& running) {
       const nlohmann::json j = {{"command", "tune"}, {"version", 1}, {"options", recorded_options},
-                                {"finished_runs", finishedRunsToJson(finished_runs)},
+                                {"input_files", recorded_files}, {"finished_runs", finishedRunsToJson(finished_runs)},
                                 {"state", running ? psoCheckpointToJson(*running) : nlohmann::json()}};
       checkpoint.write(CheckpointFolder::kMainFile, j.dump() + "\n");
     };
@@ -656,7 +659,7 @@ int runTuneCommand(const TuneOptions& given_options) {
     // After each move: the whole swarm to DIR.partial (atomically); a stop request ends the run there.
     hooks.checkpoint = [&](const PsoCheckpoint& c) {
       const nlohmann::json j = {{"command", "tune"}, {"version", 1}, {"options", recorded_options},
-                                {"state", psoCheckpointToJson(c)}};
+                                {"input_files", recorded_files}, {"state", psoCheckpointToJson(c)}};
       checkpoint.write(CheckpointFolder::kMainFile, j.dump() + "\n");
       return stopRequested() == 0;
     };

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <string>
+#include <vector>
 
 #include "controller/brake_system.hpp"
 #include "models/landing_setup.hpp"
@@ -15,6 +16,11 @@ struct Scenario {
   std::string name;                 ///< a plain file name: the default output folder is results/<name>
   std::string file;                 ///< the scenario file, for messages
   std::string aircraft_file;        ///< resolved path
+  /// Every file the loader read for this scenario (the scenario file, its aircraft file, a gains file, wherever it
+  /// was named: the file, a --set override), absolute and lexically normal, each once, in the order read. A
+  /// command that must tell an edited input from the one it started with (a checkpoint) fingerprints them all:
+  /// the scenario file alone says nothing of the files it names.
+  std::vector<std::string> input_files;
   std::string model = "reduced";    ///< one of modelNames()
   LandingSetup setup;               ///< what the model runs (its aircraft is the plant)
   BrakeSystemSpec brakes;           ///< the anti-skid brake system (its nominal valve is the aircraft file's)

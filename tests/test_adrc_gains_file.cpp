@@ -3,6 +3,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "controller/adrc.hpp"
 #include "controller/brake_system.hpp"
@@ -81,6 +83,33 @@ TEST(AdrcGainsFile, ScenarioLoadsItRelativeToItselfAndItsOwnKeysWin) {
   EXPECT_THROW((void)loadScenarioFile((dir / "scenario.yaml").string(),
                                       {"controller.type=adrc", "controller.gains_file=missing.yaml"}),
                InputError);
+}
+
+// A checkpoint fingerprints Scenario::input_files: every file the loader read must be there (the aircraft file, the
+// gains file wherever it was named), absolute and normal, and a file an override replaced must not.
+TEST(AdrcGainsFile, ScenarioRecordsEveryFileItReadsAndOnlyThose) {
+  const auto dir = tempDir();
+  std::filesystem::create_directories(dir / "sub");
+  writeAdrcGainsFile((dir / "gains.yaml").string(), AdrcParams{});
+  writeAdrcGainsFile((dir / "other_gains.yaml").string(), AdrcParams{});
+  std::filesystem::copy_file(test::referenceAircraftFile(), dir / "aircraft.yaml",
+                             std::filesystem::copy_options::overwrite_existing);
+  std::filesystem::copy_file(test::referenceAircraftFile(), dir / "other_aircraft.yaml",
+                             std::filesystem::copy_options::overwrite_existing);
+  std::ofstream(dir / "scenario.yaml") << "name: files\naircraft: sub/../aircraft.yaml\ninitial: {speed_mps: 72}\n"
+                                          "runway: {segments: [{from_m: 0, condition: dry}]}\n"
+                                          "controller: {type: adrc, gains_file: sub/../gains.yaml}\n";
+  const std::string scenario = (dir / "scenario.yaml").string();
+  const auto abs = [&](const std::string& name) { return std::filesystem::absolute(dir / name).lexically_normal().string(); };
+
+  EXPECT_EQ(loadScenarioFile(scenario).input_files,
+            (std::vector<std::string>{abs("scenario.yaml"), abs("aircraft.yaml"), abs("gains.yaml")}));
+  // --set: the files named there, not the ones they replace.
+  EXPECT_EQ(loadScenarioFile(scenario, {"controller.gains_file=other_gains.yaml", "aircraft=other_aircraft.yaml"}).input_files,
+            (std::vector<std::string>{abs("scenario.yaml"), abs("other_aircraft.yaml"), abs("other_gains.yaml")}));
+  // A controller without a gains file reads none.
+  EXPECT_EQ(loadScenarioFile(scenario, {"controller={type: oracle}"}).input_files,
+            (std::vector<std::string>{abs("scenario.yaml"), abs("aircraft.yaml")}));
 }
 
 }  // namespace

@@ -10,10 +10,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <regex>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -161,12 +164,12 @@ TEST(Resume, AnEditedRefinedFileOrTheGainsFileItNamesIsNotResumed) {
   const Interrupted stopped = interruptOnceCheckpointed(args + " --out " + b.string(), checkpoint, SIGINT, dir / "b.log");
   ASSERT_EQ(stopped.exit_code, 130) << stopped.output;
 
-  // The nested gains file edited (another k1): refused, naming it.
+  // The nested gains file edited (another k1): refused, naming it (the scenarios read it: Scenario::input_files).
   dir.write("nested_gains.yaml", "k1: 1500\nk2: 33\nbeta01: 402\nbeta02: 4.99e4\nbeta03: 3.21e5\n");
   const auto nested_edited = runLgsim(args + " --resume " + b.string());
   EXPECT_EQ(nested_edited.exit_code, 2) << nested_edited.output;
-  EXPECT_NE(nested_edited.output.find("refine_around_gains_file"), std::string::npos) << nested_edited.output;
-  EXPECT_NE(nested_edited.output.find(gains), std::string::npos) << nested_edited.output;
+  EXPECT_NE(nested_edited.output.find(fs::path(gains).lexically_normal().string() + " has been edited"), std::string::npos)
+      << nested_edited.output;
   EXPECT_TRUE(fs::exists(checkpoint)) << "a refused resume lost the checkpoint";
   EXPECT_FALSE(fs::exists(b));
   dir.write("nested_gains.yaml", gains_text);
@@ -181,6 +184,101 @@ TEST(Resume, AnEditedRefinedFileOrTheGainsFileItNamesIsNotResumed) {
   const auto resumed = runLgsim(args + " --resume " + b.string());
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   EXPECT_TRUE(fs::exists(b / "summary.json"));
+}
+
+/// A scenario in `dir` that names its own aircraft file and gains file (copies of the shipped ones, by relative
+/// path): the files a checkpoint must fingerprint beyond the scenario file itself.
+struct NestedFiles {
+  std::string scenario, aircraft, gains, aircraft_text, gains_text;
+};
+NestedFiles writeNestedFiles(const TempDir& dir, const std::string& name) {
+  NestedFiles f;
+  f.aircraft_text = readText(test::referenceAircraftFile());
+  f.gains_text = readText(std::string(LGSIM_SOURCE_DIR) + "/controller/gains/adrc_default.yaml");
+  f.aircraft = dir.write("aircraft.yaml", f.aircraft_text);
+  f.gains = dir.write("gains.yaml", f.gains_text);
+  f.scenario = dir.write("nested.yaml", "name: " + name + "\naircraft: aircraft.yaml\ninitial: {speed_mps: 72}\n"
+                                        "runway: {segments: [{from_m: 0, condition: wet}]}\n"
+                                        "controller: {type: adrc, gains_file: gains.yaml}\n");
+  return f;
+}
+
+/// `text` with its first `from` replaced by `to` (the test's edit of an input file; the text must hold it).
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  if (at == std::string::npos) throw std::runtime_error("no '" + from + "' to edit");
+  return text.replace(at, from.size(), to);
+}
+
+/// With the checkpoint of `resume` (a command ending in --resume DIR) on disk: an edited aircraft file, an edited
+/// gains file and a checkpoint without the files' record are each refused (exit 2, naming the file or saying why,
+/// the checkpoint kept); the files restored byte for byte, it resumes (exit 0).
+void expectEditedNestedFilesRefused(const TempDir& dir, const NestedFiles& f, const std::string& resume,
+                                    const fs::path& checkpoint) {
+  const nlohmann::json saved = nlohmann::json::parse(readText(checkpoint));
+  ASSERT_TRUE(saved.contains("input_files")) << saved.dump();
+  std::vector<std::string> recorded;
+  for (const auto& e : saved.at("input_files")) recorded.push_back(e.at("path").get<std::string>());
+  EXPECT_NE(std::find(recorded.begin(), recorded.end(), f.aircraft), recorded.end()) << saved.at("input_files");
+  EXPECT_NE(std::find(recorded.begin(), recorded.end(), f.gains), recorded.end()) << saved.at("input_files");
+
+  // The aircraft's mass edited: refused, naming the aircraft file.
+  dir.write("aircraft.yaml", replaced(f.aircraft_text, "mass_kg: 15000", "mass_kg: 15100"));
+  const auto aircraft_edited = runLgsim(resume);
+  EXPECT_EQ(aircraft_edited.exit_code, 2) << aircraft_edited.output;
+  EXPECT_NE(aircraft_edited.output.find(f.aircraft + " has been edited"), std::string::npos) << aircraft_edited.output;
+  dir.write("aircraft.yaml", f.aircraft_text);
+
+  // The scenario's gains file edited (another k1): refused, naming it.
+  dir.write("gains.yaml", replaced(f.gains_text, "k1: 1470.44033", "k1: 1500"));
+  const auto gains_edited = runLgsim(resume);
+  EXPECT_EQ(gains_edited.exit_code, 2) << gains_edited.output;
+  EXPECT_NE(gains_edited.output.find(f.gains + " has been edited"), std::string::npos) << gains_edited.output;
+  dir.write("gains.yaml", f.gains_text);
+
+  // A checkpoint from before the record: whether its files changed cannot be told, so it is refused, saying so.
+  const std::string text = readText(checkpoint);
+  nlohmann::json old = saved;
+  old.erase("input_files");
+  { std::ofstream(checkpoint) << old.dump() << "\n"; }
+  const auto predates = runLgsim(resume);
+  EXPECT_EQ(predates.exit_code, 2) << predates.output;
+  EXPECT_NE(predates.output.find("predates the fingerprints"), std::string::npos) << predates.output;
+  { std::ofstream(checkpoint) << text; }
+
+  EXPECT_TRUE(fs::exists(checkpoint)) << "a refused resume lost the checkpoint";
+  const auto resumed = runLgsim(resume);
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.output;
+}
+
+// The tune checkpoint fingerprints every file the scenarios read, not only the files on the command line: the
+// scenario's aircraft file and its own gains file, edited, are not resumed as if unchanged.
+TEST(Resume, ATuneWhoseScenarioAircraftOrGainsFileWasEditedIsNotResumed) {
+  TempDir dir("resume_nested_tune");
+  const NestedFiles f = writeNestedFiles(dir, "resume_nested_tune");
+  const std::string args =
+      "tune " + f.scenario + " --particles 4 --iterations 8 --seed 3 --model reduced --one-tire-law --threads 1";
+  const fs::path b = dir / "b";
+  const fs::path checkpoint = dir / "b.partial" / "checkpoint.json";
+  const Interrupted stopped = interruptOnceCheckpointed(args + " --out " + b.string(), checkpoint, SIGINT, dir / "b.log");
+  ASSERT_EQ(stopped.exit_code, 130) << stopped.output;
+  expectEditedNestedFilesRefused(dir, f, args + " --resume " + b.string(), checkpoint);
+  EXPECT_TRUE(fs::exists(b / "summary.json"));
+}
+
+// The same for the sweep, whose samples each load the scenario (and so its files) again.
+TEST(Resume, ASweepWhoseScenarioAircraftOrGainsFileWasEditedIsNotResumed) {
+  TempDir dir("resume_nested_sweep");
+  const NestedFiles f = writeNestedFiles(dir, "resume_nested_sweep");
+  // 96 samples in batches of 32 (one thread): a checkpoint after the first batch, two batches left.
+  const std::string args =
+      "sweep " + f.scenario + " --vary 'initial.speed_mps=uniform(50,80)' --samples 96 --seed 2 --threads 1";
+  const fs::path b = dir / "b";
+  const fs::path checkpoint = dir / "b.partial" / "checkpoint.json";
+  const Interrupted stopped = interruptOnceCheckpointed(args + " --out " + b.string(), checkpoint, SIGINT, dir / "b.log");
+  ASSERT_EQ(stopped.exit_code, 130) << stopped.output;
+  expectEditedNestedFilesRefused(dir, f, args + " --resume " + b.string(), checkpoint);
+  EXPECT_TRUE(fs::exists(b / "samples.csv"));
 }
 
 // --compare-algorithms (both algorithms over several seeds, run after run): the checkpoint holds the finished runs'

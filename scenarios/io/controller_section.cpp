@@ -13,7 +13,7 @@ constexpr double kAny = std::numeric_limits<double>::max();
 
 /// ADRC parameters: defaults (h0 = h, spec 10), then the gains file if one is named (relative to the
 /// scenario file), then the section's own keys (so that `--set controller.k1=...` wins over the file).
-AdrcParams readAdrcSection(YamlMap& m, double sample_time_s) {
+AdrcParams readAdrcSection(YamlMap& m, double sample_time_s, std::vector<std::string>& files_read) {
   AdrcParams p;
   p.h0_s = sample_time_s;
   if (m.has("gains_file")) {
@@ -23,6 +23,7 @@ AdrcParams readAdrcSection(YamlMap& m, double sample_time_s) {
     std::error_code gains_status;  // a path the system refuses is a missing file, not an exception
     if (!std::filesystem::exists(gains, gains_status)) throw m.error("gains_file", "file '" + gains + "' does not exist");
     p = loadAdrcGainsFile(gains, p);
+    files_read.push_back(gains);
   }
   return readAdrcParams(m, p);
 }
@@ -33,7 +34,7 @@ EsoFeed readEsoFeed(YamlMap& m) {
 }
 
 ControllerParams readTypeKeys(YamlMap& m, const std::string& type, const ControllerConfig& shared,
-                              const BrakeActuatorParams& valve) {
+                              const BrakeActuatorParams& valve, std::vector<std::string>& files_read) {
   if (type == "none") return PilotPressureParams{};
   if (type == "constant_pressure") {
     // One command, or one per main wheel (spec 12; only a model with a left and a right wheel applies them apart).
@@ -64,7 +65,7 @@ ControllerParams readTypeKeys(YamlMap& m, const std::string& type, const Control
     p.slip_margin = m.number("slip_margin", p.slip_margin, -kAny, kAny);
     return p;
   }
-  if (type == "adrc") return readAdrcSection(m, shared.sample_time_s);
+  if (type == "adrc") return readAdrcSection(m, shared.sample_time_s, files_read);
   if (type == "ladrc") {
     LadrcParams p;
     p.observer_bandwidth_radps = m.number("observer_bandwidth_radps", p.observer_bandwidth_radps, -kAny, kAny);
@@ -108,7 +109,7 @@ ControllerParams readTypeKeys(YamlMap& m, const std::string& type, const Control
 
 }  // namespace
 
-ControllerConfig readControllerSection(YamlMap m, const BrakeActuatorParams& valve) {
+ControllerConfig readControllerSection(YamlMap m, const BrakeActuatorParams& valve, std::vector<std::string>& files_read) {
   ControllerConfig c;
   const std::string type = m.choice("type", "oracle", controllerTypes());
   c.sample_time_s = m.number("sample_time_s", 0.001, 1e-5, 0.1);
@@ -117,7 +118,7 @@ ControllerConfig readControllerSection(YamlMap m, const BrakeActuatorParams& val
   c.slip_ref_taper_speed_mps = m.number("slip_ref_taper_speed_mps", 0.0, 0.0, 100.0);
   c.wheel_radius_m = m.number("wheel_radius_m", 0.0, 0.0, 10.0);
   if (c.wheel_radius_m != 0.0 && !(c.wheel_radius_m >= 0.05)) throw m.error("wheel_radius_m", "must be 0 (the aircraft's) or at least 0.05 m");
-  c.params = readTypeKeys(m, type, c, valve);
+  c.params = readTypeKeys(m, type, c, valve, files_read);
   m.finish();
   // The type's own ranges (each Params::validate names its field; the key has the same stem).
   std::visit([&](const auto& p) { m.validate(p); }, c.params);

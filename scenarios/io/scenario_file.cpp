@@ -193,6 +193,8 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   YamlMap top(root, source, "");
   Scenario sc;
   sc.file = file;
+  // Recorded as each file is read (absolute: a checkpoint compares them from another working folder too).
+  std::vector<std::string> files_read = {file};
   sc.name = top.string("name");
   // The name is the default output folder results/<name>: a plain file name, nothing that leaves results/.
   const bool plain = !sc.name.empty() && sc.name.size() <= 100 && sc.name != "." && sc.name != ".." &&
@@ -211,6 +213,7 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   LandingSetup& setup = sc.setup;
   BrakeSystemSpec& brake_system = sc.brakes;
   setup.aircraft = loadAircraftFile(sc.aircraft_file, aircraft_overrides, aircraft_prefix);
+  files_read.push_back(sc.aircraft_file);
   AircraftParams& aircraft = setup.aircraft;
 
   // The plant's aircraft where it differs from the file's (a robustness sample: fuel load, CG height). The
@@ -313,7 +316,7 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   brake_system.sensors = readSensorSettings(top.map("sensors", true));
 
   const YamlMap controller_section = top.map("controller", true);
-  brake_system.controller = readControllerSection(controller_section, brake_system.nominal_valve);
+  brake_system.controller = readControllerSection(controller_section, brake_system.nominal_valve, files_read);
   if (const auto* cp = std::get_if<ConstantPressureParams>(&brake_system.controller.params);
       cp != nullptr && cp->sidesDiffer() && sc.model != "multibody3d") {
     // Name the side key that departs from the common command: left_MPa when it differs from it (or only it is
@@ -411,6 +414,10 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
     checkModelStart(sc);
   } catch (const InputError& e) {
     throw top.error("aircraft", e.what());
+  }
+  for (const std::string& f : files_read) {
+    const std::string path = std::filesystem::absolute(f).lexically_normal().string();
+    if (std::find(sc.input_files.begin(), sc.input_files.end(), path) == sc.input_files.end()) sc.input_files.push_back(path);
   }
   return sc;
 }
