@@ -46,6 +46,65 @@ struct EndCrossing {
   return SimulationError(m.str());
 }
 
+/// How far above where it started a multibody run's CG may rise before the aircraft counts as lifted off [m]. Twice
+/// the highest touchdown start (initial.height_m <= 5 m): a landing's bounce or float stays well below it (the
+/// shipped touchdowns do not rise at all; a float at lift_fraction 1.1 without sink rate balloons 4.2 m and lands),
+/// while an aircraft its touchdown lift carries away climbs on (lift_fraction 1.5 without sink rate: 100 m in 10 s).
+/// It also lies above where a chute out while airborne pitches the aircraft past its tip-back angle (7.5 m up,
+/// touchdown_dry without sink rate), which pitchedOverError reports.
+inline constexpr double kLiftOffRise_m = 10.0;
+
+/// Watches a multibody run for an aircraft that flies instead of landing: its CG more than kLiftOffRise_m above its
+/// start. Neither multibody model has a pilot or an aerodynamic pitching moment, so its flight is not an aircraft's;
+/// left to run, the aircraft dives back onto the runway (lift_fraction 1.5 without sink rate: nose first at 41 m/s
+/// after 14.7 s) and the run fails on whatever that impact breaks (a braked-wheel slip above 1.1), a message that
+/// says nothing of the cause. The run fails when the rise is reached instead, naming it.
+class LiftOffWatch {
+ public:
+  explicit LiftOffWatch(const LandingSetup& setup) : setup_(setup) {}
+
+  /// At each controller sample (the planar multirate coupling: each macro step's start): the time, the CG's height
+  /// above the runway and whether any tire carries load. The first call sets the start. Throws SimulationError.
+  void check(double t_s, double cg_height_m, bool any_wheel_loaded) {
+    if (!started_) {
+      started_ = true;
+      start_height_m_ = cg_height_m;
+    }
+    if (any_wheel_loaded) last_loaded_t_s_ = t_s;
+    if (cg_height_m - start_height_m_ > kLiftOffRise_m) throw error(t_s, cg_height_m);
+  }
+
+ private:
+  [[nodiscard]] SimulationError error(double t_s, double cg_height_m) const {
+    const InitialConditions& in = setup_.initial;
+    const bool lift_above_weight = in.touchdown && in.lift_fraction > 1.0;
+    const bool chute = setup_.chute.outAt(t_s);
+    std::ostringstream m;
+    m << "the aircraft lifted off instead of landing: at t = " << t_s << " s its CG is " << cg_height_m - start_height_m_
+      << " m above where it started, with no load on any wheel ";
+    if (last_loaded_t_s_ < 0.0)
+      m << "since the start (it never touched the runway)";
+    else
+      m << "since t = " << last_loaded_t_s_ << " s";
+    if (lift_above_weight)
+      m << "; the touchdown lift, initial.lift_fraction = " << in.lift_fraction << " of the weight, exceeds the "
+        << "weight and the sink rate (initial.sink_rate_mps = " << in.sink_rate_mps << " m/s) did not bring the wheels "
+        << "onto the runway first";
+    if (chute)
+      m << (lift_above_weight ? ", and the chute" : "; the chute") << " (out from t = " << setup_.chute.deploy_time_s
+        << " s, chute.deploy_time_s) pitches it nose up into more lift";
+    if (!lift_above_weight && !chute)
+      m << "; check initial.lift_fraction, initial.sink_rate_mps and the aircraft's lift and thrust";
+    m << ". The model has no pilot and no aerodynamic pitching moment: the flight that follows is not an aircraft's";
+    return SimulationError(m.str());
+  }
+
+  const LandingSetup& setup_;
+  bool started_ = false;
+  double start_height_m_ = 0.0;
+  double last_loaded_t_s_ = -1.0;
+};
+
 /// Fills a RunRecord as a model runs.
 class RunRecorder {
  public:

@@ -180,5 +180,40 @@ TEST(Touchdown, PitchingPastTheTipBackAngleIsARunFailure) {
   }
 }
 
+// Touchdown lift above the weight with no sink rate (lift_fraction 1.5, no chute) carries the aircraft away: it climbs
+// 100 m, pitches nose down under its thrust (the model has no aerodynamic pitching moment) and dives onto the runway
+// nose first at 41 m/s after 14.7 s, where the run used to fail on "braked-wheel slip 1.14 outside [-1, 1.1]", a
+// message that said nothing of the cause. It now fails once the CG is 10 m above its start (2.08 s), saying it lifted
+// off and naming the lift fraction and the sink rate, on both planar couplings and on the 3D model. With a sink rate
+// the same lift lands and stops.
+TEST(Touchdown, LiftAboveTheWeightWithoutSinkRateIsALiftOffFailure) {
+  for (const char* model : {"multibody", "multibody3d"}) {
+    for (const char* coupling : {"multirate", "monolithic"}) {
+      if (std::string(model) == "multibody3d" && std::string(coupling) == "multirate") continue;  // monolithic only
+      const std::string what = std::string(model) + " " + coupling;
+      Scenario sc = test::touchdown(test::uniformRunway("dry"), "lifted");
+      sc.model = model;
+      sc.setup.multibody.coupling = coupling;
+      sc.setup.chute.enabled = false;
+      sc.setup.initial.lift_fraction = 1.5;
+      sc.setup.initial.sink_rate_mps = 0.0;
+      try {
+        (void)runScenario(sc);
+        ADD_FAILURE() << what << ": no error";
+      } catch (const SimulationError& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("lifted off instead of landing: at t = 2.0"), std::string::npos) << what << ": " << m;
+        EXPECT_NE(m.find("it never touched the runway"), std::string::npos) << what << ": " << m;
+        EXPECT_NE(m.find("initial.lift_fraction = 1.5"), std::string::npos) << what << ": " << m;
+        EXPECT_NE(m.find("initial.sink_rate_mps = 0 m/s"), std::string::npos) << what << ": " << m;
+        EXPECT_EQ(m.find("slip"), std::string::npos) << what << ": " << m;
+      }
+      sc.setup.initial.sink_rate_mps = 1.0;
+      const RunResult r = runScenario(sc);
+      EXPECT_TRUE(r.metrics.stopped) << what;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace lgsim

@@ -93,6 +93,7 @@ struct RunContext {
   double pitch_peak_rad = 0.0;
   double stroke_peak_m[2] = {0.0, 0.0};
   double spin_up_drag_peak_N = 0.0;
+  LiftOffWatch lift_off{sc};
 
   [[nodiscard]] double tolerance() const { return 1e-9 * brakes.samplePeriod(); }
   [[nodiscard]] double cgX(const State& s) const {
@@ -162,10 +163,12 @@ struct RunContext {
     // set-up's doing: braking pitches the nose down); the run fails rather than reporting a landing.
     if (sys.getPitch(s) > sc.aircraft.geometry.tipBackPitchRad()) throw pitchedOverError(sc.aircraft, t, sys.getPitch(s));
     const mb::LegReadout main = sys.readLeg(s, Leg::Main);
+    const double nose_load_N = sys.tire(Leg::Nose).calcContact(s).radial.load_N;
+    lift_off.check(t, sys.matter().calcSystemMassCenterLocationInGround(s)[1],
+                   main.tire.radial.load_N > 0.0 || nose_load_N > 0.0);
     const PlantTruth truth = truthAt(s, main);
     if (last_tick_t < 0.0) recorder.resetPort(brakes, truth, sc, /*wheels_rolling=*/!sc.initial.touchdown);
-    held_command_Pa =
-        recorder.samplePort(brakes, truth, sc, x, v, sys.tire(Leg::Nose).calcContact(s).radial.load_N);
+    held_command_Pa = recorder.samplePort(brakes, truth, sc, x, v, nose_load_N);
     valve.issue(t, held_command_Pa);
     sys.brake(Leg::Main).setValveCommand(s, valve.delayedAt(t + tolerance()));
 
@@ -333,6 +336,7 @@ class MultirateRun {
         // As the monolithic coupling's tick, at each macro step's start (one controller period apart while a tire is
         // off the ground, as it is for an aircraft pitching up off the runway).
         if (A.pitch > sc_.aircraft.geometry.tipBackPitchRad()) throw pitchedOverError(sc_.aircraft, A.t, A.pitch);
+        lift_off_.check(A.t, sys_.matter().calcSystemMassCenterLocationInGround(s0)[1], A.load[0] > 0.0 || A.load[1] > 0.0);
         const double t0 = A.t;
         if (t0 >= sc_.end.time_max_s - tol) break;
         const int ticks_left = int(std::floor((sc_.end.time_max_s - t0) / h_ + 1e-6));
@@ -685,6 +689,7 @@ class MultirateRun {
   double hub_x0_[2] = {0, 0};
   double t0_ = 0.0;
   double x0_ = 0.0;
+  LiftOffWatch lift_off_{sc_};
   double held_command_Pa_ = 0.0;
   std::vector<TickInfo> ticks_;
   long macro_steps_ = 0;

@@ -88,6 +88,7 @@ struct RunContext {
   double steer_angle_rad = 0.0;  // the pilot's steering angle, held between samples
   double spin_up_drag_peak_N = 0.0;  // touchdown: |Fx_left + Fx_right| before brake application (planar model's key)
   bool left_runway = false;
+  LiftOffWatch lift_off{sc};
 
   [[nodiscard]] bool steered() const { return sc.nose_steering.mode == NoseSteeringMode::Pilot; }
 
@@ -170,6 +171,8 @@ struct RunContext {
     }
     const mb3d::LegReadout3d left = sys.readLeg(s, Wheel::Left), right = sys.readLeg(s, Wheel::Right);
     const mb3d::TireContact3d nose = sys.tire(Wheel::Nose).calcContact(s);
+    lift_off.check(t, sys.cgLocation(s)[2],
+                   left.tire.radial.load_N > 0.0 || right.tire.radial.load_N > 0.0 || nose.radial.load_N > 0.0);
     const std::vector<PlantTruth> truths = {truthAt(s, left, nose), truthAt(s, right, nose)};
     // Touchdown starts: the wheels are still, each channel's touchdown protection holds its brake until spin-up.
     if (last_tick_t < 0.0) recorder.resetPortChannels(brakes, truths, sc, /*wheels_rolling=*/!sc.initial.touchdown);
