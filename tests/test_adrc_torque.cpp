@@ -227,7 +227,8 @@ TEST(AdrcTorqueInnovationRelease, TheSlipThresholdGatesTheRadPerSecondOne) {
   // release_innovation_slip: both thresholds must be exceeded. The shortfall in slip is (lambda - z1), the rad/s one
   // that times v / r; at the dry-to-wet step (38 m/s) 1.5 rad/s is 0.014 slip. A slip threshold no surprise can pass
   // (the whole slip range) leaves the run as with the release off; a small one (0.005) keeps the release that cuts
-  // the peak slip.
+  // the peak slip. Below 105 m/s a shortfall of 1.5 rad/s is more than 0.005 slip (1.5 r / v), so 1.5 rad/s with
+  // 0.005 is the rad/s threshold alone, to the last digit; 0.005 alone releases on smaller surprises, so it differs.
   const auto run = [](double radps, double slip) {
     Scenario sc = withFile("paper_mixed_runway", "controller/gains/adrc_torque.yaml", "multibody");
     auto& p = std::get<AdrcTorqueParams>(sc.brakes.controller.params);
@@ -235,11 +236,15 @@ TEST(AdrcTorqueInnovationRelease, TheSlipThresholdGatesTheRadPerSecondOne) {
     p.release_innovation_slip = slip;
     return runScenario(sc).metrics;
   };
-  const RunMetrics off = run(0.0, 0.0), gated = run(1.5, 1.0), open = run(1.5, 0.005), slip_only = run(0.0, 0.005);
+  const RunMetrics off = run(0.0, 0.0), gated = run(1.5, 1.0), open = run(1.5, 0.005), slip_only = run(0.0, 0.005),
+                   radps_only = run(1.5, 0.0);
   EXPECT_EQ(*gated.braking_efficiency, *off.braking_efficiency);
   EXPECT_EQ(gated.peak_slip, off.peak_slip);
   EXPECT_LT(open.peak_slip, off.peak_slip - 0.01);
+  EXPECT_EQ(*open.braking_efficiency, *radps_only.braking_efficiency);
+  EXPECT_EQ(open.peak_slip, radps_only.peak_slip);
   EXPECT_LT(slip_only.peak_slip, off.peak_slip - 0.01);
+  EXPECT_NE(slip_only.peak_slip, radps_only.peak_slip);
 }
 
 // The two shipped files: the tuned set of feed (b), and the transducer's set for spec 11's robustness set (feed (c),
@@ -277,13 +282,16 @@ INSTANTIATE_TEST_SUITE_P(IssueTenScenarios, AdrcTorqueUniformRunways,
 TEST(AdrcTorqueTransducerSet, MeetsTheTimeLayoutsTargetsAndItsReleaseNeverFiresOnAUniformRunway) {
   // The transducer's set on the nominal plant (ideal sensors, so its radius only sets b0): the time layout's targets
   // (measured: one skid of 90 ms, a 28 ms lock, 0.957 in band, 0.996 of the oracle) and no deep skid on the mixed
-  // runway. Its release is for the robustness set's plants: on a uniform runway the observer's prediction never
-  // falls 1 rad/s and 0.01 slip behind, so the runs with and without it are the same to the last digit.
+  // runway. Its release is for the robustness set's plants: on a uniform runway from a ground start the observer's
+  // prediction never falls 1 rad/s and 0.01 slip behind, so the runs with and without it are the same to the last
+  // digit and the summary counts no release. (From a touchdown it does fire: 7 samples on touchdown_dry.)
   const char* file = "controller/gains/adrc_torque_transducer.yaml";
   test::expectTimeLayoutTargets(withFile("paper_mixed_runway_time", file, "multibody"));
   EXPECT_EQ(runScenario(withFile("paper_mixed_runway", file, "multibody")).metrics.deep_skid_count, 0);
   for (const char* uniform : {"dry", "wet", "ice"}) {
-    const RunMetrics with_release = runScenario(withFile(uniform, file, "multibody")).metrics;
+    const RunResult with_release_run = runScenario(withFile(uniform, file, "multibody"));
+    EXPECT_EQ(with_release_run.summary.at("innovation_releases").get<long>(), 0) << uniform;
+    const RunMetrics& with_release = with_release_run.metrics;
     Scenario sc = withFile(uniform, file, "multibody");
     auto& p = std::get<AdrcTorqueParams>(sc.brakes.controller.params);
     ASSERT_GT(p.release_innovation_slip, 0.0);
