@@ -1,9 +1,11 @@
 # The ADRC with the brake torque as its input (adrc_torque) for spec 11's robustness set: feed (c), the measured brake
-# pressure, and three settings measured over the 500 multibody landings (README, "The transducer's set: the sensor's
-# radius, the taper and the surprise in slip"; bench/robustness/multibody_500_adrc_torque_transducer.md):
+# pressure, and settings measured over the 500 multibody landings (README, "The transducer's set";
+# bench/robustness/multibody_500_adrc_torque_transducer.md):
 #   wheel_radius_m 0.358: the multibody tire's effective rolling radius (0.354-0.363 m), the anti-skid's
-#     calibration of r, so that the slip read is the tire's (with r = 0.35 it brakes at about 0.07 on dry);
-#   slip_ref_taper_speed_mps 10: the reference falls to half at 5 m/s, where the read slip's noise r sigma / v grows;
+#     calibration of r, so that the slip read is the tire's (with r = 0.35 it brakes at about 0.07 on dry); a
+#     departure from spec 10's sensor (r = 0.35 m), fixed, the same in every sample;
+#   slip_ref_taper_speed_mps 10: the reference falls to half at 5 m/s, where the read slip's noise r sigma / v
+#     reaches 0.014;
 #   release_innovation_radps 1.0 with release_innovation_slip 0.01: a full release while the wheel is both 1 rad/s and
 #     0.01 slip below the observer's prediction (a friction step's signature).
 # The gains (k1 ... eso_feed) are the tuning run's below; the four settings were not in that tuning.
