@@ -18,7 +18,6 @@ void ControllerConfig::validate() const {
   requireInRange("sample_time", "s", sample_time_s, 1e-5, 0.1);
   requireInRange("slip_ref", "", slip_ref, 0.0, 1.0, true, true);
   requireInRange("slip_ref_taper_speed", "mps", slip_ref_taper_speed_mps, 0.0, 100.0);
-  requireInRange("wheel_radius", "m", wheel_radius_m, 0.0, 10.0);
   if (wheel_radius_m != 0.0) requireInRange("wheel_radius", "m", wheel_radius_m, 0.05, 10.0);  // 0: the aircraft's
   std::visit([](const auto& p) { p.validate(); }, params);
 }

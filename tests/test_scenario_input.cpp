@@ -104,6 +104,8 @@ TEST_F(BadInput, SlipRefAboveOne) {
 TEST_F(BadInput, ControllerWheelRadiusTooSmallAndTaperOutOfRange) {
   const std::string f = writeScenario(withLine(9, "controller: {type: oracle, slip_ref: 0.1, wheel_radius_m: 0.01}"));
   expectBadInput(runLgsim("run " + run(f)), "scenario.yaml:9: key 'controller.wheel_radius_m'");
+  const std::string n = writeScenario(withLine(9, "controller: {type: oracle, slip_ref: 0.1, wheel_radius_m: -0.35}"));
+  expectBadInput(runLgsim("run " + run(n)), "scenario.yaml:9: key 'controller.wheel_radius_m'");
   const std::string g = writeScenario(withLine(9, "controller: {type: oracle, slip_ref: 0.1, slip_ref_taper_speed_mps: -1}"));
   expectBadInput(runLgsim("run " + run(g)), "scenario.yaml:9: key 'controller.slip_ref_taper_speed_mps'");
 }

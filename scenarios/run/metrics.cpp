@@ -18,7 +18,6 @@ bool inBand(double slip) { return slip >= kSlipBandLow && slip <= kSlipBandHigh;
 RunMetricsAccumulator::RunMetricsAccumulator(const Scenario& sc)
     : sc_(sc),
       h_(sc.brakes.controller.sample_time_s),
-      slip_ref_(sc.brakes.controller.slip_ref),
       taper_context_(sc.brakes.context()),
       // "Longer than 50 ms" counted in samples, so that rounding of the sample times cannot decide it.
       min_skid_samples_(std::lround(kDeepSkidMinDuration_s / sc.brakes.controller.sample_time_s)),

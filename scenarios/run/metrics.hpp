@@ -94,7 +94,7 @@ class RunMetricsAccumulator final : public ControlSink {
   void closeLock(const std::optional<SlipExcursion>& lock);
 
   const Scenario& sc_;
-  double h_, slip_ref_;
+  double h_;
   ControllerContext taper_context_;  // slip_ref and its taper speed, for slipReferenceAt
   long min_skid_samples_;
   std::optional<ControlSample> previous_;

@@ -351,7 +351,8 @@ std::string sweepSamplesCsv(const SweepPlan& plan, const std::vector<SweepOutcom
            sweepNumberText(o.nose_load_peak_N) + "," + sweepNumberText(o.main_load_peak_N) + "," +
            std::to_string(o.protection_activations) + ",";
     } else {
-      s += ",,,,,,,,,,," + csvField(o.error);
+      s += ",,,,,,,,,,,";  // the empty figures, then the error, appended apart as the rows above (-Wrestrict)
+      s += csvField(o.error);
     }
     s += "\n";
   }
