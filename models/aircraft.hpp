@@ -46,8 +46,10 @@ struct GeometryParams {
   double thrust_line_above_cg_m = 0.1;  ///< ht: thrust line above the CG [m]
   double main_gear_track_m = 2.4;       ///< t: lateral distance between the two main legs (3D model only) [m], > 0
   void validate() const;
-  /// The tip-back angle atan(a / hc) [rad]: nose up past it the CG is behind the main contact, so the aircraft sits
-  /// back onto its tail; the models have no tail or fuselage contact with the runway and cannot go on from there.
+  /// The conventional tip-back angle atan(a / hc) [rad], to the static contact point. It is conservative: the contact
+  /// stays under the axle as the tire rolls, so the CG passes over it near atan(a / (hc - r)) (25.6 deg against 20.6 deg
+  /// for fighter_chute). Past it the aircraft is close to sitting back onto its tail; the models have no tail or
+  /// fuselage contact with the runway and cannot go on from there.
   [[nodiscard]] double tipBackPitchRad() const { return std::atan(main_gear_aft_m / cg_height_m); }
 };
 

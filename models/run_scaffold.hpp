@@ -40,7 +40,7 @@ struct EndCrossing {
   std::ostringstream m;
   m << "the aircraft pitched nose up past its tip-back angle at t = " << t_s << " s: pitch " << pitch_rad * kDeg
     << " deg > atan(a / hc) = " << aircraft.geometry.tipBackPitchRad() * kDeg
-    << " deg (geometry.main_gear_aft_m, cg_height_m), the CG behind the main wheels, and the model has no tail "
+    << " deg (geometry.main_gear_aft_m, cg_height_m), the conventional tip-back angle, and the model has no tail "
        "contact; likely a chute out while the aircraft is airborne (chute.deploy_time_s) or touchdown lift that holds "
        "it off the runway (initial.lift_fraction, sink_rate_mps)";
   return SimulationError(m.str());

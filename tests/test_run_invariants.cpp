@@ -79,7 +79,7 @@ TEST(RunInvariants, AircraftDataThatLiftAGearOffTheGroundAreBadInputAtLoadTime) 
   EXPECT_NE(o.output.find("main-gear load"), std::string::npos) << o.output;
 }
 
-// A touchdown nose up past the tip-back angle atan(a / hc) has the CG behind the main wheels from the start (the tail
+// A touchdown nose up past the tip-back angle atan(a / hc) is close to sitting back from the start (the tail
 // would strike): known at load time, so bad input naming initial.pitch_deg, on both multibody models. A CG 2 m high
 // makes the angle 16.7 deg: 18 deg is refused, 16 deg runs.
 TEST(RunInvariants, ATouchdownPastTheTipBackAngleIsBadInputAtLoadTime) {

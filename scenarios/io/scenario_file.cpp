@@ -250,14 +250,15 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   setup.initial.height_m = init.number("height_m", setup.initial.height_m, 0.0, 5.0);
   setup.initial.lift_fraction = init.number("lift_fraction", setup.initial.lift_fraction, 0.0, 1.5);
   if (setup.initial.touchdown) {
-    // Nose up past the tip-back angle the CG is behind the main wheels from the start: the tail would strike, which
-    // the multibody models do not represent (a run that gets there fails, models/run_scaffold.hpp pitchedOverError).
+    // Nose up past the (conventional, conservative) tip-back angle the aircraft is close to sitting back: the tail
+    // would strike, which the multibody models do not represent (a run that gets there fails,
+    // models/run_scaffold.hpp pitchedOverError).
     const double tip_back_deg = aircraft.geometry.tipBackPitchRad() * 180.0 / std::numbers::pi;
     if (setup.initial.pitch_deg > tip_back_deg) {
       std::ostringstream w;
       w << setup.initial.pitch_deg << " deg is past the aircraft's tip-back angle atan(a / hc) = " << tip_back_deg
-        << " deg (geometry.main_gear_aft_m, cg_height_m): the CG would be behind the main wheels at touchdown and the "
-           "tail would strike, which the model does not represent";
+        << " deg (geometry.main_gear_aft_m, cg_height_m, the conventional angle): the tail would strike, which the "
+           "model does not represent";
       throw init.error("pitch_deg", w.str());
     }
     try {
