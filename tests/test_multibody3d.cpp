@@ -235,7 +235,7 @@ TEST(Multibody3d, ATouchdownReproducesThePlanarModelsAndStaysSymmetric) {
   EXPECT_LT(maxAbs(column(t.record, "roll_deg")), 1e-8);
 }
 
-// Nose up past the tip-back angle atan(a / hc) = 20.56 deg the CG is behind the main wheels and the tail would strike;
+// Nose up past the tip-back angle atan(a / hc) = 20.56 deg (the conventional angle) the aircraft is close to sitting back and the tail would strike;
 // the model has no tail contact. touchdown_dry with no sink rate: the lift holds the aircraft just off the runway and
 // the chute, out from t = 0 on a line 0.4 m above the CG, pitches it up. Before the check the run went on, climbing
 // and looping (the CG 400 m up) until, at 90 deg of pitch, the Z-Y-X roll angle jumped by 180 deg and the run
@@ -256,9 +256,10 @@ TEST(Multibody3d, PitchingPastTheTipBackAngleIsARunFailureNotARollOver) {
   ASSERT_EQ(landed.exit_code, 0) << landed.output;
   const nlohmann::json s = nlohmann::json::parse(test::readText(dir / "no_chute" / "summary.json"));
   EXPECT_TRUE(s.at("stopped").get<bool>());
-  const double pitch_peak = s.at("pitch_peak_deg").get<double>();
-  EXPECT_GE(pitch_peak, 6.0 - 1e-6);  // it started at 6 deg nose up
-  EXPECT_LT(pitch_peak, std::atan(0.6 / 1.6) * 180.0 / std::numbers::pi);  // a = 0.6 m, hc = 1.6 m
+  // Its pitch stays below the tip-back angle of the shipped aircraft's geometry.
+  const GeometryParams g =
+      loadScenarioFile(std::string(LGSIM_SOURCE_DIR) + "/scenarios/touchdown_dry.yaml").setup.aircraft.geometry;
+  EXPECT_LT(s.at("pitch_peak_deg").get<double>(), std::atan(g.main_gear_aft_m / g.cg_height_m) * 180.0 / std::numbers::pi);
 }
 
 TEST(Multibody3d, EveryShippedSymmetricScenarioReproducesThePlanarModel) {

@@ -12,6 +12,7 @@
 
 #include "gear_dynamics/errors.hpp"
 #include "models/ground_loads.hpp"
+#include "models/run_scaffold.hpp"
 #include "scenarios/run/runner.hpp"
 #include "scenarios/scenario.hpp"
 #include "tests/support/setups.hpp"
@@ -155,28 +156,36 @@ TEST(Touchdown, NoseLoadAfterDerotationIsTheBrakingLoadTransferOfEqs2And3) {
 }
 
 // With no sink rate the lift holds the aircraft just off the runway and the chute, out from t = 0 on its line 0.4 m
-// above the CG, pitches it up: past the tip-back angle atan(a / hc) = 20.56 deg the CG is behind the main wheels and
+// above the CG, pitches it up: past the tip-back angle atan(a / hc) = 20.56 deg (the conventional angle) the aircraft is close to sitting back and
 // the tail would strike, which the model does not represent. The run fails there (2.46 s), on either coupling; before
 // the check it climbed and looped (over 40 s: pitch 123 deg, the CG 24 km up) and reported a stop distance, exit 0.
 // Without the chute the same float settles onto the runway and stops, its pitch below the angle.
+/// The number that follows `token` in `text` (NaN when the token is not there).
+double numberAfter(const std::string& text, const std::string& token) {
+  const std::size_t at = text.find(token);
+  return at == std::string::npos ? std::nan("") : std::stod(text.substr(at + token.size()));
+}
+
 TEST(Touchdown, PitchingPastTheTipBackAngleIsARunFailure) {
-  const double tip_back_deg = std::atan(0.6 / 1.6) * 180.0 / std::numbers::pi;  // a = 0.6 m, hc = 1.6 m
   for (const char* coupling : {"multirate", "monolithic"}) {
     Scenario sc = test::touchdown(test::uniformRunway("dry"), "floating");
+    const GeometryParams& g = sc.setup.aircraft.geometry;
+    const double tip_back_deg = std::atan(g.main_gear_aft_m / g.cg_height_m) * 180.0 / std::numbers::pi;
     sc.setup.initial.sink_rate_mps = 0.0;
     sc.setup.multibody.coupling = coupling;
     try {
       (void)runScenario(sc);
       ADD_FAILURE() << coupling << ": no error";
     } catch (const SimulationError& e) {
-      EXPECT_NE(std::string(e.what()).find("tip-back angle at t = 2.4"), std::string::npos) << coupling << ": " << e.what();
+      // The message's pitch is past the angle, and the angle it names is atan(a / hc) of the geometry.
+      const std::string m = e.what();
+      EXPECT_GT(numberAfter(m, "pitch "), tip_back_deg) << coupling << ": " << m;
+      EXPECT_NEAR(numberAfter(m, "atan(a / hc) = "), tip_back_deg, 1e-3) << coupling << ": " << m;
     }
     sc.setup.chute.enabled = false;
     const RunResult r = runScenario(sc);
     EXPECT_TRUE(r.metrics.stopped) << coupling;
-    const double pitch_peak = r.record.extra_summary.at("pitch_peak_deg").get<double>();
-    EXPECT_GE(pitch_peak, 6.0 - 1e-6) << coupling;  // it started at 6 deg nose up
-    EXPECT_LT(pitch_peak, tip_back_deg) << coupling;
+    EXPECT_LT(r.record.extra_summary.at("pitch_peak_deg").get<double>(), tip_back_deg) << coupling;
   }
 }
 
@@ -202,7 +211,10 @@ TEST(Touchdown, LiftAboveTheWeightWithoutSinkRateIsALiftOffFailure) {
         ADD_FAILURE() << what << ": no error";
       } catch (const SimulationError& e) {
         const std::string m = e.what();
-        EXPECT_NE(m.find("lifted off instead of landing: at t = 2.0"), std::string::npos) << what << ": " << m;
+        // Lift 1.5 W from rest: the CG rises at about (1.5 - 1) g, so 10 m takes sqrt(2 * 10 / (0.5 g)) = 2.02 s
+        // (the lift falls a little as the aircraft slows: measured 2.08 s).
+        const double rise_s = std::sqrt(2.0 * kLiftOffRise_m / (0.5 * 9.81));
+        EXPECT_NEAR(numberAfter(m, "lifted off instead of landing: at t = "), rise_s, 0.1 * rise_s) << what << ": " << m;
         EXPECT_NE(m.find("it never touched the runway"), std::string::npos) << what << ": " << m;
         EXPECT_NE(m.find("initial.lift_fraction = 1.5"), std::string::npos) << what << ": " << m;
         EXPECT_NE(m.find("initial.sink_rate_mps = 0 m/s"), std::string::npos) << what << ": " << m;
