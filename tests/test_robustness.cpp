@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "controller/adrc_torque.hpp"
 #include "scenarios/io/controller_file.hpp"
 #include "scenarios/io/scenario_file.hpp"
 #include "scenarios/run/robustness.hpp"
@@ -354,6 +355,24 @@ TEST(ControllerFile, AWrittenFileLoadsAsTheSameController) {
   ASSERT_NE(q, nullptr);
   EXPECT_EQ(tunableValues(*q), tunableValues(p));
   EXPECT_EQ(q->initial_bias_fraction, p.initial_bias_fraction);
+  // The torque form with its release thresholds and the shared keys (taper, radius) round-trips to the bit.
+  AdrcTorqueParams t;
+  t.k1 = 57.089526309820343;
+  t.release_innovation_radps = 1.0 / 3.0;
+  t.release_innovation_slip = 0.01;
+  ControllerConfig shared;
+  shared.slip_ref_taper_speed_mps = 10.0;
+  shared.wheel_radius_m = 0.358;
+  const std::string ft = (dir / "t.yaml").string();
+  writeControllerFile(ft, t, shared, "");
+  const Scenario st = loadScenarioFile(kScenarios + "dry.yaml", controllerFileOverrides(ft));
+  const auto* tq = std::get_if<AdrcTorqueParams>(&st.brakes.controller.params);
+  ASSERT_NE(tq, nullptr);
+  EXPECT_EQ(tq->k1, t.k1);
+  EXPECT_EQ(tq->release_innovation_radps, t.release_innovation_radps);
+  EXPECT_EQ(tq->release_innovation_slip, t.release_innovation_slip);
+  EXPECT_EQ(st.brakes.controller.slip_ref_taper_speed_mps, 10.0);
+  EXPECT_EQ(st.brakes.controller.wheel_radius_m, 0.358);
   // An ADRC gains file has no type: it is an adrc controller file.
   const auto adrc = controllerFileOverrides(std::string(LGSIM_SOURCE_DIR) + "/controller/gains/adrc_default.yaml");
   EXPECT_EQ(adrc.front(), "controller.type=adrc");
