@@ -41,6 +41,11 @@ double BangBangController::update(const ControllerInput& in) {
 void OracleParams::validate() const {
   requireInRange("loop_time_constant", "s", loop_time_constant_s, 0.0, 10.0, true);
   requireInRange("slip_margin", "", slip_margin, 0.0, 0.1);
+  if (slip_target != 0.0) {
+    requireInRange("slip_target", "", slip_target, 0.02, 0.3);
+    requireInRange("slip_margin", "", slip_margin, 0.0, 0.0, false, false,
+                   "slip_target is set, and it replaces lambda* - slip_margin");
+  }
 }
 
 OracleController::OracleController(OracleParams p, ControllerContext ctx) : p_(p), ctx_(ctx) { p_.validate(); }
@@ -66,7 +71,8 @@ double OracleController::update(const ControllerInput& in) {
   const PacejkaCoefficients& now = s.runway->segmentAt(s.wheel_x_m, s.t_s, side).tire;
   const PacejkaCoefficients& ahead = s.runway->segmentAt(s.wheel_x_m + v * lead_s, s.t_s + lead_s, side).tire;
   const PacejkaCoefficients& target_tire = ahead.peakMu() < now.peakMu() ? ahead : now;
-  const double slip_target = target_tire.peakSlip() - p_.slip_margin;
+  const double slip_target = p_.slip_target > 0.0 ? std::min(p_.slip_target, target_tire.peakSlip())
+                                                  : target_tire.peakSlip() - p_.slip_margin;
   const double r = s.rolling_radius_m;
   const double omega_target = v * (1.0 - slip_target) / r;
   const double omega_target_rate = accel * (1.0 - slip_target) / r;

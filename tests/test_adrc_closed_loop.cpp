@@ -5,6 +5,8 @@
 
 #include "controller/adrc.hpp"
 #include "controller/basic_controllers.hpp"
+#include "gear_dynamics/errors.hpp"
+#include "gear_dynamics/pacejka.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -115,6 +117,37 @@ TEST(SlipReference, HoldingTenPercentSlipOnIceCostsMoreThanTheOnePercentTheTarge
   // Between the friction ratio and 1: drag and the chute brake too, at any slip (measured 0.977; not asserted,
   // the two bounds are the physics).
   EXPECT_GT(ratio, friction_ratio);
+}
+
+// The oracle's slip_target holds a fixed slip on every segment, capped at the segment's lambda*. On a uniform
+// runway that is the same target as lambda* - slip_margin when the two agree, and lambda* itself when the
+// target lies beyond it (dry: lambda* = 0.117, spec 2); the cap is what keeps it off the falling side of mu.
+TEST(SlipReference, OracleSlipTargetIsLambdaStarMinusTheMarginOrCappedAtLambdaStar) {
+  PacejkaCoefficients ice;
+  ASSERT_TRUE(findNamedCondition("ice", ice));
+  OracleParams margin, target, beyond;
+  margin.slip_margin = 0.03;  // ice: lambda* 0.1300 - 0.03
+  target.slip_target = ice.peakSlip() - 0.03;
+  beyond.slip_target = 0.20;  // above every runway's lambda*: capped
+  const RunResult by_margin = runScenario(test::with(landingOn("ice"), test::controller(margin)));
+  const RunResult by_target = runScenario(test::with(landingOn("ice"), test::controller(target)));
+  const RunResult at_peak = runScenario(landingOn("dry"));
+  const RunResult capped = runScenario(test::with(landingOn("dry"), test::controller(beyond)));
+  ASSERT_TRUE(by_margin.metrics.stopped && by_target.metrics.stopped && at_peak.metrics.stopped && capped.metrics.stopped);
+  // The same target, so the same landing (to the last bits of the one subtraction each makes).
+  EXPECT_NEAR(by_target.metrics.stop_distance_m, by_margin.metrics.stop_distance_m, 1e-6);
+  EXPECT_EQ(capped.metrics.stop_distance_m, at_peak.metrics.stop_distance_m);
+}
+
+TEST(SlipReference, OracleSlipTargetIsValidatedAndExcludesTheMargin) {
+  OracleParams p;
+  p.slip_target = 0.5;
+  EXPECT_THROW(p.validate(), FieldRangeError);
+  p.slip_target = 0.10;
+  p.slip_margin = 0.01;
+  EXPECT_THROW(p.validate(), FieldRangeError);
+  p.slip_margin = 0.0;
+  EXPECT_NO_THROW(p.validate());
 }
 
 TEST(AdrcCompensationForms, PrintedFormWithGainsOverB0MatchesCanonicalAtConstantB0) {

@@ -63,6 +63,7 @@ ControllerParams readTypeKeys(YamlMap& m, const std::string& type, const Control
     OracleParams p;
     p.loop_time_constant_s = m.number("loop_time_constant_s", p.loop_time_constant_s, -kAny, kAny);
     p.slip_margin = m.number("slip_margin", p.slip_margin, -kAny, kAny);
+    p.slip_target = m.number("slip_target", p.slip_target, -kAny, kAny);
     return p;
   }
   if (type == "adrc") return readAdrcSection(m, shared.sample_time_s, files_read);
