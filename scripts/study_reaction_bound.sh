@@ -6,7 +6,9 @@
 #     share of steps whose bound stays above 0.3 for more than 50 ms, and how many of the controller's skids at the
 #     steps (more than 50 ms above 0.3 after the step) such a bound excuses;
 #   - the reaction time that the controller's own time above 0.3 corresponds to (interpolated on the bound's
-#     curve), its median and quartiles: how late the controller releases, in effect.
+#     curve), its median and quartiles: how late the controller releases, in effect;
+#   - per reaction time, the landings where a controller that late must skid (or lock: its bound reaches 0.95)
+#     at a step where spec 11 calls a skid (a lock) avoidable, beside the controller's own avoidable locks.
 # Usage: scripts/study_reaction_bound.sh ROBUSTNESS_DIR [OUT_DIR] [THREADS]
 #   ROBUSTNESS_DIR: the --out of `lgsim robustness ... --protection off` (or both); OUT_DIR default
 #   ROBUSTNESS_DIR/reaction_study; THREADS default 2. Needs build/lgsim and python3.
@@ -117,6 +119,31 @@ for controller, per_landing in by_landing.items():
         n = sum(1 for steps in per_landing if any(s["bound_reacting"][i]["time_above_0p3_s"] > deep >= s["bound_time_above_0p3_s"] for s in steps))
         cells.append(f"d = {d*1e3:.0f} ms: {n} ({n / landings.get(controller, 1):.3f})")
     print(f"- {controller} ({landings.get(controller, 0)} landings): " + ", ".join(cells))
+print()
+# The same for locks: spec 11 excuses a lock at a step whose bound reaches 0.95 (the wheel's lock threshold).
+locked = 0.95
+print("Landings with a step where a controller that releases d late must lock (its bound reaches 0.95) although")
+print("spec 11's classification (d = 0) calls a lock there avoidable, beside the controller's own avoidable locks")
+print("(all layouts, and the mixed runway's alone):")
+avoidable_locks, avoidable_locks_mixed = {}, {}
+for r in csv.DictReader(open(os.environ["CSV"])):
+    if r["protection"] == "off" and r["wheel_locks_avoidable"] not in ("", "n/a") and int(r["wheel_locks_avoidable"]) > 0:
+        avoidable_locks[r["controller"]] = avoidable_locks.get(r["controller"], 0) + 1
+        if r["runway"] == "mixed":
+            avoidable_locks_mixed[r["controller"]] = avoidable_locks_mixed.get(r["controller"], 0) + 1
+for controller, per_landing in by_landing.items():
+    cells = []
+    first = next((steps[0] for steps in per_landing if steps), None)
+    if first is None:
+        continue
+    for i, d in enumerate(b["reaction_s"] for b in first["bound_reacting"]):
+        n = sum(1 for steps in per_landing
+                if any(s["bound_reacting"][i]["peak_slip"] >= locked > s["bound_peak_slip"] for s in steps))
+        cells.append(f"d = {d*1e3:.0f} ms: {n} ({n / landings.get(controller, 1):.3f})")
+    n_all = avoidable_locks.get(controller, 0)
+    n_mixed = avoidable_locks_mixed.get(controller, 0)
+    print(f"- {controller} ({landings.get(controller, 0)} landings): " + ", ".join(cells) +
+          f"; its own avoidable locks: {n_all} landings ({n_all / landings.get(controller, 1):.3f}), {n_mixed} on the mixed runway")
 PY
 mv "$out/reaction_study.md.tmp" "$out/reaction_study.md"
 cat "$out/reaction_study.md"
