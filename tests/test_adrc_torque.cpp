@@ -281,7 +281,7 @@ INSTANTIATE_TEST_SUITE_P(IssueTenScenarios, AdrcTorqueUniformRunways,
 
 TEST(AdrcTorqueTransducerSet, MeetsTheTimeLayoutsTargetsAndItsReleaseNeverFiresOnAUniformRunway) {
   // The transducer's set on the nominal plant (ideal sensors, so its radius only sets b0): the time layout's targets
-  // (measured: one skid of 90 ms, a 28 ms lock, 0.957 in band, 0.996 of the oracle) and no deep skid on the mixed
+  // (measured: one skid of 87 ms, a 28 ms lock, 0.958 in band, 0.996 of the oracle) and no deep skid on the mixed
   // runway. Its release is for the robustness set's plants: on a uniform runway from a ground start the observer's
   // prediction never falls 1 rad/s and 0.01 slip behind, so the runs with and without it are the same to the last
   // digit and the summary counts no release. (From a touchdown it does fire: 7 samples on touchdown_dry.)
