@@ -31,51 +31,59 @@ struct EndCrossing {
   return {t0 + frac * (t1 - t0), x0 + frac * (x1 - x0)};
 }
 
-/// The failure of a run whose aircraft pitched nose up past its tip-back angle (GeometryParams::tipBackPitchRad) at
-/// t_s. Neither multibody model has tail or fuselage contact with the runway, so it cannot go on, and what happened
-/// next is not a landing it could report; braking pitches the nose down, so the cause is the set-up, which the
-/// message names.
-[[nodiscard]] inline SimulationError pitchedOverError(const AircraftParams& aircraft, double t_s, double pitch_rad) {
-  constexpr double kDeg = 180.0 / std::numbers::pi;
-  std::ostringstream m;
-  m << "the aircraft pitched nose up past its tip-back angle at t = " << t_s << " s: pitch " << pitch_rad * kDeg
-    << " deg > atan(a / hc) = " << aircraft.geometry.tipBackPitchRad() * kDeg
-    << " deg (geometry.main_gear_aft_m, cg_height_m), the conventional tip-back angle, and the model has no tail "
-       "contact; likely a chute out while the aircraft is airborne (chute.deploy_time_s) or touchdown lift that holds "
-       "it off the runway (initial.lift_fraction, sink_rate_mps)";
-  return SimulationError(m.str());
-}
-
 /// How far above where it started a multibody run's CG may rise before the aircraft counts as lifted off [m]. Twice
 /// the highest touchdown start (initial.height_m <= 5 m): a landing's bounce or float stays well below it (the
 /// shipped touchdowns do not rise at all; a float at lift_fraction 1.1 without sink rate balloons 4.2 m and lands),
 /// while an aircraft its touchdown lift carries away climbs on (lift_fraction 1.5 without sink rate: 100 m in 10 s).
 /// It also lies above where a chute out while airborne pitches the aircraft past its tip-back angle (7.5 m up,
-/// touchdown_dry without sink rate), which pitchedOverError reports.
+/// touchdown_dry without sink rate), which the tip-back check reports.
 inline constexpr double kLiftOffRise_m = 10.0;
 
-/// Watches a multibody run for an aircraft that flies instead of landing: its CG more than kLiftOffRise_m above its
-/// start. Neither multibody model has a pilot or an aerodynamic pitching moment, so its flight is not an aircraft's;
-/// left to run, the aircraft dives back onto the runway (lift_fraction 1.5 without sink rate: nose first at 41 m/s
-/// after 14.7 s) and the run fails on whatever that impact breaks (a braked-wheel slip above 1.1), a message that
-/// says nothing of the cause. The run fails when the rise is reached instead, naming it.
-class LiftOffWatch {
+/// Watches a multibody run for an aircraft that leaves the landing the model can represent, and fails the run
+/// naming the cause. Both multibody models check with it at each controller sample (the planar multirate coupling:
+/// each macro step's start), so that the conditions and the messages are the same in all of them.
+///  - Tip-back: nose up past the tip-back angle (GeometryParams::tipBackPitchRad) the aircraft sits back onto its
+///    tail. Neither model has tail or fuselage contact with the runway, so it cannot go on, and what happened next
+///    is not a landing it could report; braking pitches the nose down, so the cause is the set-up.
+///  - Lift-off: the CG more than kLiftOffRise_m above its start. Neither model has a pilot or an aerodynamic
+///    pitching moment, so its flight is not an aircraft's; left to run, the aircraft dives back onto the runway
+///    (lift_fraction 1.5 without sink rate: nose first at 41 m/s after 14.7 s) and the run fails on whatever that
+///    impact breaks (a braked-wheel slip above 1.1), a message that says nothing of the cause.
+/// Two checks rather than one: the 3D model checks its roll-over between them (its roll angle is meaningless near
+/// 90 deg of pitch, and a roll-over ends the run rather than failing it).
+class TipBackAndLiftOffWatch {
  public:
-  explicit LiftOffWatch(const LandingSetup& setup) : setup_(setup) {}
+  explicit TipBackAndLiftOffWatch(const LandingSetup& setup) : setup_(setup) {}
 
-  /// At each controller sample (the planar multirate coupling: each macro step's start): the time, the CG's height
-  /// above the runway and whether any tire carries load. The first call sets the start. Throws SimulationError.
-  void check(double t_s, double cg_height_m, bool any_wheel_loaded) {
+  /// The fuselage's pitch at t_s [rad], nose up positive. Throws SimulationError past the tip-back angle.
+  void checkTipBack(double t_s, double pitch_rad) const {
+    if (pitch_rad > setup_.aircraft.geometry.tipBackPitchRad()) throw tipBackError(t_s, pitch_rad);
+  }
+
+  /// The CG's height above the runway at t_s and whether any tire carries load. The first call sets the start.
+  /// Throws SimulationError once the CG has risen kLiftOffRise_m.
+  void checkLiftOff(double t_s, double cg_height_m, bool any_wheel_loaded) {
     if (!started_) {
       started_ = true;
       start_height_m_ = cg_height_m;
     }
     if (any_wheel_loaded) last_loaded_t_s_ = t_s;
-    if (cg_height_m - start_height_m_ > kLiftOffRise_m) throw error(t_s, cg_height_m);
+    if (cg_height_m - start_height_m_ > kLiftOffRise_m) throw liftOffError(t_s, cg_height_m);
   }
 
  private:
-  [[nodiscard]] SimulationError error(double t_s, double cg_height_m) const {
+  [[nodiscard]] SimulationError tipBackError(double t_s, double pitch_rad) const {
+    constexpr double kDeg = 180.0 / std::numbers::pi;
+    std::ostringstream m;
+    m << "the aircraft pitched nose up past its tip-back angle at t = " << t_s << " s: pitch " << pitch_rad * kDeg
+      << " deg > atan(a / hc) = " << setup_.aircraft.geometry.tipBackPitchRad() * kDeg
+      << " deg (geometry.main_gear_aft_m, cg_height_m), the conventional tip-back angle, and the model has no tail "
+         "contact; likely a chute out while the aircraft is airborne (chute.deploy_time_s) or touchdown lift that "
+         "holds it off the runway (initial.lift_fraction, sink_rate_mps)";
+    return SimulationError(m.str());
+  }
+
+  [[nodiscard]] SimulationError liftOffError(double t_s, double cg_height_m) const {
     const InitialConditions& in = setup_.initial;
     const bool lift_above_weight = in.touchdown && in.lift_fraction > 1.0;
     const bool chute = setup_.chute.outAt(t_s);

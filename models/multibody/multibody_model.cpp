@@ -93,7 +93,7 @@ struct RunContext {
   double pitch_peak_rad = 0.0;
   double stroke_peak_m[2] = {0.0, 0.0};
   double spin_up_drag_peak_N = 0.0;
-  LiftOffWatch lift_off{sc};
+  TipBackAndLiftOffWatch tip_back_lift_off{sc};
 
   [[nodiscard]] double tolerance() const { return 1e-9 * brakes.samplePeriod(); }
   [[nodiscard]] double cgX(const State& s) const {
@@ -159,13 +159,12 @@ struct RunContext {
       recordRow(s, end_t, end_x, v_end);
       return;
     }
-    // Nose up past the tip-back angle the aircraft sits back onto its tail, which the model cannot represent (the
-    // set-up's doing: braking pitches the nose down); the run fails rather than reporting a landing.
-    if (sys.getPitch(s) > sc.aircraft.geometry.tipBackPitchRad()) throw pitchedOverError(sc.aircraft, t, sys.getPitch(s));
+    const double pitch = sys.getPitch(s);
+    tip_back_lift_off.checkTipBack(t, pitch);
     const mb::LegReadout main = sys.readLeg(s, Leg::Main);
     const double nose_load_N = sys.tire(Leg::Nose).calcContact(s).radial.load_N;
-    lift_off.check(t, sys.matter().calcSystemMassCenterLocationInGround(s)[1],
-                   main.tire.radial.load_N > 0.0 || nose_load_N > 0.0);
+    tip_back_lift_off.checkLiftOff(t, sys.matter().calcSystemMassCenterLocationInGround(s)[1],
+                                main.tire.radial.load_N > 0.0 || nose_load_N > 0.0);
     const PlantTruth truth = truthAt(s, main);
     if (last_tick_t < 0.0) recorder.resetPort(brakes, truth, sc, /*wheels_rolling=*/!sc.initial.touchdown);
     held_command_Pa = recorder.samplePort(brakes, truth, sc, x, v, nose_load_N);
@@ -173,7 +172,6 @@ struct RunContext {
     sys.brake(Leg::Main).setValveCommand(s, valve.delayedAt(t + tolerance()));
 
     if (!brakes.isArmed()) spin_up_drag_peak_N = std::max(spin_up_drag_peak_N, std::abs(main.tire.longitudinal_N));
-    const double pitch = sys.getPitch(s);
     if (std::abs(pitch) > std::abs(pitch_peak_rad)) pitch_peak_rad = pitch;
     for (Leg leg : {Leg::Main, Leg::Nose})
       stroke_peak_m[int(leg)] = std::max(stroke_peak_m[int(leg)], sys.oleo(leg).getStroke(s));
@@ -335,8 +333,9 @@ class MultirateRun {
         const Snapshot A = snapshot(s0);
         // As the monolithic coupling's tick, at each macro step's start (one controller period apart while a tire is
         // off the ground, as it is for an aircraft pitching up off the runway).
-        if (A.pitch > sc_.aircraft.geometry.tipBackPitchRad()) throw pitchedOverError(sc_.aircraft, A.t, A.pitch);
-        lift_off_.check(A.t, sys_.matter().calcSystemMassCenterLocationInGround(s0)[1], A.load[0] > 0.0 || A.load[1] > 0.0);
+        tip_back_lift_off_.checkTipBack(A.t, A.pitch);
+        tip_back_lift_off_.checkLiftOff(A.t, sys_.matter().calcSystemMassCenterLocationInGround(s0)[1],
+                                     A.load[0] > 0.0 || A.load[1] > 0.0);
         const double t0 = A.t;
         if (t0 >= sc_.end.time_max_s - tol) break;
         const int ticks_left = int(std::floor((sc_.end.time_max_s - t0) / h_ + 1e-6));
@@ -689,7 +688,7 @@ class MultirateRun {
   double hub_x0_[2] = {0, 0};
   double t0_ = 0.0;
   double x0_ = 0.0;
-  LiftOffWatch lift_off_{sc_};
+  TipBackAndLiftOffWatch tip_back_lift_off_{sc_};
   double held_command_Pa_ = 0.0;
   std::vector<TickInfo> ticks_;
   long macro_steps_ = 0;

@@ -88,7 +88,7 @@ struct RunContext {
   double steer_angle_rad = 0.0;  // the pilot's steering angle, held between samples
   double spin_up_drag_peak_N = 0.0;  // touchdown: |Fx_left + Fx_right| before brake application (planar model's key)
   bool left_runway = false;
-  LiftOffWatch lift_off{sc};
+  TipBackAndLiftOffWatch tip_back_lift_off{sc};
 
   [[nodiscard]] bool steered() const { return sc.nose_steering.mode == NoseSteeringMode::Pilot; }
 
@@ -142,7 +142,9 @@ struct RunContext {
         sys.system().realize(s, SimTK::Stage::Velocity);
       }
     }
-    const double x = cgX(s), v = cgSpeed(s);
+    // The CG's location and the pitch once a sample (the state's positions do not change in it).
+    const Vec3 cg = sys.cgLocation(s);
+    const double x = cg[0] - x0_m, v = cgSpeed(s);
     const double v_end = sc.end.speed_mps;
     if (last_tick_t >= 0.0 && v <= v_end) {
       const EndCrossing at = interpolateEndCrossing(prev_t, prev_x, prev_v, t, x, v, v_end);
@@ -153,11 +155,10 @@ struct RunContext {
       recordRow(s, end_t, end_x, v_end);
       return;
     }
-    // Nose up past the tip-back angle the aircraft sits back onto its tail, which the model cannot represent, and
-    // no braking law gets it there (braking pitches the nose down): it is the set-up (a chute out while airborne,
-    // lift near the weight at touchdown), so the run fails rather than reporting a landing. Checked before the roll:
-    // the roll angle (Z-Y-X) is meaningless near 90 deg of pitch, where it jumps by 180 deg.
-    if (sys.getPitch(s) > sc.aircraft.geometry.tipBackPitchRad()) throw pitchedOverError(sc.aircraft, t, sys.getPitch(s));
+    // The tip-back check before the roll: the roll angle (Z-Y-X) is meaningless near 90 deg of pitch, where it
+    // jumps by 180 deg.
+    const double pitch = sys.getPitch(s);
+    tip_back_lift_off.checkTipBack(t, pitch);
     // Past the tipping point (the CG above the outer main contact: |roll| > atan((t / 2) / hc)) the aircraft rolls
     // over; the model has no wing or fuselage contact with the runway, so the run ends there (end_reason rolled_over).
     if (std::abs(sys.getRoll(s)) > std::atan(0.5 * sys.track() / sc.aircraft.geometry.cg_height_m)) {
@@ -171,8 +172,8 @@ struct RunContext {
     }
     const mb3d::LegReadout3d left = sys.readLeg(s, Wheel::Left), right = sys.readLeg(s, Wheel::Right);
     const mb3d::TireContact3d nose = sys.tire(Wheel::Nose).calcContact(s);
-    lift_off.check(t, sys.cgLocation(s)[2],
-                   left.tire.radial.load_N > 0.0 || right.tire.radial.load_N > 0.0 || nose.radial.load_N > 0.0);
+    tip_back_lift_off.checkLiftOff(
+        t, cg[2], left.tire.radial.load_N > 0.0 || right.tire.radial.load_N > 0.0 || nose.radial.load_N > 0.0);
     const std::vector<PlantTruth> truths = {truthAt(s, left, nose), truthAt(s, right, nose)};
     // Touchdown starts: the wheels are still, each channel's touchdown protection holds its brake until spin-up.
     if (last_tick_t < 0.0) recorder.resetPortChannels(brakes, truths, sc, /*wheels_rolling=*/!sc.initial.touchdown);
@@ -189,24 +190,25 @@ struct RunContext {
       // The pilot's law at the controller's rate, its angle held until the next sample (the rate limit allows
       // 0.02 deg a millisecond: the hold is far finer than the law's own dynamics, and it keeps the continuous
       // equations free of the law's limits).
-      const PilotSteeringMeasurement m{sys.cgLocation(s)[1], sys.getHeading(s), sys.getYawRate(s)};
+      const PilotSteeringMeasurement m{cg[1], sys.getHeading(s), sys.getYawRate(s)};
       steer_angle_rad = pilotSteeringAngle(sc.nose_steering.pilot, steer_angle_rad, m,
                                            last_tick_t < 0.0 ? 0.0 : t - last_tick_t);
       sys.tire(Wheel::Nose).setSteerAngle(s, steer_angle_rad);
     }
-    noteExtremes(s, nose);
+    noteExtremes(s, pitch, cg, nose);
     prev_t = t;
     prev_x = x;
     prev_v = v;
     last_tick_t = t;
   }
 
-  void noteExtremes(const State& s, const mb3d::TireContact3d& nose) {
-    const double pitch = sys.getPitch(s), roll = sys.getRoll(s), heading = sys.getHeading(s);
+  /// The summary's peaks at a sample, given its pitch and CG location.
+  void noteExtremes(const State& s, double pitch, const Vec3& cg, const mb3d::TireContact3d& nose) {
+    const double roll = sys.getRoll(s), heading = sys.getHeading(s);
     if (std::abs(pitch) > std::abs(pitch_peak_rad)) pitch_peak_rad = pitch;
     if (std::abs(roll) > std::abs(roll_peak_rad)) roll_peak_rad = roll;
     if (std::abs(heading) > std::abs(heading_peak_rad)) heading_peak_rad = heading;
-    const double lateral = sys.cgLocation(s)[1];
+    const double lateral = cg[1];
     if (std::abs(lateral) > std::abs(lateral_max_m)) lateral_max_m = lateral;
     // The rule of `left_runway` (README): the CG's deviation plus half the track beyond the runway's half width.
     if (std::abs(lateral) + 0.5 * sys.track() > sc.runway.halfWidth_m()) left_runway = true;

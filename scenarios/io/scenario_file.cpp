@@ -252,7 +252,7 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   if (setup.initial.touchdown) {
     // Nose up past the (conventional, conservative) tip-back angle the aircraft is close to sitting back: the tail
     // would strike, which the multibody models do not represent (a run that gets there fails,
-    // models/run_scaffold.hpp pitchedOverError).
+    // models/run_scaffold.hpp TipBackAndLiftOffWatch).
     const double tip_back_deg = aircraft.geometry.tipBackPitchRad() * 180.0 / std::numbers::pi;
     if (setup.initial.pitch_deg > tip_back_deg) {
       std::ostringstream w;
