@@ -15,6 +15,7 @@
 #include "cli/process_group.hpp"
 #include "cli/progress.hpp"
 #include "gear_dynamics/errors.hpp"
+#include "scenarios/io/input_file_path.hpp"
 #include "scenarios/io/scenario_file.hpp"
 #include "scenarios/io/sweep_vary.hpp"
 #include "scenarios/run/output_folder.hpp"
@@ -117,7 +118,7 @@ int runSweepCommand(const SweepOptions& given_options) {
   SweepOptions o = given_options;
   if (o.out_dir.empty() && o.resume_dir.empty()) throw InputError("lgsim sweep: --out DIR is required");
   if (!o.out_dir.empty() && !o.resume_dir.empty() &&
-      std::filesystem::absolute(o.out_dir).lexically_normal() != std::filesystem::absolute(o.resume_dir).lexically_normal())
+      absoluteNormalPath(o.out_dir) != absoluteNormalPath(o.resume_dir))
     throw InputError("--resume " + o.resume_dir + ": a sweep continues into its own output folder, not --out " + o.out_dir);
   if (o.out_dir.empty()) o.out_dir = o.resume_dir;
   const ProcessGroup& group = ProcessGroup::get();
@@ -143,8 +144,7 @@ int runSweepCommand(const SweepOptions& given_options) {
     std::vector<std::string> overrides = o.overrides;
     overrides.insert(overrides.end(), extra.begin(), extra.end());
     try {
-      for (const std::string& f : loadScenarioFile(o.scenario, overrides).input_files)
-        if (std::find(input_files.begin(), input_files.end(), f) == input_files.end()) input_files.push_back(f);
+      for (const std::string& f : loadScenarioFile(o.scenario, overrides).input_files) addInputFile(input_files, f);
     } catch (const InputError& e) {
       throw InputError(what + ": " + e.what());
     }
@@ -172,8 +172,7 @@ int runSweepCommand(const SweepOptions& given_options) {
   // outcome depends on the seed and the sample index only, a sweep resumes with any number of processes.
   const CheckpointFolder checkpoint(o.out_dir);
   const nlohmann::json recorded_options = {
-      {"scenario", {{"path", std::filesystem::absolute(o.scenario).lexically_normal().string()},
-                    {"fingerprint", fileFingerprint(o.scenario)}}},
+      {"scenario", {{"path", absoluteNormalPath(o.scenario).string()}, {"fingerprint", fileFingerprint(o.scenario)}}},
       {"vary", o.vary},
       {"set", o.overrides},
       {"robustness", o.robustness},

@@ -23,6 +23,7 @@
 #include "controller/tuning/thread_pool.hpp"
 #include "scenarios/io/adrc_gains_file.hpp"
 #include "scenarios/io/controller_file.hpp"
+#include "scenarios/io/input_file_path.hpp"
 #include "controller/tuning/pso.hpp"
 #include "controller/tuning/pso_comparison.hpp"
 #include "render/figures.hpp"
@@ -332,7 +333,7 @@ nlohmann::json checkpointOptions(const TuneOptions& o, const std::string& compen
   std::vector<std::string> all = {o.scenario};
   all.insert(all.end(), o.more_scenarios.begin(), o.more_scenarios.end());
   for (const auto& f : all)
-    files.push_back({{"path", std::filesystem::absolute(f).lexically_normal().string()}, {"fingerprint", fileFingerprint(f)}});
+    files.push_back({{"path", absoluteNormalPath(f).string()}, {"fingerprint", fileFingerprint(f)}});
   std::vector<std::string> set = o.preset_overrides;
   set.insert(set.end(), o.overrides.begin(), o.overrides.end());
   // The files the scenarios name (aircraft, gains: a --base-gains file, the one a refined file names) are not
@@ -372,8 +373,7 @@ nlohmann::json checkpointOptions(const TuneOptions& o, const std::string& compen
 std::vector<std::string> tunedInputFiles(const std::vector<Scenario>& scenarios) {
   std::vector<std::string> out;
   for (const Scenario& sc : scenarios)
-    for (const std::string& f : sc.input_files)
-      if (std::find(out.begin(), out.end(), f) == out.end()) out.push_back(f);
+    for (const std::string& f : sc.input_files) addInputFile(out, f);
   return out;
 }
 
@@ -416,7 +416,7 @@ int runTuneCommand(const TuneOptions& given_options) {
   applyTunePreset(o);
   if (o.out_dir.empty() && o.resume_dir.empty()) throw InputError("lgsim tune: --out DIR is required");
   if (!o.out_dir.empty() && !o.resume_dir.empty() &&
-      std::filesystem::absolute(o.out_dir).lexically_normal() != std::filesystem::absolute(o.resume_dir).lexically_normal())
+      absoluteNormalPath(o.out_dir) != absoluteNormalPath(o.resume_dir))
     throw InputError("--resume " + o.resume_dir + ": a run continues into its own output folder, not --out " + o.out_dir);
   if (o.out_dir.empty()) o.out_dir = o.resume_dir;
   // An option that does nothing in this mode is a mistake, not something to ignore.
@@ -717,7 +717,7 @@ int runTuneCommand(const TuneOptions& given_options) {
   if (!o.refine_around.empty()) {
     // Where the refinement started: the refined file's own fitness on this objective, particle 0's first
     // evaluation as the swarm kept it (not run again), so the summary says what the refinement gained.
-    j["refine_around"] = std::filesystem::absolute(o.refine_around).lexically_normal().string();
+    j["refine_around"] = absoluteNormalPath(o.refine_around).string();
     j["refine_span_decades"] = o.refine_span;
     if (!r.seeded_evaluations.empty()) {
       const PsoEvaluation& start = r.seeded_evaluations.front();

@@ -9,6 +9,7 @@
 
 #include "gear_dynamics/errors.hpp"
 #include "scenarios/io/adrc_gains_file.hpp"
+#include "scenarios/io/input_file_path.hpp"
 #include "scenarios/io/strict_yaml.hpp"
 
 namespace lgsim {
@@ -33,8 +34,8 @@ std::vector<std::string> controllerFileOverrides(const YAML::Node& root, const s
     }
     if (key == "gains_file") {
       std::filesystem::path p(text);
-      if (p.is_relative()) p = std::filesystem::absolute(std::filesystem::path(file).parent_path() / p);
-      text = p.lexically_normal().string();
+      if (p.is_relative()) p = std::filesystem::path(file).parent_path() / p;
+      text = absoluteNormalPath(p).string();
     }
     keys.push_back("controller." + key + "=" + text);
   }

@@ -10,6 +10,7 @@
 #include "models/landing_model.hpp"
 #include "scenarios/io/aircraft_file.hpp"
 #include "scenarios/io/controller_section.hpp"
+#include "scenarios/io/input_file_path.hpp"
 #include "scenarios/io/model_start_check.hpp"
 #include "scenarios/io/strict_yaml.hpp"
 
@@ -416,10 +417,7 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   } catch (const InputError& e) {
     throw top.error("aircraft", e.what());
   }
-  for (const std::string& f : files_read) {
-    const std::string path = std::filesystem::absolute(f).lexically_normal().string();
-    if (std::find(sc.input_files.begin(), sc.input_files.end(), path) == sc.input_files.end()) sc.input_files.push_back(path);
-  }
+  for (const std::string& f : files_read) addInputFile(sc.input_files, f);
   return sc;
 }
 
