@@ -112,8 +112,7 @@ int tuneModel(int argc, char** argv) {
         try {
           cases.push_back(objective.evaluateCase(positions[i], k));
         } catch (const std::exception& e) {
-          out[i].failed = true;
-          out[i].failure = e.what();
+          out[i] = lgsim::PsoEvaluation::thrown(e.what());
         }
         cost[i * n_cases + k] = threadCpu() - t0;
       }

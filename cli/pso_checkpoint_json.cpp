@@ -1,8 +1,43 @@
 #include "cli/pso_checkpoint_json.hpp"
 
+#include <algorithm>
+#include <stdexcept>
+
 #include "gear_dynamics/errors.hpp"
 
 namespace lgsim::cli {
+
+namespace {
+
+const char* failureKindName(PsoFailureKind kind) {
+  switch (kind) {
+    case PsoFailureKind::None: return "none";
+    case PsoFailureKind::Exception: return "exception";
+    case PsoFailureKind::NonFiniteFitness: return "non_finite_fitness";
+  }
+  return "none";
+}
+
+PsoFailureKind failureKindNamed(const std::string& name) {
+  for (PsoFailureKind kind : {PsoFailureKind::None, PsoFailureKind::Exception, PsoFailureKind::NonFiniteFitness})
+    if (name == failureKindName(kind)) return kind;
+  throw std::invalid_argument("unknown failure_kind '" + name + "'");
+}
+
+}  // namespace
+
+nlohmann::json psoEvaluationToJson(const PsoEvaluation& e) {
+  return {{"fitness", e.fitness},
+          {"failed", e.failed},
+          {"failure", e.failure},
+          {"failure_kind", failureKindName(e.failure_kind)},
+          {"failure_message", e.failure_message}};
+}
+
+PsoEvaluation psoEvaluationFromJson(const nlohmann::json& j) {
+  return {j.at("fitness").get<double>(), j.at("failed").get<bool>(), j.at("failure").get<std::string>(),
+          failureKindNamed(j.at("failure_kind").get<std::string>()), j.at("failure_message").get<std::string>()};
+}
 
 nlohmann::json psoCheckpointToJson(const PsoCheckpoint& c) {
   nlohmann::json swarm = nlohmann::json::array();
@@ -16,8 +51,7 @@ nlohmann::json psoCheckpointToJson(const PsoCheckpoint& c) {
                        {"failed_evaluations", h.failed_evaluations}});
   const PsoResult& r = c.result;
   nlohmann::json seeded = nlohmann::json::array();
-  for (const PsoEvaluation& e : r.seeded_evaluations)
-    seeded.push_back({{"fitness", e.fitness}, {"failed", e.failed}, {"failure", e.failure}});
+  for (const PsoEvaluation& e : r.seeded_evaluations) seeded.push_back(psoEvaluationToJson(e));
   return {{"next_iteration", c.next_iteration},
           {"swarm", swarm},
           {"random_state", c.random_state},
@@ -48,12 +82,13 @@ PsoCheckpoint psoCheckpointFromJson(const nlohmann::json& j, const std::string& 
     r.evaluations = j.at("evaluations").get<std::size_t>();
     r.failed_evaluations = j.at("failed_evaluations").get<std::size_t>();
     r.first_failure = j.at("first_failure").get<std::string>();
-    // Absent from a checkpoint written before the swarm kept its seeds' evaluations: then none are known (and
-    // lgsim tune evaluates a refinement's start for its summary itself).
-    if (j.contains("seeded_evaluations")) {
-      for (const auto& e : j.at("seeded_evaluations"))
-        r.seeded_evaluations.push_back(PsoEvaluation{e.at("fitness").get<double>(), e.at("failed").get<bool>(),
-                                                     e.at("failure").get<std::string>()});
+    // Absent from a checkpoint written before the swarm kept its seeds' evaluations, and without their failure's
+    // kind from one written before the evaluations had it: then none are known (and lgsim tune evaluates a
+    // refinement's start for its summary itself, to the same figures).
+    const auto seeded = j.find("seeded_evaluations");
+    if (seeded != j.end() &&
+        std::all_of(seeded->begin(), seeded->end(), [](const nlohmann::json& e) { return e.contains("failure_kind"); })) {
+      for (const auto& e : *seeded) r.seeded_evaluations.push_back(psoEvaluationFromJson(e));
     }
     for (const auto& h : j.at("history")) {
       PsoIterationRecord rec;
@@ -68,6 +103,8 @@ PsoCheckpoint psoCheckpointFromJson(const nlohmann::json& j, const std::string& 
     }
     return c;
   } catch (const nlohmann::json::exception& e) {
+    throw InputError(file + ": not a tuning checkpoint (" + e.what() + ")");
+  } catch (const std::invalid_argument& e) {
     throw InputError(file + ": not a tuning checkpoint (" + e.what() + ")");
   }
 }

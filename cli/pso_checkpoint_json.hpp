@@ -10,6 +10,12 @@
 namespace lgsim::cli {
 
 [[nodiscard]] nlohmann::json psoCheckpointToJson(const PsoCheckpoint& c);
+/// One evaluation: {"fitness", "failed", "failure", "failure_kind", "failure_message"}, as a checkpoint holds the
+/// swarm's seeded evaluations and as the ranks of an mpirun tuning hand theirs to rank 0.
+[[nodiscard]] nlohmann::json psoEvaluationToJson(const PsoEvaluation& e);
+/// Throws nlohmann::json::exception, or std::invalid_argument for an unknown failure_kind, when the JSON is not
+/// such an evaluation.
+[[nodiscard]] PsoEvaluation psoEvaluationFromJson(const nlohmann::json& j);
 /// Throws InputError (naming `file`) when the JSON is not such a checkpoint.
 [[nodiscard]] PsoCheckpoint psoCheckpointFromJson(const nlohmann::json& j, const std::string& file);
 

@@ -283,10 +283,7 @@ class DistributedEvaluator {
     std::vector<PsoEvaluation> out(positions.size());
     for (const auto& part : parts) {
       for (const auto& e : nlohmann::json::parse(part)) {
-        PsoEvaluation& x = out.at(e.at("i").get<std::size_t>());
-        x.fitness = e.at("fitness").get<double>();
-        x.failed = e.at("failed").get<bool>();
-        x.failure = e.at("failure").get<std::string>();
+        out.at(e.at("i").get<std::size_t>()) = psoEvaluationFromJson(e);
       }
     }
     return out;
@@ -317,7 +314,11 @@ class DistributedEvaluator {
     std::vector<PsoEvaluation> out(positions.size());
     local_.evaluate(positions, mine, out);
     nlohmann::json j = nlohmann::json::array();
-    for (std::size_t i : mine) j.push_back({{"i", i}, {"fitness", out[i].fitness}, {"failed", out[i].failed}, {"failure", out[i].failure}});
+    for (std::size_t i : mine) {
+      nlohmann::json e = psoEvaluationToJson(out[i]);
+      e["i"] = i;
+      j.push_back(e);
+    }
     return j.dump();
   }
 
@@ -722,13 +723,9 @@ int runTuneCommand(const TuneOptions& given_options) {
     if (!r.seeded_evaluations.empty()) {
       const PsoEvaluation& start = r.seeded_evaluations.front();
       j["refine_start_fitness"] = start.failed ? nlohmann::json() : nlohmann::json(start.fitness);
-      // The swarm words a throw "exception: WHAT" and a NaN or infinity "non-finite fitness ..."; the summary
-      // gives WHAT for a throw, and for a non-finite value only the null fitness.
-      const std::string thrown = "exception: ";
-      if (start.failed && start.failure.rfind("non-finite fitness", 0) != 0)
-        j["refine_start_failure"] =
-            start.failure.rfind(thrown, 0) == 0 ? start.failure.substr(thrown.size()) : start.failure;
-    } else {  // resumed from a checkpoint that predates PsoResult::seeded_evaluations: evaluated here
+      // A throw's own message; a NaN or an infinity has only the null fitness.
+      if (start.failure_kind == PsoFailureKind::Exception) j["refine_start_failure"] = start.failure_message;
+    } else {  // resumed from a checkpoint that predates PsoResult::seeded_evaluations (or their kinds): evaluated here
       try {
         const double start = objective(refine_centre);
         j["refine_start_fitness"] = std::isfinite(start) ? nlohmann::json(start) : nlohmann::json();

@@ -611,6 +611,50 @@ TEST(PsoRun, AnObjectiveThatAlwaysFailsGivesThePenaltyNotNaN) {
   for (double x : r.best_position) EXPECT_TRUE(x >= -5.12 && x <= 5.12);
 }
 
+// A failure carries its kind and the objective's own message beside the wording of first_failure, so that a caller
+// (lgsim tune's refinement summary) reports a throw's message without taking the wording apart: on the swarm's
+// own pool, and when a batch evaluator hands back a non-finite fitness it did not flag.
+TEST(PsoRun, AFailedEvaluationCarriesItsKindAndTheObjectivesOwnMessage) {
+  const PsoObjective objective = [](const std::vector<double>& x) -> double {
+    if (x[0] == 0.0) throw std::runtime_error("no run here");
+    if (x[0] == 1.0) return std::numeric_limits<double>::quiet_NaN();
+    if (x[0] == 2.0) throw 42;  // not a std::exception
+    return x[0];
+  };
+  const std::vector<std::vector<double>> positions = {{0.0}, {1.0}, {2.0}, {3.0}};
+  ThreadPool pool(2);
+  std::vector<PsoEvaluation> out(positions.size());
+  evaluatePsoPositions(pool, objective, positions, {0, 1, 2, 3}, out);
+  EXPECT_TRUE(out[0].failed);
+  EXPECT_EQ(out[0].failure_kind, PsoFailureKind::Exception);
+  EXPECT_EQ(out[0].failure_message, "no run here");
+  EXPECT_EQ(out[0].failure, "exception: no run here");
+  EXPECT_TRUE(out[1].failed);
+  EXPECT_EQ(out[1].failure_kind, PsoFailureKind::NonFiniteFitness);
+  EXPECT_EQ(out[1].failure_message, "");
+  EXPECT_EQ(out[1].failure.rfind("non-finite fitness ", 0), 0u) << out[1].failure;
+  EXPECT_TRUE(out[2].failed);
+  EXPECT_EQ(out[2].failure_kind, PsoFailureKind::Exception);
+  EXPECT_EQ(out[2].failure_message, "exception of unknown type");
+  EXPECT_FALSE(out[3].failed);
+  EXPECT_EQ(out[3].failure_kind, PsoFailureKind::None);
+  EXPECT_EQ(out[3].fitness, 3.0);
+
+  PsoSettings s = settingsFor(PsoAlgorithm::Improved, 4, 1, 1);
+  s.seeded_positions = {std::vector<double>(5, 0.0)};
+  PsoHooks hooks;
+  hooks.evaluate_batch = [](const std::vector<std::vector<double>>& batch) {
+    std::vector<PsoEvaluation> unflagged(batch.size());
+    for (PsoEvaluation& e : unflagged) e.fitness = std::numeric_limits<double>::infinity();
+    return unflagged;
+  };
+  const PsoResult r = runPso(rastrigin, rastriginBounds(), s, hooks);
+  ASSERT_EQ(r.seeded_evaluations.size(), 1u);
+  EXPECT_TRUE(r.seeded_evaluations[0].failed);
+  EXPECT_EQ(r.seeded_evaluations[0].failure_kind, PsoFailureKind::NonFiniteFitness);
+  EXPECT_EQ(r.seeded_evaluations[0].fitness, s.failure_penalty);
+}
+
 TEST(PsoRun, ProgressIsReportedAfterEachIteration) {
   const PsoSettings s = settingsFor(PsoAlgorithm::Standard, 10, 12, 8);
   std::vector<PsoIterationRecord> seen;

@@ -145,6 +145,38 @@ TEST(Resume, AnInterruptedRefinementKeepsItsStartInTheCheckpoint) {
   EXPECT_EQ(withoutKeys(readText(dir / "a" / "summary.json"), keys), withoutKeys(readText(b / "summary.json"), keys));
 }
 
+// A checkpoint written before the seeded evaluations recorded their failure's kind (failure_kind, failure_message)
+// still resumes, to the uninterrupted run's summary: the start is then evaluated again for refine_start_fitness, as
+// for a checkpoint that predates the seeded evaluations.
+TEST(Resume, ARefinementCheckpointWithoutTheFailureKindResumesToTheUninterruptedResult) {
+  TempDir dir("resume_refine_kindless");
+  const std::string file = dir.write(
+      "tune.yaml", scenarioYaml("resume_refine_kindless", "runway: {segments: [{from_m: 0, condition: wet}]}\n"
+                                                          "controller: {type: adrc}\n"));
+  const std::string args = "tune " + file + " --particles 4 --iterations 8 --seed 3 --model reduced --one-tire-law "
+                           "--threads 1 --refine-around " + std::string(LGSIM_SOURCE_DIR) +
+                           "/controller/gains/adrc_default.yaml --refine-span 0.1";
+  const auto whole = runLgsim(args + " --out " + (dir / "a").string());
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+
+  const fs::path b = dir / "b";
+  const fs::path checkpoint = dir / "b.partial" / "checkpoint.json";
+  const Interrupted stopped = interruptOnceCheckpointed(args + " --out " + b.string(), checkpoint, SIGINT, dir / "b.log");
+  ASSERT_EQ(stopped.exit_code, 130) << stopped.output;
+  nlohmann::json saved = nlohmann::json::parse(readText(checkpoint));
+  nlohmann::json& seeded = saved.at("state").at("seeded_evaluations");
+  ASSERT_EQ(seeded.size(), 1u) << seeded;
+  ASSERT_TRUE(seeded[0].contains("failure_kind")) << seeded;
+  seeded[0].erase("failure_kind");
+  seeded[0].erase("failure_message");
+  { std::ofstream(checkpoint) << saved.dump(2) << "\n"; }
+
+  const auto resumed = runLgsim(args + " --resume " + b.string());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  const std::vector<std::string> keys = {"wall_time_s", "threads"};
+  EXPECT_EQ(withoutKeys(readText(dir / "a" / "summary.json"), keys), withoutKeys(readText(b / "summary.json"), keys));
+}
+
 // The checkpoint fingerprints the input files: an edited file is not resumed as if it were the one the run started
 // with (its start and box would differ). That holds for the refined controller file and for the gains file it names
 // (read under the controller file's keys); the same files, restored byte for byte, resume.

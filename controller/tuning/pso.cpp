@@ -65,6 +65,19 @@ void PsoSettings::validate() const {
   }
 }
 
+PsoEvaluation PsoEvaluation::thrown(const std::string& message) {
+  return {0.0, true, "exception: " + message, PsoFailureKind::Exception, message};
+}
+
+PsoEvaluation PsoEvaluation::thrownOfUnknownType() {
+  const std::string unknown = "exception of unknown type";
+  return {0.0, true, unknown, PsoFailureKind::Exception, unknown};
+}
+
+PsoEvaluation PsoEvaluation::nonFiniteFitness(double fitness) {
+  return {0.0, true, "non-finite fitness " + std::to_string(fitness), PsoFailureKind::NonFiniteFitness, ""};
+}
+
 bool PsoIterationRecord::sameOutcome(const PsoIterationRecord& o) const {
   return iteration == o.iteration && swarm_best == o.swarm_best && swarm_mean == o.swarm_mean &&
          swarm_worst == o.swarm_worst && global_best == o.global_best && failed_evaluations == o.failed_evaluations;
@@ -76,7 +89,8 @@ bool PsoResult::sameOutcome(const PsoResult& o) const {
          std::equal(seeded_evaluations.begin(), seeded_evaluations.end(), o.seeded_evaluations.begin(),
                     o.seeded_evaluations.end(),
                     [](const PsoEvaluation& a, const PsoEvaluation& b) {
-                      return a.fitness == b.fitness && a.failed == b.failed && a.failure == b.failure;
+                      return a.fitness == b.fitness && a.failed == b.failed && a.failure == b.failure &&
+                             a.failure_kind == b.failure_kind && a.failure_message == b.failure_message;
                     }) &&
          history.size() == o.history.size() &&
          std::equal(history.begin(), history.end(), o.history.begin(),
@@ -126,17 +140,15 @@ void evaluatePsoPositions(ThreadPool& pool, const PsoObjective& objective,
     e = PsoEvaluation{};
     try {
       const double f = objective(positions[i]);
-      if (std::isfinite(f)) {
+      if (std::isfinite(f))
         e.fitness = f;
-        return;
-      }
-      e.failure = "non-finite fitness " + std::to_string(f);
+      else
+        e = PsoEvaluation::nonFiniteFitness(f);
     } catch (const std::exception& ex) {
-      e.failure = std::string("exception: ") + ex.what();
+      e = PsoEvaluation::thrown(ex.what());
     } catch (...) {
-      e.failure = "exception of unknown type";
+      e = PsoEvaluation::thrownOfUnknownType();
     }
-    e.failed = true;
   });
 }
 
@@ -241,10 +253,7 @@ PsoResult runPsoFrom(const PsoObjective& objective, const PsoBounds& bounds, con
         throw std::runtime_error("runPso: the batch evaluator returned " + std::to_string(evaluations.size()) +
                                  " evaluations for " + std::to_string(n_particles) + " particles");
       for (PsoEvaluation& e : evaluations) {
-        if (!e.failed && !std::isfinite(e.fitness)) {
-          e.failed = true;
-          e.failure = "non-finite fitness " + std::to_string(e.fitness);
-        }
+        if (!e.failed && !std::isfinite(e.fitness)) e = PsoEvaluation::nonFiniteFitness(e.fitness);
       }
     } else {
       evaluatePsoPositions(pool, objective, positions, all_particles, evaluations);

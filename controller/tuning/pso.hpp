@@ -81,12 +81,33 @@ struct PsoSettings {
 /// (no shared mutable state without a lock). It may throw: see PsoSettings::failure_penalty.
 using PsoObjective = std::function<double(const std::vector<double>&)>;
 
-/// What one evaluation of the objective gave. A failure (an exception, NaN or an infinity) carries its message;
-/// the swarm gives it PsoSettings::failure_penalty as its fitness.
+/// How an evaluation of the objective failed.
+enum class PsoFailureKind {
+  None,              ///< it did not
+  Exception,         ///< the objective threw
+  NonFiniteFitness,  ///< it returned NaN or an infinity
+};
+
+/// What one evaluation of the objective gave. A failure (an exception, NaN or an infinity) carries its kind and
+/// message; the swarm gives it PsoSettings::failure_penalty as its fitness. Made by the factories below, so that
+/// the fields agree.
 struct PsoEvaluation {
   double fitness = 0.0;
   bool failed = false;
-  std::string failure;  ///< "" unless failed
+  /// "" unless failed: the failure as PsoResult::first_failure words it ("exception: WHAT", "exception of unknown
+  /// type", "non-finite fitness F").
+  std::string failure;
+  PsoFailureKind failure_kind = PsoFailureKind::None;
+  /// An Exception's own message, for a caller that reports it without the wording: WHAT, or "exception of
+  /// unknown type" for a throw of something that is not a std::exception. "" for the other kinds.
+  std::string failure_message;
+
+  /// The objective threw a std::exception whose what() is `message`.
+  [[nodiscard]] static PsoEvaluation thrown(const std::string& message);
+  /// The objective threw something that is not a std::exception.
+  [[nodiscard]] static PsoEvaluation thrownOfUnknownType();
+  /// The objective returned `fitness`, NaN or an infinity.
+  [[nodiscard]] static PsoEvaluation nonFiniteFitness(double fitness);
 };
 
 class ThreadPool;

@@ -164,8 +164,7 @@ void TuningBatchEvaluator::evaluate(const std::vector<std::vector<double>>& posi
 
   struct CaseOutcome {
     TuningCaseResult result;
-    bool failed = false;
-    std::string failure;
+    PsoEvaluation failure;  ///< failed when the case threw
   };
   std::vector<CaseOutcome> cases(positions.size() * n_cases);
   pool_.parallelFor(tasks.size(), [&](std::size_t t) {
@@ -176,26 +175,24 @@ void TuningBatchEvaluator::evaluate(const std::vector<std::vector<double>>& posi
     try {
       c.result = objective_.evaluateCase(positions[task.candidate], task.scenario);
     } catch (const std::exception& ex) {
-      c.failed = true;
-      c.failure = std::string("exception: ") + ex.what();  // as evaluatePsoPositions words it
+      c.failure = PsoEvaluation::thrown(ex.what());
     } catch (...) {
-      c.failed = true;
-      c.failure = "exception of unknown type";
+      c.failure = PsoEvaluation::thrownOfUnknownType();
     }
     last_cost_s_[slot] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   });
 
   // The stability term, on the pool as well (over the valve corners it is 13 grids of linearisations a candidate).
   std::vector<double> stability(positions.size(), 0.0);
-  std::vector<std::string> stability_failure(positions.size());
+  std::vector<PsoEvaluation> stability_failure(positions.size());
   pool_.parallelFor(candidates.size(), [&](std::size_t t) {
     const std::size_t i = candidates[t];
     try {
       stability[i] = objective_.stabilityPenalty(positions[i]);
     } catch (const std::exception& ex) {
-      stability_failure[i] = std::string("exception: ") + ex.what();
+      stability_failure[i] = PsoEvaluation::thrown(ex.what());
     } catch (...) {
-      stability_failure[i] = "exception of unknown type";
+      stability_failure[i] = PsoEvaluation::thrownOfUnknownType();
     }
   });
 
@@ -205,32 +202,25 @@ void TuningBatchEvaluator::evaluate(const std::vector<std::vector<double>>& posi
     std::vector<TuningCaseResult> results;
     for (std::size_t k = 0; k < n_cases && !e.failed; ++k) {
       const CaseOutcome& c = cases[i * n_cases + k];
-      if (c.failed) {
-        e.failed = true;  // the sequential evaluation stops at its first failing case
-        e.failure = c.failure;
-      }
+      if (c.failure.failed) e = c.failure;  // the sequential evaluation stops at its first failing case
       results.push_back(c.result);
     }
     if (e.failed) continue;
-    if (!stability_failure[i].empty()) {
-      e.failed = true;
-      e.failure = stability_failure[i];
+    if (stability_failure[i].failed) {
+      e = stability_failure[i];
       continue;
     }
     double f = 0.0;
     try {
       f = objective_.combine(results) + stability[i];  // = fitness(position, results), the term computed above
     } catch (const std::exception& ex) {
-      e.failed = true;
-      e.failure = std::string("exception: ") + ex.what();
+      e = PsoEvaluation::thrown(ex.what());
       continue;
     }
-    if (std::isfinite(f)) {
+    if (std::isfinite(f))
       e.fitness = f;
-    } else {
-      e.failed = true;
-      e.failure = "non-finite fitness " + std::to_string(f);
-    }
+    else
+      e = PsoEvaluation::nonFiniteFitness(f);
   }
 }
 
