@@ -227,5 +227,53 @@ TEST(Touchdown, LiftAboveTheWeightWithoutSinkRateIsALiftOffFailure) {
   }
 }
 
+// docs/model.md 5.4: with lift above the weight only the sink rate brings the wheels down, "1.5 lands from 1 m/s, not
+// from 0.5 m/s". With the lift constant, the net lift (f_L - 1) W stops a sink rate v in v^2 / (2 (f_L - 1) g): from
+// the 5 cm clearance the wheels reach the runway only when that exceeds 5 cm, f_L < 1 + v^2 / (2 g 0.05 m) = 1.25 at
+// 0.5 m/s. So lift 1.5 stops the sink 2.5 cm short of the runway and lifts off without touching it: from rest
+// 0.5 / (0.5 g) = 0.10 s in, the CG is 10 m + 2.5 cm below the lift-off rise, sqrt(2 (10.025 m) / (0.5 g)) = 2.02 s
+// further (the lift falls a little as the aircraft slows), while lift 1.1 reaches the runway with the sink rate not
+// yet spent (it stops 12.7 cm down) and lands without the lift-off failure.
+TEST(Touchdown, LiftAboveTheWeightLiftsOffFromTheSinkRateItStopsShortOfTheRunway) {
+  constexpr double g = 9.81, sink_mps = 0.5, clearance_m = 0.05;
+  for (const char* model : {"multibody", "multibody3d"}) {
+    for (const char* coupling : {"multirate", "monolithic"}) {
+      if (std::string(model) == "multibody3d" && std::string(coupling) == "multirate") continue;  // monolithic only
+      const std::string what = std::string(model) + " " + coupling;
+      Scenario sc = test::touchdown(test::uniformRunway("dry"), "half_metre_sink");
+      sc.model = model;
+      sc.setup.multibody.coupling = coupling;
+      sc.setup.chute.enabled = false;
+      sc.setup.initial.sink_rate_mps = sink_mps;
+      ASSERT_EQ(sc.setup.initial.height_m, clearance_m) << what;
+
+      sc.setup.initial.lift_fraction = 1.5;
+      const double net_g = (1.5 - 1.0) * g;
+      ASSERT_LT(sink_mps * sink_mps / (2.0 * net_g), clearance_m);  // stops short of the runway
+      try {
+        (void)runScenario(sc);
+        ADD_FAILURE() << what << ": lift 1.5 landed from " << sink_mps << " m/s";
+      } catch (const SimulationError& e) {
+        const std::string m = e.what();
+        const double sink_stop_s = sink_mps / net_g;
+        const double rise_s = std::sqrt(2.0 * (kLiftOffRise_m + sink_mps * sink_mps / (2.0 * net_g)) / net_g);
+        EXPECT_NEAR(numberAfter(m, "lifted off instead of landing: at t = "), sink_stop_s + rise_s,
+                    0.1 * (sink_stop_s + rise_s)) << what << ": " << m;
+        EXPECT_NE(m.find("it never touched the runway"), std::string::npos) << what << ": " << m;
+        EXPECT_NE(m.find("initial.sink_rate_mps = 0.5 m/s"), std::string::npos) << what << ": " << m;
+      }
+
+      sc.setup.initial.lift_fraction = 1.1;
+      ASSERT_GT(sink_mps * sink_mps / (2.0 * (1.1 - 1.0) * g), clearance_m);  // reaches the runway
+      try {
+        const RunResult r = runScenario(sc);
+        EXPECT_TRUE(r.metrics.stopped) << what;
+      } catch (const SimulationError& e) {
+        ADD_FAILURE() << what << ": lift 1.1 from " << sink_mps << " m/s failed: " << e.what();
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace lgsim
