@@ -330,6 +330,43 @@ TEST_F(SweepCli, ASweptPointIsExactlyTheSingleRunWithTheSameKeys) {
   EXPECT_EQ(stats["failed_samples"].get<int>(), 0);
 }
 
+// A --vary list may name files: each sample loads the scenario with its drawn gains file, so a row is the single run
+// with that file (and the two files, whose k1 differ about fivefold, give two different landings), and its parameter
+// column names the file it ran.
+TEST_F(SweepCli, AVaryListOfGainsFilesRunsEachRowWithItsFile) {
+  const std::string gains = readFile(std::string(LGSIM_SOURCE_DIR) + "/controller/gains/adrc_default.yaml");
+  const std::string from = "k1: 1470.44033";
+  ASSERT_NE(gains.find(from), std::string::npos);
+  const fs::path a = dir_ / "gains_a.yaml", b = dir_ / "gains_b.yaml";
+  { std::ofstream(a) << gains; }
+  { std::ofstream(b) << std::string(gains).replace(gains.find(from), from.size(), "k1: 300"); }
+  // 16 samples, each file drawn with probability 1/2: both appear but for a chance of 2^-15.
+  const fs::path out = dir_ / "sweep";
+  const Outcome o = runLgsim("sweep " + kScenarios + "dry.yaml --set controller.type=adrc --vary 'controller.gains_file=[" +
+                             a.string() + "," + b.string() + "]' --samples 16 --seed 4 --threads 2 --out " + out.string());
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  std::map<std::string, nlohmann::json> single;  // the file's own run
+  for (const fs::path& file : {a, b}) {
+    const fs::path run = dir_ / ("run_" + file.stem().string());
+    const Outcome r = runLgsim("run " + kScenarios + "dry.yaml --set controller.type=adrc --set controller.gains_file=" +
+                               file.string() + " --out " + run.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    single[file.string()] = nlohmann::json::parse(readFile(run / "summary.json"));
+  }
+  ASSERT_NE(single[a.string()]["stop_distance_m"], single[b.string()]["stop_distance_m"]);
+  std::map<std::string, int> rows_of;
+  for (const auto& row : readCsv(out / "samples.csv")) {
+    ASSERT_EQ(row.at("error"), "");
+    const std::string file = row.at("controller.gains_file");
+    ASSERT_EQ(single.count(file), 1u) << file;
+    ++rows_of[file];
+    for (const char* k : {"stop_distance_m", "braking_efficiency", "peak_slip"})
+      EXPECT_EQ(std::stod(row.at(k)), single[file][k].get<double>()) << file << " " << k;
+  }
+  EXPECT_GT(rows_of[a.string()], 0);
+  EXPECT_GT(rows_of[b.string()], 0);
+}
+
 TEST_F(SweepCli, SamplesCsvIsByteIdenticalForOneAndTwoThreads) {
   const std::string common = "sweep " + kScenarios + "dry.yaml --robustness --vary 'controller.slip_ref=uniform(0.08,0.12)'"
                              " --samples 8 --seed 21 --set end.time_max_s=40 --out ";
