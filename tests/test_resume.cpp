@@ -313,6 +313,42 @@ TEST(Resume, ASweepWhoseScenarioAircraftOrGainsFileWasEditedIsNotResumed) {
   EXPECT_TRUE(fs::exists(b / "samples.csv"));
 }
 
+// A gains file given on the command line (--set controller.gains_file=F) rather than in the scenario is one of the
+// files the run read: edited after the checkpoint, tune and sweep refuse to resume (exit 2, naming F, the checkpoint
+// kept); restored byte for byte, they resume.
+TEST(Resume, AGainsFileSetOnTheCommandLineThatWasEditedIsNotResumed) {
+  TempDir dir("resume_set_gains");
+  const std::string file =
+      dir.write("plain.yaml", scenarioYaml("resume_set_gains", "runway: {segments: [{from_m: 0, condition: wet}]}\n"
+                                                               "controller: {type: adrc}\n"));
+  const std::string gains_text = readText(std::string(LGSIM_SOURCE_DIR) + "/controller/gains/adrc_default.yaml");
+  const std::string gains = dir.write("set_gains.yaml", gains_text);
+  const std::string set = " --set controller.gains_file=" + gains;
+  // Tune: 8 iterations, a checkpoint after each; sweep: 96 samples in batches of 32 (one thread), two left.
+  const std::vector<std::pair<std::string, std::string>> commands = {
+      {"tune", "tune " + file + set + " --particles 4 --iterations 8 --seed 3 --model reduced --one-tire-law --threads 1"},
+      {"sweep", "sweep " + file + set + " --vary 'initial.speed_mps=uniform(50,80)' --samples 96 --seed 2 --threads 1"}};
+  for (const auto& [name, args] : commands) {
+    const fs::path out = dir / name;
+    const fs::path checkpoint = dir / (name + ".partial") / "checkpoint.json";
+    const Interrupted stopped =
+        interruptOnceCheckpointed(args + " --out " + out.string(), checkpoint, SIGINT, dir / (name + ".log"));
+    ASSERT_EQ(stopped.exit_code, 130) << name << ": " << stopped.output;
+
+    dir.write("set_gains.yaml", replaced(gains_text, "k1: 1470.44033", "k1: 1500"));
+    const auto edited = runLgsim(args + " --resume " + out.string());
+    EXPECT_EQ(edited.exit_code, 2) << name << ": " << edited.output;
+    EXPECT_NE(edited.output.find(fs::path(gains).lexically_normal().string() + " has been edited"), std::string::npos)
+        << name << ": " << edited.output;
+    EXPECT_TRUE(fs::exists(checkpoint)) << name << ": a refused resume lost the checkpoint";
+    EXPECT_FALSE(fs::exists(out)) << name;
+
+    dir.write("set_gains.yaml", gains_text);
+    const auto resumed = runLgsim(args + " --resume " + out.string());
+    EXPECT_EQ(resumed.exit_code, 0) << name << ": " << resumed.output;
+  }
+}
+
 // --compare-algorithms (both algorithms over several seeds, run after run): the checkpoint holds the finished runs'
 // curves and the running swarm; interrupted in its first run and again later, it resumes to the same comparison.
 TEST(Resume, AnInterruptedAlgorithmComparisonResumesToTheUninterruptedResult) {
