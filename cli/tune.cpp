@@ -23,6 +23,7 @@
 #include "controller/tuning/thread_pool.hpp"
 #include "scenarios/io/adrc_gains_file.hpp"
 #include "scenarios/io/controller_file.hpp"
+#include "scenarios/io/input_file_path.hpp"
 #include "controller/tuning/pso.hpp"
 #include "controller/tuning/pso_comparison.hpp"
 #include "render/figures.hpp"
@@ -282,10 +283,7 @@ class DistributedEvaluator {
     std::vector<PsoEvaluation> out(positions.size());
     for (const auto& part : parts) {
       for (const auto& e : nlohmann::json::parse(part)) {
-        PsoEvaluation& x = out.at(e.at("i").get<std::size_t>());
-        x.fitness = e.at("fitness").get<double>();
-        x.failed = e.at("failed").get<bool>();
-        x.failure = e.at("failure").get<std::string>();
+        out.at(e.at("i").get<std::size_t>()) = psoEvaluationFromJson(e);
       }
     }
     return out;
@@ -316,7 +314,11 @@ class DistributedEvaluator {
     std::vector<PsoEvaluation> out(positions.size());
     local_.evaluate(positions, mine, out);
     nlohmann::json j = nlohmann::json::array();
-    for (std::size_t i : mine) j.push_back({{"i", i}, {"fitness", out[i].fitness}, {"failed", out[i].failed}, {"failure", out[i].failure}});
+    for (std::size_t i : mine) {
+      nlohmann::json e = psoEvaluationToJson(out[i]);
+      e["i"] = i;
+      j.push_back(e);
+    }
     return j.dump();
   }
 
@@ -332,7 +334,7 @@ nlohmann::json checkpointOptions(const TuneOptions& o, const std::string& compen
   std::vector<std::string> all = {o.scenario};
   all.insert(all.end(), o.more_scenarios.begin(), o.more_scenarios.end());
   for (const auto& f : all)
-    files.push_back({{"path", std::filesystem::absolute(f).lexically_normal().string()}, {"fingerprint", fileFingerprint(f)}});
+    files.push_back({{"path", absoluteNormalPath(f).string()}, {"fingerprint", fileFingerprint(f)}});
   std::vector<std::string> set = o.preset_overrides;
   set.insert(set.end(), o.overrides.begin(), o.overrides.end());
   // The files the scenarios name (aircraft, gains: a --base-gains file, the one a refined file names) are not
@@ -372,8 +374,7 @@ nlohmann::json checkpointOptions(const TuneOptions& o, const std::string& compen
 std::vector<std::string> tunedInputFiles(const std::vector<Scenario>& scenarios) {
   std::vector<std::string> out;
   for (const Scenario& sc : scenarios)
-    for (const std::string& f : sc.input_files)
-      if (std::find(out.begin(), out.end(), f) == out.end()) out.push_back(f);
+    for (const std::string& f : sc.input_files) addInputFile(out, f);
   return out;
 }
 
@@ -416,7 +417,7 @@ int runTuneCommand(const TuneOptions& given_options) {
   applyTunePreset(o);
   if (o.out_dir.empty() && o.resume_dir.empty()) throw InputError("lgsim tune: --out DIR is required");
   if (!o.out_dir.empty() && !o.resume_dir.empty() &&
-      std::filesystem::absolute(o.out_dir).lexically_normal() != std::filesystem::absolute(o.resume_dir).lexically_normal())
+      absoluteNormalPath(o.out_dir) != absoluteNormalPath(o.resume_dir))
     throw InputError("--resume " + o.resume_dir + ": a run continues into its own output folder, not --out " + o.out_dir);
   if (o.out_dir.empty()) o.out_dir = o.resume_dir;
   // An option that does nothing in this mode is a mistake, not something to ignore.
@@ -717,18 +718,14 @@ int runTuneCommand(const TuneOptions& given_options) {
   if (!o.refine_around.empty()) {
     // Where the refinement started: the refined file's own fitness on this objective, particle 0's first
     // evaluation as the swarm kept it (not run again), so the summary says what the refinement gained.
-    j["refine_around"] = std::filesystem::absolute(o.refine_around).lexically_normal().string();
+    j["refine_around"] = absoluteNormalPath(o.refine_around).string();
     j["refine_span_decades"] = o.refine_span;
     if (!r.seeded_evaluations.empty()) {
       const PsoEvaluation& start = r.seeded_evaluations.front();
       j["refine_start_fitness"] = start.failed ? nlohmann::json() : nlohmann::json(start.fitness);
-      // The swarm words a throw "exception: WHAT" and a NaN or infinity "non-finite fitness ..."; the summary
-      // gives WHAT for a throw, and for a non-finite value only the null fitness.
-      const std::string thrown = "exception: ";
-      if (start.failed && start.failure.rfind("non-finite fitness", 0) != 0)
-        j["refine_start_failure"] =
-            start.failure.rfind(thrown, 0) == 0 ? start.failure.substr(thrown.size()) : start.failure;
-    } else {  // resumed from a checkpoint that predates PsoResult::seeded_evaluations: evaluated here
+      // A throw's own message; a NaN or an infinity has only the null fitness.
+      if (start.failure_kind == PsoFailureKind::Exception) j["refine_start_failure"] = start.failure_message;
+    } else {  // resumed from a checkpoint that predates PsoResult::seeded_evaluations (or their kinds): evaluated here
       try {
         const double start = objective(refine_centre);
         j["refine_start_fitness"] = std::isfinite(start) ? nlohmann::json(start) : nlohmann::json();
