@@ -108,17 +108,24 @@ for controller, steps in by_controller.items():
 print()
 print("\n".join(summaries))
 print()
-print("Landings (of all the Monte Carlo's, protection off) with a step where a controller that releases d late must skid")
-print("although spec 11's classification (d = 0) calls a deep skid there avoidable:")
-for controller, per_landing in by_landing.items():
-    cells = []
+def must_per_reaction(controller, per_landing, forced):
+    """Per reaction time d: the landings with a step for which forced(step, i) holds (i: d's index)."""
     first = next((steps[0] for steps in per_landing if steps), None)
     if first is None:
-        continue
+        return None
+    cells = []
     for i, d in enumerate(b["reaction_s"] for b in first["bound_reacting"]):
-        n = sum(1 for steps in per_landing if any(s["bound_reacting"][i]["time_above_0p3_s"] > deep >= s["bound_time_above_0p3_s"] for s in steps))
+        n = sum(1 for steps in per_landing if any(forced(s, i) for s in steps))
         cells.append(f"d = {d*1e3:.0f} ms: {n} ({n / landings.get(controller, 1):.3f})")
-    print(f"- {controller} ({landings.get(controller, 0)} landings): " + ", ".join(cells))
+    return ", ".join(cells)
+
+print("Landings (of all the Monte Carlo's, protection off) with a step where a controller that releases d late must skid")
+print("although spec 11's classification (d = 0) calls a deep skid there avoidable:")
+must_skid = lambda s, i: s["bound_reacting"][i]["time_above_0p3_s"] > deep >= s["bound_time_above_0p3_s"]
+for controller, per_landing in by_landing.items():
+    cells = must_per_reaction(controller, per_landing, must_skid)
+    if cells is not None:
+        print(f"- {controller} ({landings.get(controller, 0)} landings): {cells}")
 print()
 # The same for locks: spec 11 excuses a lock at a step whose bound reaches 0.95 (the wheel's lock threshold).
 locked = 0.95
@@ -131,19 +138,15 @@ for r in csv.DictReader(open(os.environ["CSV"])):
         avoidable_locks[r["controller"]] = avoidable_locks.get(r["controller"], 0) + 1
         if r["runway"] == "mixed":
             avoidable_locks_mixed[r["controller"]] = avoidable_locks_mixed.get(r["controller"], 0) + 1
+must_lock = lambda s, i: s["bound_reacting"][i]["peak_slip"] >= locked > s["bound_peak_slip"]
 for controller, per_landing in by_landing.items():
-    cells = []
-    first = next((steps[0] for steps in per_landing if steps), None)
-    if first is None:
+    cells = must_per_reaction(controller, per_landing, must_lock)
+    if cells is None:
         continue
-    for i, d in enumerate(b["reaction_s"] for b in first["bound_reacting"]):
-        n = sum(1 for steps in per_landing
-                if any(s["bound_reacting"][i]["peak_slip"] >= locked > s["bound_peak_slip"] for s in steps))
-        cells.append(f"d = {d*1e3:.0f} ms: {n} ({n / landings.get(controller, 1):.3f})")
     n_all = avoidable_locks.get(controller, 0)
     n_mixed = avoidable_locks_mixed.get(controller, 0)
-    print(f"- {controller} ({landings.get(controller, 0)} landings): " + ", ".join(cells) +
-          f"; its own avoidable locks: {n_all} landings ({n_all / landings.get(controller, 1):.3f}), {n_mixed} on the mixed runway")
+    print(f"- {controller} ({landings.get(controller, 0)} landings): {cells}; its own avoidable locks: {n_all} landings "
+          f"({n_all / landings.get(controller, 1):.3f}), {n_mixed} on the mixed runway")
 PY
 mv "$out/reaction_study.md.tmp" "$out/reaction_study.md"
 cat "$out/reaction_study.md"
