@@ -82,8 +82,8 @@ struct OracleParams {
   double loop_time_constant_s = 0.03;  ///< T: wheel-speed loop time constant [s], > 0 (above the valve's 20 ms)
   double slip_margin = 0.0;            ///< target lambda* - margin [-], in [0, 0.1]
   /// lambda_hold: a fixed slip target [-] instead of lambda* (capped at lambda*, where the friction falls beyond),
-  /// 0 = off, else in [0.02, 0.3]; not with slip_margin. It holds the controllers' slip_ref on every segment, so
-  /// that it measures what a perfect tracker of that reference reaches on a mixed runway.
+  /// 0 = off, else in [0.02, 0.3]; not with slip_margin. It holds the slip a controller's slip_ref names on every
+  /// segment, with the oracle's own look-ahead and loop: a reference point for that slip, not an upper bound.
   double slip_target = 0.0;
   void validate() const;
 };

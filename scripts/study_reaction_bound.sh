@@ -8,7 +8,8 @@
 #   - the reaction time that the controller's own time above 0.3 corresponds to (interpolated on the bound's
 #     curve), its median and quartiles: how late the controller releases, in effect;
 #   - per reaction time, the landings where a controller that late must skid (or lock: its bound reaches 0.95)
-#     at a step where spec 11 calls a skid (a lock) avoidable, beside the controller's own avoidable locks.
+#     at a step where spec 11 calls a skid (a lock) avoidable, beside the controller's own landings with an
+#     avoidable skid (lock), and how many of those are among the ones forced on a release 2 ms late.
 # Usage: scripts/study_reaction_bound.sh ROBUSTNESS_DIR [OUT_DIR] [THREADS]
 #   ROBUSTNESS_DIR: the --out of `lgsim robustness ... --protection off` (or both); OUT_DIR default
 #   ROBUSTNESS_DIR/reaction_study; THREADS default 2. Needs build/lgsim and python3.
@@ -70,7 +71,7 @@ for path in sorted(glob.glob(f"{out}/runs/*/summary.json")):
     controller = tag.rsplit("_", 1)[0]
     steps = json.load(open(path))["friction_steps"]
     by_controller.setdefault(controller, []).extend(steps)
-    by_landing.setdefault(controller, []).append(steps)
+    by_landing.setdefault(controller, []).append((tag.rsplit("_", 1)[1], steps))
 deep = 0.05  # spec 8: a deep skid is more than 50 ms above 0.3
 print("| controller | steps | skids at steps | reaction d | steps whose bound is a deep skid | skids excused | skids left |")
 print("|---|---:|---:|---:|---:|---:|---:|")
@@ -108,45 +109,46 @@ for controller, steps in by_controller.items():
 print()
 print("\n".join(summaries))
 print()
-def must_per_reaction(controller, per_landing, forced):
-    """Per reaction time d: the landings with a step for which forced(step, i) holds (i: d's index)."""
-    first = next((steps[0] for steps in per_landing if steps), None)
-    if first is None:
-        return None
-    cells = []
-    for i, d in enumerate(b["reaction_s"] for b in first["bound_reacting"]):
-        n = sum(1 for steps in per_landing if any(forced(s, i) for s in steps))
-        cells.append(f"d = {d*1e3:.0f} ms: {n} ({n / landings.get(controller, 1):.3f})")
-    return ", ".join(cells)
+# The controller's own avoidable events, per landing (robustness.csv): (controller, index) -> layout.
+own = {"deep_skids_avoidable": {}, "wheel_locks_avoidable": {}}
+for r in csv.DictReader(open(os.environ["CSV"])):
+    if r["protection"] != "off":
+        continue
+    for key in own:
+        if r[key] not in ("", "n/a") and int(r[key]) > 0:
+            own[key][(r["controller"], r["index"])] = r["runway"]
+
+def report(event, key, forced):
+    """Per reaction time d, the landings with a step where forced(step, i) holds (i: d's index), beside the
+    controller's own avoidable events of kind `key`, and how many of those lie in the landings forced at 2 ms."""
+    for controller, per_landing in by_landing.items():
+        first = next((steps[0] for _, steps in per_landing if steps), None)
+        if first is None:
+            continue
+        n_landings = landings.get(controller, 1)
+        cells, forced_2ms = [], set()
+        for i, d in enumerate(b["reaction_s"] for b in first["bound_reacting"]):
+            hit = {index for index, steps in per_landing if any(forced(s, i) for s in steps)}
+            if i == 0:
+                forced_2ms = hit
+            cells.append(f"d = {d*1e3:.0f} ms: {len(hit)} ({len(hit) / n_landings:.3f})")
+        mine = {index: runway for (c, index), runway in own[key].items() if c == controller}
+        mixed = sum(1 for runway in mine.values() if runway == "mixed")
+        among = sum(1 for index in mine if index in forced_2ms)
+        print(f"- {controller} ({landings.get(controller, 0)} landings): " + ", ".join(cells) +
+              f"; its own landings with an avoidable {event}: {len(mine)} ({len(mine) / n_landings:.3f}), {mixed} on the"
+              f" mixed runway, {among} of them among the {len(forced_2ms)} where a release 2 ms late must {event}")
 
 print("Landings (of all the Monte Carlo's, protection off) with a step where a controller that releases d late must skid")
 print("although spec 11's classification (d = 0) calls a deep skid there avoidable:")
-must_skid = lambda s, i: s["bound_reacting"][i]["time_above_0p3_s"] > deep >= s["bound_time_above_0p3_s"]
-for controller, per_landing in by_landing.items():
-    cells = must_per_reaction(controller, per_landing, must_skid)
-    if cells is not None:
-        print(f"- {controller} ({landings.get(controller, 0)} landings): {cells}")
+report("skid", "deep_skids_avoidable",
+       lambda s, i: s["bound_reacting"][i]["time_above_0p3_s"] > deep >= s["bound_time_above_0p3_s"])
 print()
 # The same for locks: spec 11 excuses a lock at a step whose bound reaches 0.95 (the wheel's lock threshold).
 locked = 0.95
 print("Landings with a step where a controller that releases d late must lock (its bound reaches 0.95) although")
-print("spec 11's classification (d = 0) calls a lock there avoidable, beside the controller's own avoidable locks")
-print("(all layouts, and the mixed runway's alone):")
-avoidable_locks, avoidable_locks_mixed = {}, {}
-for r in csv.DictReader(open(os.environ["CSV"])):
-    if r["protection"] == "off" and r["wheel_locks_avoidable"] not in ("", "n/a") and int(r["wheel_locks_avoidable"]) > 0:
-        avoidable_locks[r["controller"]] = avoidable_locks.get(r["controller"], 0) + 1
-        if r["runway"] == "mixed":
-            avoidable_locks_mixed[r["controller"]] = avoidable_locks_mixed.get(r["controller"], 0) + 1
-must_lock = lambda s, i: s["bound_reacting"][i]["peak_slip"] >= locked > s["bound_peak_slip"]
-for controller, per_landing in by_landing.items():
-    cells = must_per_reaction(controller, per_landing, must_lock)
-    if cells is None:
-        continue
-    n_all = avoidable_locks.get(controller, 0)
-    n_mixed = avoidable_locks_mixed.get(controller, 0)
-    print(f"- {controller} ({landings.get(controller, 0)} landings): {cells}; its own avoidable locks: {n_all} landings "
-          f"({n_all / landings.get(controller, 1):.3f}), {n_mixed} on the mixed runway")
+print("spec 11's classification (d = 0) calls a lock there avoidable:")
+report("lock", "wheel_locks_avoidable", lambda s, i: s["bound_reacting"][i]["peak_slip"] >= locked > s["bound_peak_slip"])
 PY
 mv "$out/reaction_study.md.tmp" "$out/reaction_study.md"
 cat "$out/reaction_study.md"
