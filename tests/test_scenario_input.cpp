@@ -101,6 +101,15 @@ TEST_F(BadInput, SlipRefAboveOne) {
   expectBadInput(runLgsim("run " + run(f)), "scenario.yaml:9: key 'controller.slip_ref'");
 }
 
+TEST_F(BadInput, OracleSlipTargetOutOfRangeOrWithTheMargin) {
+  const std::string f = writeScenario(withLine(9, "controller: {type: oracle, slip_target: 0.01}"));
+  expectBadInput(runLgsim("run " + run(f)), "scenario.yaml:9: key 'controller.slip_target'");
+  const std::string n = writeScenario(withLine(9, "controller: {type: oracle, slip_target: -0.1}"));
+  expectBadInput(runLgsim("run " + run(n)), "scenario.yaml:9: key 'controller.slip_target'");
+  const std::string both = writeScenario(withLine(9, "controller: {type: oracle, slip_target: 0.1, slip_margin: 0.02}"));
+  expectBadInput(runLgsim("run " + run(both)), "scenario.yaml:9: key 'controller.slip_margin': cannot be used with slip_target");
+}
+
 TEST_F(BadInput, ControllerWheelRadiusTooSmallAndTaperOutOfRange) {
   const std::string f = writeScenario(withLine(9, "controller: {type: oracle, slip_ref: 0.1, wheel_radius_m: 0.01}"));
   expectBadInput(runLgsim("run " + run(f)), "scenario.yaml:9: key 'controller.wheel_radius_m'");

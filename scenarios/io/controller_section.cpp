@@ -64,6 +64,8 @@ ControllerParams readTypeKeys(YamlMap& m, const std::string& type, const Control
     p.loop_time_constant_s = m.number("loop_time_constant_s", p.loop_time_constant_s, -kAny, kAny);
     p.slip_margin = m.number("slip_margin", p.slip_margin, -kAny, kAny);
     p.slip_target = m.number("slip_target", p.slip_target, -kAny, kAny);
+    if (p.slip_target != 0.0 && p.slip_margin != 0.0)
+      throw m.error("slip_margin", "cannot be used with slip_target (which replaces lambda* - slip_margin): set one");
     return p;
   }
   if (type == "adrc") return readAdrcSection(m, shared.sample_time_s, files_read);
