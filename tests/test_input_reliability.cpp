@@ -12,6 +12,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "tests/support/files.hpp"
 
@@ -201,6 +202,27 @@ TEST_F(InputReliability, ARunReplacesItsFolderWholeAndAFailedRunLeavesThePreviou
   EXPECT_NE(readFile(out / "summary.json"), first_summary);
   for (const auto& e : fs::directory_iterator(dir_))
     EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << e.path();
+}
+
+// Every command's own output is lgsim's: a second run into the same --out replaces it (before, robustness.* and a
+// baseline tuning's best_controller.yaml were not on the list, and the rerun was refused as a folder of the user's).
+TEST_F(InputReliability, EveryCommandRerunsIntoItsOwnOutputFolder) {
+  const std::string short_run = scenario();
+  const std::vector<std::string> commands = {
+      "run " + short_run,
+      "compare " + short_run + " --controllers oracle,pbm",
+      "robustness " + short_run + " --samples 2 --model reduced --protection off --threads 1",
+      "tune " + short_run + " --controller pbm --particles 2 --iterations 1 --one-tire-law --threads 1",
+      "tune " + short_run + " --particles 2 --iterations 1 --one-tire-law --threads 1",
+      "sweep " + short_run + " --samples 2 --vary 'initial.speed_mps=[60,70]' --threads 1",
+  };
+  int k = 0;
+  for (const std::string& command : commands) {
+    const fs::path out = dir_ / ("out" + std::to_string(k++));
+    ASSERT_EQ(runLgsim(command + " --out " + out.string()).exit_code, 0) << command;
+    const Outcome again = runLgsim(command + " --out " + out.string());
+    EXPECT_EQ(again.exit_code, 0) << command << "\n" << again.output;
+  }
 }
 
 TEST_F(InputReliability, AFolderOfTheUsersIsNeverReplaced) {

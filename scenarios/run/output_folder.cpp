@@ -27,7 +27,8 @@ bool isOwnOutput(const fs::directory_entry& entry, int depth = 0) {
                                               "algorithm_comparison.csv", "report.html", "drawing.json",
                                               "samples.csv", "statistics.json", "validation.csv",
                                               "validation.md", "validation_3d.csv", "loads.csv", "loads_summary.json",
-                                              "loads_vary.csv", "loads_vary.md"};
+                                              "loads_vary.csv", "loads_vary.md", "best_controller.yaml",
+                                              "robustness.csv", "robustness.json", "robustness.md"};
   const std::string name = entry.path().filename().string();
   std::error_code ec;
   if (entry.is_directory(ec)) {
