@@ -193,7 +193,11 @@ TEST_F(BadInput, AHalfWidthOnlyWithTheThreeDModelAndWiderThanHalfTheTrack) {
   // The main wheels are 1.2 m either side of the centreline: a half width of 1.2 m puts them on the edge.
   const std::string g = writeScenario(withLine(5, "runway:\n  half_width_m: 1.2"));
   expectBadInput(runLgsim("run " + run(g, "--set model=multibody3d")),
-                 "scenario.yaml:6: key 'runway.half_width_m': must be > 1.2 m, half the main-gear track");
+                 "scenario.yaml:6: key 'runway.half_width_m': must be > 1.2 m, half the aircraft's main-gear track");
+  // The bound is the aircraft's track, not spec 12's 2.4 m: a 4 m track needs more than 2 m.
+  const std::string h = writeScenario(withLine(5, "runway:\n  half_width_m: 1.5"));
+  expectBadInput(runLgsim("run " + run(h, "--set model=multibody3d --set aircraft.geometry.main_gear_track_m=4")),
+                 "scenario.yaml:6: key 'runway.half_width_m': must be > 2 m");
 }
 
 TEST_F(BadInput, PilotSteeringNeedsTheThreeDModelAndItsKeysThePilot) {

@@ -121,7 +121,7 @@ SensorSettings readSensorSettings(YamlMap m) {
 
 /// The `runway:` section. Each side's segments (those that name it, and those that name no side) start at 0 and
 /// increase, in file order. A runway whose sides differ (split-mu) needs a model with a left and a right main wheel.
-Runway readRunway(YamlMap m, const std::string& model) {
+Runway readRunway(YamlMap m, const std::string& model, double main_gear_track_m) {
   auto list = m.listOfMaps("segments");
   if (list.empty()) throw m.error("segments", "a runway needs at least one segment");
   std::vector<RunwaySegment> segs;
@@ -152,12 +152,13 @@ Runway readRunway(YamlMap m, const std::string& model) {
     throw m.error("half_width_m", "only applies to model: multibody3d (the " + model +
                                       " model rolls on the centreline and never reaches the pavement's edge)");
   const double half_width_m = m.number("half_width_m", Runway::kDefaultHalfWidth_m, 0.0, 1000.0);
-  // Both main wheels start on the pavement: the half width must exceed half the main-gear track, 1.2 m (spec 12's
-  // 2.4 m track; the aircraft file does not carry the track on this branch, so spec 12's figure is the bound).
-  constexpr double kHalfMainGearTrack_m = 1.2;
-  if (!(half_width_m > kHalfMainGearTrack_m))
-    throw m.error("half_width_m", "must be > 1.2 m, half the main-gear track (2.4 m, spec 12): a narrower runway "
-                                  "puts the main wheels off the pavement at the start");
+  // Both main wheels start on the pavement: the half width must exceed half the aircraft's main-gear track.
+  if (!(half_width_m > 0.5 * main_gear_track_m)) {
+    std::ostringstream why;
+    why << "must be > " << 0.5 * main_gear_track_m << " m, half the aircraft's main-gear track (" << main_gear_track_m
+        << " m): a narrower runway puts the main wheels off the pavement at the start";
+    throw m.error("half_width_m", why.str());
+  }
   m.finish();
   Runway runway(std::move(segs), by_time, half_width_m);
   if (runway.isSplit() && model != "multibody3d") {
@@ -274,7 +275,7 @@ Scenario loadScenarioFile(const std::string& file, const std::vector<std::string
   }
   init.finish();
 
-  setup.runway = readRunway(top.map("runway"), sc.model);
+  setup.runway = readRunway(top.map("runway"), sc.model, setup.aircraft.geometry.main_gear_track_m);
 
   YamlMap brakes = top.map("brakes", true);
   const double pmax_MPa = aircraft.brake.pressure_max_Pa * 1e-6;
