@@ -69,7 +69,7 @@ std::vector<std::string> defaultScenarios() {
 }  // namespace
 
 CLI::App* addValidateCommand(CLI::App& app, ValidateOptions& o) {
-  CLI::App* c = app.add_subcommand("validate", "compare the multibody model with the reduced model (pass/fail)");
+  CLI::App* c = app.add_subcommand("validate", "compare the multibody model with the reduced model, and the 3D model with the planar one (pass/fail)");
   c->footer(kValidateHelp);
   c->add_option("scenarios", o.scenarios, "scenario files (default: the shipped braking set)");
   c->add_option("--controller", o.controllers, "comma-separated controller types, each run on both models")
