@@ -283,34 +283,29 @@ void expectEditedNestedFilesRefused(const TempDir& dir, const NestedFiles& f, co
   EXPECT_EQ(resumed.exit_code, 0) << resumed.output;
 }
 
-// The tune checkpoint fingerprints every file the scenarios read, not only the files on the command line: the
-// scenario's aircraft file and its own gains file, edited, are not resumed as if unchanged.
-TEST(Resume, ATuneWhoseScenarioAircraftOrGainsFileWasEditedIsNotResumed) {
-  TempDir dir("resume_nested_tune");
-  const NestedFiles f = writeNestedFiles(dir, "resume_nested_tune");
-  const std::string args =
-      "tune " + f.scenario + " --particles 4 --iterations 8 --seed 3 --model reduced --one-tire-law --threads 1";
-  const fs::path b = dir / "b";
-  const fs::path checkpoint = dir / "b.partial" / "checkpoint.json";
-  const Interrupted stopped = interruptOnceCheckpointed(args + " --out " + b.string(), checkpoint, SIGINT, dir / "b.log");
-  ASSERT_EQ(stopped.exit_code, 130) << stopped.output;
-  expectEditedNestedFilesRefused(dir, f, args + " --resume " + b.string(), checkpoint);
-  EXPECT_TRUE(fs::exists(b / "summary.json"));
-}
-
-// The same for the sweep, whose samples each load the scenario (and so its files) again.
-TEST(Resume, ASweepWhoseScenarioAircraftOrGainsFileWasEditedIsNotResumed) {
-  TempDir dir("resume_nested_sweep");
-  const NestedFiles f = writeNestedFiles(dir, "resume_nested_sweep");
-  // 96 samples in batches of 32 (one thread): a checkpoint after the first batch, two batches left.
-  const std::string args =
-      "sweep " + f.scenario + " --vary 'initial.speed_mps=uniform(50,80)' --samples 96 --seed 2 --threads 1";
-  const fs::path b = dir / "b";
-  const fs::path checkpoint = dir / "b.partial" / "checkpoint.json";
-  const Interrupted stopped = interruptOnceCheckpointed(args + " --out " + b.string(), checkpoint, SIGINT, dir / "b.log");
-  ASSERT_EQ(stopped.exit_code, 130) << stopped.output;
-  expectEditedNestedFilesRefused(dir, f, args + " --resume " + b.string(), checkpoint);
-  EXPECT_TRUE(fs::exists(b / "samples.csv"));
+// The tune and sweep checkpoints fingerprint every file the scenarios read, not only the files on the command line:
+// the scenario's aircraft file and its own gains file, edited, are not resumed as if unchanged (a sweep's samples
+// each load the scenario, and so its files, again).
+TEST(Resume, ATuneOrSweepWhoseScenarioAircraftOrGainsFileWasEditedIsNotResumed) {
+  struct Case {
+    std::string name, args, result_file;
+  };
+  for (const std::string name : {"tune", "sweep"}) {
+    TempDir dir("resume_nested_" + name);
+    const NestedFiles f = writeNestedFiles(dir, "resume_nested_" + name);
+    // Tune: 8 iterations, a checkpoint after each; sweep: 96 samples in batches of 32 (one thread), two left.
+    const Case c = name == "tune"
+                       ? Case{name, "tune " + f.scenario + " --particles 4 --iterations 8 --seed 3 --model reduced "
+                                                           "--one-tire-law --threads 1", "summary.json"}
+                       : Case{name, "sweep " + f.scenario + " --vary 'initial.speed_mps=uniform(50,80)' --samples 96 "
+                                                            "--seed 2 --threads 1", "samples.csv"};
+    const fs::path b = dir / "b";
+    const fs::path checkpoint = dir / "b.partial" / "checkpoint.json";
+    const Interrupted stopped = interruptOnceCheckpointed(c.args + " --out " + b.string(), checkpoint, SIGINT, dir / "b.log");
+    ASSERT_EQ(stopped.exit_code, 130) << name << ": " << stopped.output;
+    expectEditedNestedFilesRefused(dir, f, c.args + " --resume " + b.string(), checkpoint);
+    EXPECT_TRUE(fs::exists(b / c.result_file)) << name;
+  }
 }
 
 // A gains file given on the command line (--set controller.gains_file=F) rather than in the scenario is one of the
