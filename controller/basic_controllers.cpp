@@ -42,7 +42,7 @@ void OracleParams::validate() const {
   requireInRange("loop_time_constant", "s", loop_time_constant_s, 0.0, 10.0, true);
   requireInRange("slip_margin", "", slip_margin, 0.0, 0.1);
   if (slip_target != 0.0) {
-    requireInRange("slip_target", "", slip_target, 0.02, 0.3, false, false, "or 0, the segment's lambda*");
+    requireInRange("slip_target", "", slip_target, 0.02, 0.3, false, false, "0 turns it off (the segment's lambda*)");
     requireInRange("slip_margin", "", slip_margin, 0.0, 0.0, false, false,
                    "slip_target is set, and it replaces lambda* - slip_margin");
   }

@@ -288,21 +288,22 @@ void expectEditedNestedFilesRefused(const TempDir& dir, const NestedFiles& f, co
 // each load the scenario, and so its files, again).
 TEST(Resume, ATuneOrSweepWhoseScenarioAircraftOrGainsFileWasEditedIsNotResumed) {
   struct Case {
-    std::string name, args, result_file;
+    std::string args, result_file;
   };
   for (const std::string name : {"tune", "sweep"}) {
     TempDir dir("resume_nested_" + name);
     const NestedFiles f = writeNestedFiles(dir, "resume_nested_" + name);
     // Tune: 8 iterations, a checkpoint after each; sweep: 96 samples in batches of 32 (one thread), two left.
     const Case c = name == "tune"
-                       ? Case{name, "tune " + f.scenario + " --particles 4 --iterations 8 --seed 3 --model reduced "
+                       ? Case{"tune " + f.scenario + " --particles 4 --iterations 8 --seed 3 --model reduced "
                                                            "--one-tire-law --threads 1", "summary.json"}
-                       : Case{name, "sweep " + f.scenario + " --vary 'initial.speed_mps=uniform(50,80)' --samples 96 "
+                       : Case{"sweep " + f.scenario + " --vary 'initial.speed_mps=uniform(50,80)' --samples 96 "
                                                             "--seed 2 --threads 1", "samples.csv"};
     const fs::path b = dir / "b";
     const fs::path checkpoint = dir / "b.partial" / "checkpoint.json";
     const Interrupted stopped = interruptOnceCheckpointed(c.args + " --out " + b.string(), checkpoint, SIGINT, dir / "b.log");
-    ASSERT_EQ(stopped.exit_code, 130) << name << ": " << stopped.output;
+    EXPECT_EQ(stopped.exit_code, 130) << name << ": " << stopped.output;
+    if (stopped.exit_code != 130) continue;  // the other command still runs
     expectEditedNestedFilesRefused(dir, f, c.args + " --resume " + b.string(), checkpoint);
     EXPECT_TRUE(fs::exists(b / c.result_file)) << name;
   }

@@ -198,6 +198,9 @@ TEST_F(BadInput, AHalfWidthOnlyWithTheThreeDModelAndWiderThanHalfTheTrack) {
   const std::string h = writeScenario(withLine(5, "runway:\n  half_width_m: 1.5"));
   expectBadInput(runLgsim("run " + run(h, "--set model=multibody3d --set aircraft.geometry.main_gear_track_m=4")),
                  "scenario.yaml:6: key 'runway.half_width_m': must be > 2 m");
+  // The planar models roll on the centreline: their runway has no edge to check against any track.
+  const std::string planar = writeScenario(base());
+  EXPECT_EQ(runLgsim("run " + run(planar, "--set aircraft.geometry.main_gear_track_m=50")).exit_code, 0);
 }
 
 TEST_F(BadInput, PilotSteeringNeedsTheThreeDModelAndItsKeysThePilot) {

@@ -152,8 +152,9 @@ Runway readRunway(YamlMap m, const std::string& model, double main_gear_track_m)
     throw m.error("half_width_m", "only applies to model: multibody3d (the " + model +
                                       " model rolls on the centreline and never reaches the pavement's edge)");
   const double half_width_m = m.number("half_width_m", Runway::kDefaultHalfWidth_m, 0.0, 1000.0);
-  // Both main wheels start on the pavement: the half width must exceed half the aircraft's main-gear track.
-  if (!(half_width_m > 0.5 * main_gear_track_m)) {
+  // Both main wheels start on the pavement: the half width must exceed half the aircraft's main-gear track (the 3D
+  // model's; the planar models roll on the centreline with their legs lumped).
+  if (model == "multibody3d" && !(half_width_m > 0.5 * main_gear_track_m)) {
     std::ostringstream why;
     why << "must be > " << 0.5 * main_gear_track_m << " m, half the aircraft's main-gear track (" << main_gear_track_m
         << " m): a narrower runway puts the main wheels off the pavement at the start";
