@@ -73,6 +73,31 @@ Interrupted interruptOnceCheckpointed(const std::string& args, const fs::path& c
   return r;
 }
 
+/// `lgsim ARGS` run whole into DIR/a, then again into DIR/b and stopped by SIGINT at its first checkpoint
+/// (DIR/b.partial/checkpoint.json): the pair every resume test compares.
+struct WholeThenInterrupted {
+  test::CliOutcome whole;
+  fs::path b, checkpoint;
+  Interrupted stopped;
+};
+WholeThenInterrupted runWholeThenInterrupted(const TempDir& dir, const std::string& args, const std::string& log) {
+  WholeThenInterrupted r;
+  r.whole = runLgsim(args + " --out " + (dir / "a").string());
+  r.b = dir / "b";
+  r.checkpoint = dir / "b.partial" / "checkpoint.json";
+  r.stopped = interruptOnceCheckpointed(args + " --out " + r.b.string(), r.checkpoint, SIGINT, dir / log);
+  return r;
+}
+
+/// The refinement tuning of the refinement tests: wet runway, the default ADRC gains +- 0.1 decades.
+std::string refinementTuneArgs(const TempDir& dir, const std::string& name) {
+  const std::string file = dir.write(
+      "tune.yaml", scenarioYaml(name, "runway: {segments: [{from_m: 0, condition: wet}]}\n"
+                                      "controller: {type: adrc}\n"));
+  return "tune " + file + " --particles 4 --iterations 8 --seed 3 --model reduced --one-tire-law --threads 1 "
+         "--refine-around " + std::string(LGSIM_SOURCE_DIR) + "/controller/gains/adrc_default.yaml --refine-span 0.1";
+}
+
 TEST(Resume, AnInterruptedTuneResumesToTheUninterruptedResult) {
   TempDir dir("resume_tune");
   const std::string file =
@@ -119,20 +144,11 @@ TEST(Resume, AnInterruptedTuneResumesToTheUninterruptedResult) {
 // run's figure from there.
 TEST(Resume, AnInterruptedRefinementKeepsItsStartInTheCheckpoint) {
   TempDir dir("resume_refine");
-  const std::string file =
-      dir.write("tune.yaml", scenarioYaml("resume_refine", "runway: {segments: [{from_m: 0, condition: wet}]}\n"
-                                                           "controller: {type: adrc}\n"));
-  const std::string args = "tune " + file + " --particles 4 --iterations 8 --seed 3 --model reduced --one-tire-law "
-                           "--threads 1 --refine-around " + std::string(LGSIM_SOURCE_DIR) +
-                           "/controller/gains/adrc_default.yaml --refine-span 0.1";
-  const auto whole = runLgsim(args + " --out " + (dir / "a").string());
+  const std::string args = refinementTuneArgs(dir, "resume_refine");
+  const auto [whole, b, checkpoint, stopped] = runWholeThenInterrupted(dir, args, "b.log");
   ASSERT_EQ(whole.exit_code, 0) << whole.output;
   const nlohmann::json a = nlohmann::json::parse(readText(dir / "a" / "summary.json"));
   const double start = a.at("refine_start_fitness").get<double>();
-
-  const fs::path b = dir / "b";
-  const fs::path checkpoint = dir / "b.partial" / "checkpoint.json";
-  const Interrupted stopped = interruptOnceCheckpointed(args + " --out " + b.string(), checkpoint, SIGINT, dir / "b.log");
   ASSERT_EQ(stopped.exit_code, 130) << stopped.output;
   const nlohmann::json saved = nlohmann::json::parse(readText(checkpoint)).at("state").at("seeded_evaluations");
   ASSERT_EQ(saved.size(), 1u) << saved;
@@ -150,18 +166,9 @@ TEST(Resume, AnInterruptedRefinementKeepsItsStartInTheCheckpoint) {
 // for a checkpoint that predates the seeded evaluations.
 TEST(Resume, ARefinementCheckpointWithoutTheFailureKindResumesToTheUninterruptedResult) {
   TempDir dir("resume_refine_kindless");
-  const std::string file = dir.write(
-      "tune.yaml", scenarioYaml("resume_refine_kindless", "runway: {segments: [{from_m: 0, condition: wet}]}\n"
-                                                          "controller: {type: adrc}\n"));
-  const std::string args = "tune " + file + " --particles 4 --iterations 8 --seed 3 --model reduced --one-tire-law "
-                           "--threads 1 --refine-around " + std::string(LGSIM_SOURCE_DIR) +
-                           "/controller/gains/adrc_default.yaml --refine-span 0.1";
-  const auto whole = runLgsim(args + " --out " + (dir / "a").string());
+  const std::string args = refinementTuneArgs(dir, "resume_refine_kindless");
+  const auto [whole, b, checkpoint, stopped] = runWholeThenInterrupted(dir, args, "b.log");
   ASSERT_EQ(whole.exit_code, 0) << whole.output;
-
-  const fs::path b = dir / "b";
-  const fs::path checkpoint = dir / "b.partial" / "checkpoint.json";
-  const Interrupted stopped = interruptOnceCheckpointed(args + " --out " + b.string(), checkpoint, SIGINT, dir / "b.log");
   ASSERT_EQ(stopped.exit_code, 130) << stopped.output;
   nlohmann::json saved = nlohmann::json::parse(readText(checkpoint));
   nlohmann::json& seeded = saved.at("state").at("seeded_evaluations");
@@ -355,12 +362,8 @@ TEST(Resume, AnInterruptedAlgorithmComparisonResumesToTheUninterruptedResult) {
   const std::string args =
       "tune " + file + " --compare-algorithms --seeds 2 --particles 3 --iterations 4 --model reduced --one-tire-law "
       "--threads 1";
-  const auto whole = runLgsim(args + " --out " + (dir / "a").string());
+  const auto [whole, b, checkpoint, first] = runWholeThenInterrupted(dir, args, "b1.log");
   ASSERT_EQ(whole.exit_code, 0) << whole.output;
-
-  const fs::path b = dir / "b";
-  const fs::path checkpoint = dir / "b.partial" / "checkpoint.json";
-  const Interrupted first = interruptOnceCheckpointed(args + " --out " + b.string(), checkpoint, SIGINT, dir / "b1.log");
   ASSERT_EQ(first.exit_code, 130) << first.output;
   EXPECT_NE(first.output.find("--resume " + b.string()), std::string::npos) << first.output;
   EXPECT_FALSE(fs::exists(b)) << "an interrupted run left something that looks like a result";
